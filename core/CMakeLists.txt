@@ -1,0 +1,8 @@
+add_library(jointsim_core
+  pose2.cpp
+  polyline.cpp
+  profiler.cpp
+)
+target_include_directories(jointsim_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(jointsim_core PUBLIC Eigen3::Eigen)
+jointsim_set_warnings(jointsim_core)

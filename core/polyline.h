@@ -1,0 +1,42 @@
+#pragma once
+// A 2-D polyline parametrised by arc length: lane centre lines and planned paths.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace jointsim::core {
+
+class Polyline {
+ public:
+  Polyline() = default;
+  /// Points closer than 1 mm to their predecessor are dropped. Needs at least two distinct points.
+  explicit Polyline(std::vector<Eigen::Vector2d> points);
+
+  const std::vector<Eigen::Vector2d>& points() const { return points_; }
+  /// Cumulative arc length at each point; front() is 0, back() is length().
+  const std::vector<double>& arc_lengths() const { return arc_lengths_m_; }
+  double length() const { return arc_lengths_m_.empty() ? 0.0 : arc_lengths_m_.back(); }
+  bool empty() const { return points_.size() < 2; }
+
+  /// Position at arc length s (clamped to [0, length]; extrapolated along the end segments
+  /// when outside, so a vehicle just past the end keeps a sensible pose).
+  Eigen::Vector2d PointAt(double s_m) const;
+  /// Tangent heading at s, blended linearly across vertices over ±blend_m so it is continuous.
+  double HeadingAt(double s_m, double blend_m = 1.0) const;
+  /// Arc length of the closest point to p and its signed lateral offset (left positive).
+  struct Projection {
+    double s_m = 0.0;
+    double lateral_m = 0.0;
+    double distance_m = 0.0;
+  };
+  Projection Project(const Eigen::Vector2d& p) const;
+
+ private:
+  size_t SegmentAt(double s_m) const;
+  double SegmentHeading(size_t i) const;
+
+  std::vector<Eigen::Vector2d> points_;
+  std::vector<double> arc_lengths_m_;
+};
+
+}  // namespace jointsim::core

@@ -1,0 +1,46 @@
+#include "core/profiler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace jointsim::core {
+
+int StageProfiler::AddStage(std::string name) {
+  names_.push_back(std::move(name));
+  series_.emplace_back();
+  return static_cast<int>(names_.size()) - 1;
+}
+
+void StageProfiler::Reserve(size_t ticks) {
+  for (auto& s : series_) s.reserve(ticks);
+}
+
+namespace {
+// Nearest-rank percentile of sorted data.
+double Percentile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return 0.0;
+  const auto rank = static_cast<size_t>(std::ceil(q * static_cast<double>(sorted.size())));
+  return sorted[std::clamp<size_t>(rank, 1, sorted.size()) - 1];
+}
+}  // namespace
+
+std::vector<StageStats> StageProfiler::Stats() const {
+  std::vector<StageStats> out;
+  for (size_t i = 0; i < names_.size(); ++i) {
+    std::vector<double> sorted = series_[i];
+    std::sort(sorted.begin(), sorted.end());
+    StageStats s;
+    s.name = names_[i];
+    s.samples = sorted.size();
+    s.total_ms = std::accumulate(sorted.begin(), sorted.end(), 0.0);
+    s.mean_ms = sorted.empty() ? 0.0 : s.total_ms / static_cast<double>(sorted.size());
+    s.p50_ms = Percentile(sorted, 0.50);
+    s.p99_ms = Percentile(sorted, 0.99);
+    s.max_ms = sorted.empty() ? 0.0 : sorted.back();
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace jointsim::core

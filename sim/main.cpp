@@ -1,0 +1,68 @@
+// jointsim: run or validate a scenario from the command line.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "sim/run.h"
+#include "sim/scenario/scenario.h"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "error: %s\n", message.c_str());
+  return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace jointsim::sim;
+  CLI::App app{"jointsim: closed-loop lidar perception and motion planning simulator"};
+  app.require_subcommand(1);
+
+  std::string file;
+  std::vector<std::string> overrides;
+  RunOptions options;
+
+  CLI::App* run = app.add_subcommand("run", "Run a scenario and write its outputs");
+  run->add_option("FILE", file, "Scenario YAML file")->required();
+  run->add_option("--out", options.out_dir, "Output directory (default out/<scenario name>)");
+  run->add_option("--set", overrides, "Override a scenario value: key.path=value (repeatable)");
+  run->add_option("--threads", options.threads, "Worker threads (results never depend on it)")
+      ->check(CLI::Range(1, 256));
+  run->add_flag("--quiet", options.quiet, "No progress line and no summary");
+
+  CLI::App* validate = app.add_subcommand("validate", "Check a scenario without running it");
+  validate->add_option("FILE", file, "Scenario YAML file")->required();
+  validate->add_option("--set", overrides, "Override a scenario value: key.path=value");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+
+  try {
+    const Scenario scenario = LoadScenario(file, overrides);
+    if (validate->parsed()) {
+      ValidateScenario(scenario);
+      std::printf("%s: ok\n", file.c_str());
+      return 0;
+    }
+    return RunScenario(scenario, options);
+  } catch (const ScenarioError& e) {
+    return Fail(e.what());
+  } catch (const std::exception& e) {
+    return Fail(e.what());
+  }
+}

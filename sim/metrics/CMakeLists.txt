@@ -1,0 +1,1 @@
+target_sources(jointsim_sim PRIVATE run_metrics.cpp distribution.cpp expect.cpp)

@@ -1,0 +1,167 @@
+#include "sim/metrics/run_metrics.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "sim/metrics/distribution.h"
+
+namespace jointsim::sim {
+namespace {
+
+constexpr double kStoppedSpeedMps = 0.1;
+constexpr double kDeadlockLimitS = 90.0;  // the foundation issue's "no deadlock" bound
+constexpr int kHistogramBins = 60;        // 1 m bins, the last one open
+
+std::string HexHash(uint64_t h) {
+  char buf[19];
+  std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace
+
+RunMetrics::RunMetrics(const World& world) : clocks_(world.actors().size()) {
+  const size_t ticks = static_cast<size_t>(world.total_ticks());
+  for (auto* v : {&following_m_, &headway_s_, &ttc_s_, &abs_accel_, &abs_jerk_}) v->reserve(ticks);
+  ego_last_position_ = world.vehicles().front().T_world_vehicle.translation();
+  ego_last_speed_ = world.vehicles().front().speed_mps;
+}
+
+void RunMetrics::Record(const World& world) {
+  const double dt = world.scenario().dt_s;
+  const auto& vehicles = world.vehicles();
+  const auto& drivers = world.drivers();
+  ++ticks_;
+  for (const VehicleState& v : vehicles) {
+    hash_.Add(v.T_world_vehicle.x_m);
+    hash_.Add(v.T_world_vehicle.y_m);
+    hash_.Add(v.T_world_vehicle.yaw_rad);
+    hash_.Add(v.speed_mps);
+  }
+  for (const ContactEvent& c : world.new_contacts()) contacts_.push_back(c);
+
+  for (size_t i = 0; i < vehicles.size(); ++i) {
+    VehicleClock& clock = clocks_[i];
+    if (vehicles[i].speed_mps >= kStoppedSpeedMps) {
+      clock = {};
+      continue;
+    }
+    clock.stopped_any_s += dt;
+    if (!drivers[i].held_by_red) clock.stopped_s += dt;
+    max_stopped_any_s_ = std::max(max_stopped_any_s_, clock.stopped_any_s);
+    if (clock.stopped_s > max_stopped_s_) {
+      max_stopped_s_ = clock.stopped_s;
+      max_stopped_actor_ = static_cast<int>(i);
+    }
+    const int id = static_cast<int>(i);
+    if (clock.stopped_s > kDeadlockLimitS &&
+        std::find(stopped_over_90s_.begin(), stopped_over_90s_.end(), id) == stopped_over_90s_.end()) {
+      stopped_over_90s_.push_back(id);
+    }
+  }
+  for (size_t i = 0; i < vehicles.size(); ++i) {
+    if (world.actors()[i].role != ActorRole::kNpc) continue;
+    npc_speed_sum_ += vehicles[i].speed_mps;
+    ++npc_speed_samples_;
+  }
+
+  const VehicleState& ego = vehicles.front();
+  const DriverStatus& ego_driver = drivers.front();
+  ego_distance_m_ += (ego.T_world_vehicle.translation() - ego_last_position_).norm();
+  ego_last_position_ = ego.T_world_vehicle.translation();
+  if (ego.speed_mps < kStoppedSpeedMps) ego_time_stopped_s_ += dt;
+  ++ego_ticks_by_case_[static_cast<int>(ego_driver.drive_case)];
+  if (ego_driver.drive_case == DriveCase::kFollowing) {
+    const double gap = ego_driver.leader_gap_m;
+    following_m_.push_back(gap);
+    if (ego.speed_mps > 1.0) headway_s_.push_back(gap / ego.speed_mps);
+    const double closing = ego.speed_mps - ego_driver.leader_speed_mps;
+    if (closing > 0.1) ttc_s_.push_back(gap / closing);
+  }
+  const double accel = (ego.speed_mps - ego_last_speed_) / dt;
+  abs_accel_.push_back(std::abs(accel));
+  if (ticks_ > 1) abs_jerk_.push_back(std::abs(accel - ego_last_accel_) / dt);
+  ego_last_speed_ = ego.speed_mps;
+  ego_last_accel_ = accel;
+}
+
+nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
+  using Json = nlohmann::ordered_json;
+  const Scenario& sc = world.scenario();
+  Json j;
+  j["scenario"] = sc.name;
+  j["seed"] = sc.seed;
+  j["town"] = sc.town.preset;
+  j["dt_s"] = sc.dt_s;
+  j["ticks"] = ticks_;
+  j["simulated_s"] = static_cast<double>(ticks_) * sc.dt_s;
+  j["npc_vehicles"] = sc.traffic.vehicles;
+  j["state_hash"] = HexHash(hash_.value());
+
+  Json collisions;
+  int ego_vehicle = 0, ego_static = 0, npc_npc = 0, npc_static = 0;
+  Json events = Json::array();
+  for (const ContactEvent& c : contacts_) {
+    const bool ego = c.actor_a == 0;
+    const bool with_static = c.actor_b < 0;
+    (ego ? (with_static ? ego_static : ego_vehicle) : (with_static ? npc_static : npc_npc))++;
+    events.push_back({{"time_s", c.time_s},
+                      {"actor_a", c.actor_a},
+                      {"actor_b", c.actor_b},
+                      {"static_class", with_static ? SemanticClassName(c.static_class) : ""},
+                      {"relative_speed_mps", c.relative_speed_mps}});
+  }
+  collisions["ego_vehicle"] = ego_vehicle;
+  collisions["ego_static"] = ego_static;
+  collisions["ego_total"] = ego_vehicle + ego_static;
+  collisions["npc_npc"] = npc_npc;
+  collisions["npc_static"] = npc_static;
+  collisions["events"] = events;
+  j["collisions"] = collisions;
+
+  Json traffic;
+  traffic["npc_mean_speed_mps"] =
+      npc_speed_samples_ > 0 ? Json(npc_speed_sum_ / static_cast<double>(npc_speed_samples_))
+                             : Json(nullptr);
+  traffic["max_stopped_outside_red_s"] = max_stopped_s_;
+  traffic["max_stopped_outside_red_actor"] = max_stopped_actor_;
+  traffic["max_stopped_any_s"] = max_stopped_any_s_;
+  traffic["vehicles_stopped_over_90s"] = stopped_over_90s_.size();
+  j["traffic"] = traffic;
+
+  Json ego;
+  ego["model"] = sc.ego.model;
+  ego["driver"] = sc.ego.driver;
+  ego["distance_m"] = ego_distance_m_;
+  ego["mean_speed_mps"] = ticks_ > 0 ? ego_distance_m_ / (static_cast<double>(ticks_) * sc.dt_s) : 0.0;
+  ego["time_stopped_s"] = ego_time_stopped_s_;
+  Json by_case;
+  for (int c = 0; c < 3; ++c) by_case[DriveCaseName(static_cast<DriveCase>(c))] = ego_ticks_by_case_[c];
+  ego["ticks_by_case"] = by_case;
+  j["ego"] = ego;
+
+  Json following = Summary(following_m_, "m");
+  following["histogram_1m"] = Histogram(following_m_, 1.0, kHistogramBins);
+  j["following_distance"] = following;
+  j["time_headway"] = Summary(headway_s_, "s");
+  j["ttc"] = Summary(ttc_s_, "s");
+  j["comfort"] = {{"accel", Summary(abs_accel_, "mps2")}, {"jerk", Summary(abs_jerk_, "mps3")}};
+  return j;
+}
+
+const nlohmann::ordered_json* FindMetric(const nlohmann::ordered_json& metrics,
+                                         const std::string& dotted_key) {
+  const nlohmann::ordered_json* node = &metrics;
+  size_t start = 0;
+  while (start <= dotted_key.size()) {
+    const size_t dot = dotted_key.find('.', start);
+    const std::string part = dotted_key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node->is_object() || !node->contains(part)) return nullptr;
+    node = &(*node)[part];
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return node;
+}
+
+}  // namespace jointsim::sim

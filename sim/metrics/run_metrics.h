@@ -1,0 +1,58 @@
+#pragma once
+// The run's deterministic figures (METRICS.md "Planning and safety" and the traffic figures),
+// accumulated after every tick and written as metrics.json. Wall-clock times never enter here.
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/hash.h"
+#include "sim/world.h"
+
+namespace jointsim::sim {
+
+class RunMetrics {
+ public:
+  explicit RunMetrics(const World& world);
+
+  /// Reads the world after a Step.
+  void Record(const World& world);
+
+  uint64_t state_hash() const { return hash_.value(); }
+  nlohmann::ordered_json ToJson(const World& world) const;
+
+ private:
+  struct VehicleClock {
+    double stopped_s = 0.0;          ///< current stop, not counting time held by a red light
+    double stopped_any_s = 0.0;      ///< current stop, all of it
+  };
+
+  core::Fnv1a64 hash_;
+  std::vector<ContactEvent> contacts_;
+  std::vector<VehicleClock> clocks_;
+  double max_stopped_s_ = 0.0;
+  double max_stopped_any_s_ = 0.0;
+  int max_stopped_actor_ = -1;
+  std::vector<int> stopped_over_90s_;  ///< actors that once stood > 90 s outside a red light
+  double npc_speed_sum_ = 0.0;
+  int64_t npc_speed_samples_ = 0;
+  int64_t ticks_ = 0;
+
+  // The ego.
+  double ego_distance_m_ = 0.0;
+  double ego_time_stopped_s_ = 0.0;
+  int64_t ego_ticks_by_case_[3] = {0, 0, 0};
+  Eigen::Vector2d ego_last_position_ = Eigen::Vector2d::Zero();
+  double ego_last_speed_ = 0.0;
+  double ego_last_accel_ = 0.0;
+  std::vector<double> following_m_;
+  std::vector<double> headway_s_;
+  std::vector<double> ttc_s_;
+  std::vector<double> abs_accel_;
+  std::vector<double> abs_jerk_;
+};
+
+/// Looks up a dotted key ("collisions.npc_npc") in metrics JSON; nullptr if absent.
+const nlohmann::ordered_json* FindMetric(const nlohmann::ordered_json& metrics,
+                                         const std::string& dotted_key);
+
+}  // namespace jointsim::sim

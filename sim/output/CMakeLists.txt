@@ -1,0 +1,1 @@
+target_sources(jointsim_sim PRIVATE atomic_file.cpp trace.cpp report.cpp)

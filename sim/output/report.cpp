@@ -1,0 +1,88 @@
+#include "sim/output/report.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace jointsim::sim {
+namespace {
+
+std::string Num(const nlohmann::ordered_json& v, int decimals = 2) {
+  if (!v.is_number()) return "–";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v.get<double>());
+  return buf;
+}
+
+void DistributionRow(std::ostringstream& md, const char* label, const nlohmann::ordered_json& s,
+                     const std::string& unit) {
+  md << "| " << label << " | " << s["samples"].get<size_t>() << " | " << Num(s["min_" + unit])
+     << " | " << Num(s["p5_" + unit]) << " | " << Num(s["mean_" + unit]) << " | "
+     << Num(s["p50_" + unit]) << " | " << Num(s["max_" + unit]) << " |\n";
+}
+
+}  // namespace
+
+std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::ordered_json& timings,
+                           const std::vector<ExpectVerdict>& verdicts) {
+  std::ostringstream md;
+  md << "# jointsim report: " << m["scenario"].get<std::string>() << "\n\n";
+  md << "| | |\n|---|---|\n";
+  md << "| town | " << m["town"].get<std::string>() << " |\n";
+  md << "| seed | " << m["seed"].get<uint64_t>() << " |\n";
+  md << "| simulated | " << Num(m["simulated_s"], 1) << " s (" << m["ticks"].get<int64_t>()
+     << " ticks of " << Num(m["dt_s"], 3) << " s) |\n";
+  md << "| NPC vehicles | " << m["npc_vehicles"].get<int>() << " |\n";
+  md << "| ego | " << m["ego"]["model"].get<std::string>() << ", driver "
+     << m["ego"]["driver"].get<std::string>() << " |\n";
+  md << "| state_hash | `" << m["state_hash"].get<std::string>() << "` |\n";
+  md << "| build | " << timings["build"].get<std::string>() << " |\n\n";
+
+  const auto& c = m["collisions"];
+  md << "## Safety\n\n| figure | value |\n|---|---|\n";
+  md << "| ego collisions with vehicles | " << c["ego_vehicle"].get<int>() << " |\n";
+  md << "| ego collisions with static geometry | " << c["ego_static"].get<int>() << " |\n";
+  md << "| NPC–NPC collisions | " << c["npc_npc"].get<int>() << " |\n";
+  md << "| NPC–static collisions | " << c["npc_static"].get<int>() << " |\n";
+  md << "| min TTC (s) | " << Num(m["ttc"]["min_s"]) << " |\n";
+  md << "| min time headway (s) | " << Num(m["time_headway"]["min_s"]) << " |\n\n";
+
+  const auto& t = m["traffic"];
+  md << "## Traffic\n\n| figure | value |\n|---|---|\n";
+  md << "| NPC mean speed (m/s) | " << Num(t["npc_mean_speed_mps"]) << " |\n";
+  md << "| longest stop outside a red light (s) | " << Num(t["max_stopped_outside_red_s"], 1)
+     << " |\n";
+  md << "| longest stop, red lights included (s) | " << Num(t["max_stopped_any_s"], 1) << " |\n";
+  md << "| vehicles stopped > 90 s outside a red light | "
+     << t["vehicles_stopped_over_90s"].get<size_t>() << " |\n";
+  md << "| ego distance (m) | " << Num(m["ego"]["distance_m"], 1) << " |\n";
+  md << "| ego mean speed (m/s) | " << Num(m["ego"]["mean_speed_mps"]) << " |\n\n";
+
+  md << "## Following distance\n\n| series | samples | min | p5 | mean | p50 | max |\n"
+        "|---|---|---|---|---|---|---|\n";
+  DistributionRow(md, "following distance (m)", m["following_distance"], "m");
+  DistributionRow(md, "time headway (s)", m["time_headway"], "s");
+  DistributionRow(md, "TTC (s)", m["ttc"], "s");
+  md << "\n";
+
+  md << "## Time per step (ms)\n\n| stage | mean | p50 | p99 | max |\n|---|---|---|---|---|\n";
+  for (const auto& [name, s] : timings["stages"].items()) {
+    md << "| " << name << " | " << Num(s["mean_ms"], 3) << " | " << Num(s["p50_ms"], 3) << " | "
+       << Num(s["p99_ms"], 3) << " | " << Num(s["max_ms"], 3) << " |\n";
+  }
+  md << "\nReal-time factor: " << Num(timings["real_time_factor"], 1) << " (set-up "
+     << Num(timings["setup_s"], 2) << " s, loop " << Num(timings["loop_wall_s"], 2) << " s)\n\n";
+
+  md << "## Expectations\n\n";
+  if (verdicts.empty()) md << "None.\n";
+  else {
+    md << "| metric | min | max | value | verdict |\n|---|---|---|---|---|\n";
+    for (const auto& v : verdicts) {
+      md << "| " << v.bound.metric << " | " << (v.bound.min ? Num(*v.bound.min, 3) : "–") << " | "
+         << (v.bound.max ? Num(*v.bound.max, 3) : "–") << " | " << v.value << " | "
+         << (v.passed ? "pass" : "**FAIL**") << " |\n";
+    }
+  }
+  return md.str();
+}
+
+}  // namespace jointsim::sim

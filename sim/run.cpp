@@ -1,0 +1,132 @@
+#include "sim/run.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "sim/metrics/expect.h"
+#include "sim/metrics/run_metrics.h"
+#include "sim/output/atomic_file.h"
+#include "sim/output/report.h"
+#include "sim/output/trace.h"
+#include "sim/world.h"
+
+#ifndef JOINTSIM_BUILD_INFO
+#define JOINTSIM_BUILD_INFO "unknown"
+#endif
+
+namespace jointsim::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+bool ShowProgress(const RunOptions& options) {
+  const char* ci = std::getenv("CI");
+  return !options.quiet && isatty(STDERR_FILENO) && (ci == nullptr || std::string(ci) != "true");
+}
+
+std::filesystem::path OutputDir(const Scenario& scenario, const RunOptions& options) {
+  if (!options.out_dir.empty()) return options.out_dir;
+  if (!scenario.output.dir.empty()) return scenario.output.dir;
+  return std::filesystem::path("out") / scenario.name;
+}
+
+void CheckFinite(const World& world) {
+  for (size_t i = 0; i < world.vehicles().size(); ++i) {
+    const auto& T = world.vehicles()[i].T_world_vehicle;
+    if (!std::isfinite(T.x_m) || !std::isfinite(T.y_m) || !std::isfinite(T.yaw_rad)) {
+      throw std::runtime_error("vehicle " + std::to_string(i) + " has a non-finite pose at t = " +
+                               std::to_string(world.time_s()) + " s");
+    }
+  }
+}
+
+nlohmann::ordered_json TimingsJson(const World& world, double setup_s, double loop_s, int threads) {
+  nlohmann::ordered_json j;
+  j["build"] = JOINTSIM_BUILD_INFO;
+  j["threads"] = threads;
+  j["setup_s"] = setup_s;
+  j["loop_wall_s"] = loop_s;
+  j["simulated_s"] = world.time_s();
+  j["real_time_factor"] = loop_s > 0.0 ? world.time_s() / loop_s : 0.0;
+  nlohmann::ordered_json stages;
+  for (const auto& s : world.profiler().Stats()) {
+    stages[s.name] = {{"samples", s.samples}, {"mean_ms", s.mean_ms}, {"p50_ms", s.p50_ms},
+                      {"p99_ms", s.p99_ms},   {"max_ms", s.max_ms}};
+  }
+  j["stages"] = stages;
+  return j;
+}
+
+}  // namespace
+
+void ValidateScenario(const Scenario& scenario) {
+  const World world(scenario);
+  const RunMetrics empty(world);
+  CheckExpectKeys(scenario, empty.ToJson(world));
+}
+
+int RunScenario(const Scenario& scenario, const RunOptions& options) {
+  const auto setup_start = Clock::now();
+  World world(scenario);
+  RunMetrics metrics(world);
+  CheckExpectKeys(scenario, metrics.ToJson(world));
+  TraceWriter trace(world.total_ticks());
+  const bool progress = ShowProgress(options);
+  const auto loop_start = Clock::now();
+
+  auto last_progress = loop_start;
+  while (!world.done()) {
+    world.Step();
+    CheckFinite(world);
+    metrics.Record(world);
+    if (scenario.output.trace) trace.Append(world);
+    if (progress && Clock::now() - last_progress > std::chrono::milliseconds(250)) {
+      last_progress = Clock::now();
+      const double wall = Seconds(last_progress - loop_start);
+      std::fprintf(stderr, "\r[%s] t = %.1f / %.1f s  (%.1fx real time)   ", scenario.name.c_str(),
+                   world.time_s(), scenario.duration_s, wall > 0 ? world.time_s() / wall : 0.0);
+    }
+  }
+  const auto loop_end = Clock::now();
+  if (progress) std::fprintf(stderr, "\r%*s\r", 70, "");
+
+  const auto metrics_json = metrics.ToJson(world);
+  const auto timings = TimingsJson(world, Seconds(loop_start - setup_start),
+                                   Seconds(loop_end - loop_start), options.threads);
+  const auto verdicts = EvaluateExpect(scenario, metrics_json);
+
+  const std::filesystem::path dir = OutputDir(scenario, options);
+  std::filesystem::create_directories(dir);
+  WriteFileAtomically(dir / "metrics.json", metrics_json.dump(2) + "\n");
+  if (scenario.output.trace) WriteFileAtomically(dir / "trace.csv", trace.csv());
+  WriteFileAtomically(dir / "timings.json", timings.dump(2) + "\n");
+  WriteFileAtomically(dir / "report.md", ReportMarkdown(metrics_json, timings, verdicts));
+
+  bool all_passed = true;
+  for (const auto& v : verdicts) {
+    if (!v.passed) {
+      all_passed = false;
+      std::fprintf(stderr, "expect failed: %s = %s (min %s, max %s)\n", v.bound.metric.c_str(),
+                   v.value.c_str(), v.bound.min ? std::to_string(*v.bound.min).c_str() : "-",
+                   v.bound.max ? std::to_string(*v.bound.max).c_str() : "-");
+    }
+  }
+  if (!options.quiet) {
+    std::printf("%s: %.1f s simulated in %.2f s (%.1fx real time), state_hash %s\n",
+                scenario.name.c_str(), world.time_s(), Seconds(loop_end - loop_start),
+                timings["real_time_factor"].get<double>(),
+                metrics_json["state_hash"].get<std::string>().c_str());
+    std::printf("outputs: %s/{metrics.json,trace.csv,timings.json,report.md}\n", dir.c_str());
+  }
+  return all_passed ? 0 : 1;
+}
+
+}  // namespace jointsim::sim

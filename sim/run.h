@@ -1,0 +1,25 @@
+#pragma once
+// Running a scenario end to end: set-up, the tick loop with a progress line, and the outputs.
+
+#include <string>
+
+#include "sim/scenario/scenario.h"
+
+namespace jointsim::sim {
+
+struct RunOptions {
+  std::string out_dir;  ///< empty: scenario.output.dir, else out/<name>
+  int threads = 1;      ///< worker threads for parallel stages; never changes results
+  bool quiet = false;   ///< no progress line and no summary
+};
+
+/// Checks everything a run would check before it writes anything: the town, the spawn places
+/// and the expect keys. Throws ScenarioError.
+void ValidateScenario(const Scenario& scenario);
+
+/// Runs the scenario and writes metrics.json, trace.csv, timings.json and report.md.
+/// Returns 0 when every expect bound holds, 1 otherwise. Throws ScenarioError for bad input
+/// (before anything is written) and std::runtime_error when the state stops being finite.
+int RunScenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace jointsim::sim

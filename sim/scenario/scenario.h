@@ -1,0 +1,96 @@
+#pragma once
+// A scenario as plain config structs with in-class defaults. YAML is read only by
+// LoadScenario (scenario_loader.cpp); everything else receives these structs.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/town/town.h"
+
+namespace jointsim::sim {
+
+/// Intelligent Driver Model parameters (Treiber et al. 2000).
+struct IdmConfig {
+  double time_headway_s = 1.5;     ///< T
+  double min_gap_m = 2.0;          ///< s0, bumper to bumper at standstill
+  double max_accel_mps2 = 1.5;     ///< a
+  double comfort_decel_mps2 = 2.5; ///< b
+  double exponent = 4.0;           ///< delta
+};
+
+struct TrafficConfig {
+  int vehicles = 50;  ///< NPCs, not counting the ego
+  /// Vehicle models drawn uniformly per NPC (names from the vehicle table).
+  std::vector<std::string> models = {"sedan", "hatchback", "suv", "van", "truck"};
+  double speed_factor_min = 0.85;  ///< desired speed = factor × posted limit, factor uniform
+  double speed_factor_max = 1.0;
+  double spawn_gap_m = 15.0;       ///< minimum centre distance between spawned vehicles on a lane
+  IdmConfig idm;
+};
+
+struct EgoConfig {
+  std::string model = "sedan";
+  std::string driver = "idm";  ///< idm (planner arrives with the planner issue)
+  int spawn_lane = -1;         ///< road lane id; -1: chosen from the seed
+  double spawn_s_m = -1.0;     ///< arc length on that lane; -1: chosen (middle of the lane)
+  double initial_speed_mps = 0.0;
+  double speed_factor = 1.0;   ///< idm driver: desired speed = factor × posted limit
+};
+
+struct OutputConfig {
+  std::string dir;            ///< empty: out/<name>
+  bool trace = true;          ///< write trace.csv
+};
+
+/// One `expect:` entry: a metrics.json key (dotted path) and its bounds.
+struct ExpectBound {
+  std::string metric;
+  std::optional<double> min;
+  std::optional<double> max;
+  int line = 0;  ///< where it was written, for the report
+};
+
+/// Where a key was written: file line and column (1-based), for later validation messages.
+struct SourceMark {
+  int line = 0;
+  int column = 0;
+};
+
+struct Scenario {
+  std::string source_path;
+  std::string name;
+  uint64_t seed = 1;
+  double duration_s = 60.0;
+  double dt_s = 0.05;
+  TownConfig town;
+  TrafficConfig traffic;
+  EgoConfig ego;
+  OutputConfig output;
+  std::vector<ExpectBound> expect;
+  /// Marks of every key that was read, by dotted path ("traffic.vehicles").
+  std::map<std::string, SourceMark> marks;
+
+  SourceMark MarkOf(const std::string& key_path) const;
+};
+
+/// An error in a scenario file or override; what() is "FILE:LINE:COL: key 'K': message".
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Formats an error about key_path in the style every scenario error uses.
+ScenarioError MakeScenarioError(const Scenario& scenario, const std::string& key_path,
+                                const std::string& message);
+
+/// Reads a scenario file. overrides are "key.path=value" strings (from --set), applied on the
+/// YAML tree before conversion; a value is parsed as YAML (so "[a, b]" is a list).
+/// Throws ScenarioError for unreadable files, bad YAML, unknown keys, wrong types and
+/// out-of-range values; never returns a half-filled scenario.
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace jointsim::sim

@@ -1,0 +1,105 @@
+#pragma once
+// NPC traffic: drivers that follow lanes with the IDM, choose turns from the seeded generator,
+// obey traffic lights and take turns at junctions through a first-come reservation of connector
+// lanes (a driver enters a junction only when no conflicting connector is held and its exit lane
+// has room, so drivers neither collide nor lock each other out).
+
+#include <cstdint>
+#include <vector>
+
+#include "core/pose2.h"
+#include "core/random.h"
+#include "sim/scenario/scenario.h"
+#include "sim/town/town.h"
+#include "sim/vehicle/vehicle_model.h"
+
+namespace jointsim::sim {
+
+struct DriverSpec {
+  int actor_id = -1;
+  const VehicleModel* model = nullptr;
+  int lane_id = -1;
+  double s_m = 0.0;  ///< arc length of the vehicle centre on the lane
+  double speed_mps = 0.0;
+  double speed_factor = 1.0;  ///< desired speed = factor x lane speed cap
+};
+
+/// What binds a driver's acceleration this tick.
+enum class DriveCase : uint8_t { kFree, kFollowing, kStopLine };
+const char* DriveCaseName(DriveCase c);
+
+struct DriverStatus {
+  int actor_id = -1;
+  int lane_id = -1;
+  double s_m = 0.0;
+  double speed_mps = 0.0;
+  double accel_mps2 = 0.0;
+  double desired_speed_mps = 0.0;
+  core::Pose2 T_world_vehicle;
+  DriveCase drive_case = DriveCase::kFree;
+  int leader_actor = -1;        ///< the vehicle followed, -1 if none within look-ahead
+  double leader_gap_m = 0.0;    ///< bumper to bumper along the path
+  double leader_speed_mps = 0.0;
+  bool held_by_red = false;     ///< its next stop line shows red (or yellow it must stop for)
+};
+
+class Traffic {
+ public:
+  Traffic(const Town& town, const IdmConfig& idm, uint64_t seed);
+
+  /// Adds a driver; drivers are stepped in the order added (actor id order).
+  void AddDriver(const DriverSpec& spec);
+
+  /// Advances every driver by dt from the state at time t (all decisions use the state at t).
+  void Step(double t_s, double dt_s);
+
+  const std::vector<DriverStatus>& drivers() const { return status_; }
+  /// Posted limit capped by the lane's curvature (lateral acceleration <= 2.5 m/s^2).
+  double LaneSpeedCap(int lane_id) const { return lane_speed_cap_[static_cast<size_t>(lane_id)]; }
+
+ private:
+  struct Driver {
+    const VehicleModel* model = nullptr;
+    double speed_factor = 1.0;
+    std::vector<int> path;  ///< path[0]: current lane; then the planned lanes
+    int previous_lane = -1;
+    uint64_t choices = 0;        ///< turn choices drawn so far (counter for the generator)
+    int granted_connector = -1;  ///< connector reserved at the next/current junction
+    int64_t request_tick = -1;   ///< tick of the first request at the next junction
+  };
+  struct Occupant {
+    double s_m;
+    int driver;
+    bool operator<(const Occupant& o) const { return s_m < o.s_m || (s_m == o.s_m && driver < o.driver); }
+  };
+
+  struct Leader {
+    int driver = -1;
+    double gap_m = 0.0;
+  };
+  void ExtendPath(size_t driver);
+  Leader FindLeader(size_t driver) const;
+  bool SignalAllows(size_t driver, double t_s) const;
+  bool MustStopAtLine(size_t driver) const;
+  void BuildOccupancy();
+  void ReleaseGrants();
+  void GrantJunctions(double t_s);
+  bool ExitHasRoom(size_t driver, int connector) const;
+  double DistanceToStopLine(size_t driver) const;
+  void ComputeAcceleration(size_t driver, double t_s);
+  void Integrate(size_t driver, double dt_s);
+
+  const Town& town_;
+  IdmConfig idm_;
+  core::CounterRng route_rng_;
+  std::vector<double> lane_speed_cap_;
+  std::vector<Driver> drivers_;
+  std::vector<DriverStatus> status_;
+  std::vector<std::vector<Occupant>> occupancy_;  ///< per lane, sorted by s
+  std::vector<int> connector_holders_;            ///< per lane: drivers holding it (connectors)
+  std::vector<size_t> requesters_;                ///< scratch
+  std::vector<int> blocked_;                      ///< scratch: connectors waited for, per junction
+  int64_t tick_ = 0;
+};
+
+}  // namespace jointsim::sim

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest executable per *_test.cpp, named after its folder and file
+# (tests/sim/town_test.cpp -> sim_town_test).
+file(GLOB JOINTSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
+foreach(source ${JOINTSIM_TEST_SOURCES})
+  get_filename_component(folder ${source} DIRECTORY)
+  get_filename_component(folder ${folder} NAME)
+  get_filename_component(stem ${source} NAME_WE)
+  set(target ${folder}_${stem})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE jointsim_sim GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    JOINTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    JOINTSIM_BINARY="$<TARGET_FILE:jointsim>")
+  jointsim_set_warnings(${target})
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+add_subdirectory(scenarios)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
