@@ -1,0 +1,5 @@
+target_sources(jointsim_sim PRIVATE
+  scenario_loader.cpp
+  scenario_overrides.cpp
+  scenario_sections.cpp
+  yaml_reader.cpp)

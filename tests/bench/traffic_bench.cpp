@@ -1,0 +1,40 @@
+// Traffic + physics per tick for 50 NPCs and the ego in town01 and town10 (the foundation
+// issue's target: under 500 us per tick). The world is warmed up for 60 s first, so vehicles
+// are spread over the town and moving.
+
+#include <benchmark/benchmark.h>
+
+#include "sim/world.h"
+
+namespace jointsim::sim {
+namespace {
+
+Scenario BenchScenario(const std::string& town) {
+  Scenario sc;
+  sc.name = "traffic_bench";
+  sc.seed = 1;
+  sc.duration_s = 1e6;
+  sc.town.preset = town;
+  sc.traffic.vehicles = 50;
+  return sc;
+}
+
+void BM_TrafficAndPhysicsTick(benchmark::State& state, const std::string& town) {
+  World world(BenchScenario(town));
+  for (int i = 0; i < 1200; ++i) world.Step();  // 60 s of warm-up
+  for (auto _ : state) {
+    world.Step();
+  }
+  state.counters["vehicles"] = static_cast<double>(world.vehicles().size());
+  const auto stats = world.profiler().Stats();
+  for (const auto& s : stats) {
+    if (s.name == "traffic" || s.name == "physics") state.counters[s.name + "_us"] = s.mean_ms * 1e3;
+  }
+}
+BENCHMARK_CAPTURE(BM_TrafficAndPhysicsTick, town01, std::string("town01"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TrafficAndPhysicsTick, town10, std::string("town10"))->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace jointsim::sim
+
+BENCHMARK_MAIN();

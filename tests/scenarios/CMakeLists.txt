@@ -1,0 +1,46 @@
+# Scenario files run through the jointsim binary.
+
+# Malformed scenarios: each bad/*.yaml must make `jointsim validate` exit with status 2 and an
+# error on stderr matching the regex on its first line (`# expect: <regex>`).
+file(GLOB JOINTSIM_BAD_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.yaml)
+foreach(scenario ${JOINTSIM_BAD_SCENARIOS})
+  get_filename_component(stem ${scenario} NAME_WE)
+  add_test(NAME scenario_bad_${stem}
+    COMMAND ${CMAKE_COMMAND}
+      -DJOINTSIM=$<TARGET_FILE:jointsim>
+      -DSCENARIO=${scenario}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_scenario.cmake)
+  set_tests_properties(scenario_bad_${stem} PROPERTIES LABELS scenario TIMEOUT 60)
+endforeach()
+
+# ----------------------------------------------------------------------------------------------
+# Scenario regressions (added by the lead)
+# Every scenarios/ci/*.yaml runs to the end and must meet its `expect:` bounds (exit status 0).
+file(GLOB JOINTSIM_CI_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/ci/*.yaml)
+foreach(scenario ${JOINTSIM_CI_SCENARIOS})
+  get_filename_component(stem ${scenario} NAME_WE)
+  add_test(NAME scenario_ci_${stem}
+    COMMAND $<TARGET_FILE:jointsim> run ${scenario} --out ${CMAKE_BINARY_DIR}/scenario_out/${stem}
+            --quiet)
+  set_tests_properties(scenario_ci_${stem} PROPERTIES LABELS scenario TIMEOUT 600)
+endforeach()
+
+# Determinism: the same scenario run twice (1 and 2 threads) writes identical metrics.json and
+# trace.csv, state_hash included.
+foreach(stem town01_traffic_short town10_traffic_short)
+  add_test(NAME scenario_determinism_${stem}
+    COMMAND ${CMAKE_COMMAND}
+      -DJOINTSIM=$<TARGET_FILE:jointsim>
+      -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/ci/${stem}.yaml
+      -DOUT=${CMAKE_BINARY_DIR}/determinism_out/${stem}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
+  set_tests_properties(scenario_determinism_${stem} PROPERTIES LABELS scenario TIMEOUT 600)
+endforeach()
+
+# The shipped scenarios must all validate.
+file(GLOB JOINTSIM_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+foreach(scenario ${JOINTSIM_SHIPPED_SCENARIOS})
+  get_filename_component(stem ${scenario} NAME_WE)
+  add_test(NAME scenario_validate_${stem} COMMAND $<TARGET_FILE:jointsim> validate ${scenario})
+  set_tests_properties(scenario_validate_${stem} PROPERTIES LABELS scenario TIMEOUT 60)
+endforeach()

@@ -1,0 +1,3 @@
+# expect: missing_name\.yaml: key 'name': is required
+seed: 3
+duration_s: 10
