@@ -73,6 +73,9 @@ struct Scenario {
   std::vector<ExpectBound> expect;
   /// Marks of every key that was read, by dotted path ("traffic.vehicles").
   std::map<std::string, SourceMark> marks;
+  /// Keys set on the command line, by dotted path, with the "--set key=value" that set them:
+  /// errors about them name the override instead of a file line.
+  std::map<std::string, std::string> override_origins;
 
   SourceMark MarkOf(const std::string& key_path) const;
 };

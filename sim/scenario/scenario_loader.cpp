@@ -62,6 +62,10 @@ SourceMark Scenario::MarkOf(const std::string& key_path) const {
 
 ScenarioError MakeScenarioError(const Scenario& scenario, const std::string& key_path,
                                 const std::string& message) {
+  const auto override_origin = scenario.override_origins.find(key_path);
+  if (override_origin != scenario.override_origins.end()) {
+    return ScenarioError(detail::FormatError(override_origin->second, {}, key_path, message));
+  }
   return ScenarioError(
       detail::FormatError(scenario.source_path, scenario.MarkOf(key_path), key_path, message));
 }
@@ -76,6 +80,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   scenario.source_path = path;
   const detail::ReadContext context{path, detail::OverrideOrigins(parsed), &scenario.marks};
   detail::ReadScenario(context, root, scenario);
+  for (const auto& origin : context.overrides) scenario.override_origins[origin.path] = origin.label;
   return scenario;
 }
 

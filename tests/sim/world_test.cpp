@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "sim/metrics/run_metrics.h"
 
 namespace jointsim::sim {
@@ -80,6 +83,21 @@ TEST(World, TooManyVehiclesNamesTheKey) {
     EXPECT_NE(what.find("world_test.yaml:7:13: key 'traffic.vehicles'"), std::string::npos) << what;
     EXPECT_NE(what.find("room for"), std::string::npos) << what;
   }
+}
+
+TEST(World, CapacityErrorNamesTheOverrideThatSetIt) {
+  const auto path = std::filesystem::temp_directory_path() / "jointsim_world_test_ring.yaml";
+  std::ofstream(path) << "name: ring_capacity\ntown: ring\n";
+  const Scenario sc = LoadScenario(path.string(), {"traffic.vehicles=900"});
+  try {
+    const World world(sc);
+    FAIL() << "expected a ScenarioError";
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("--set traffic.vehicles=900: key 'traffic.vehicles': town 'ring' has room", 0), 0u)
+        << what;
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(World, BadEgoSpawnLaneNamesTheKey) {
