@@ -4,6 +4,8 @@ add_library(jointsim_sim)
 target_include_directories(jointsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(jointsim_sim
   PUBLIC jointsim_core Eigen3::Eigen nlohmann_json::nlohmann_json
+         $<TARGET_NAME_IF_EXISTS:jointsim_perception> $<TARGET_NAME_IF_EXISTS:jointsim_planning>
+         $<TARGET_NAME_IF_EXISTS:jointsim_control>
   PRIVATE box2d::box2d yaml-cpp)
 jointsim_set_warnings(jointsim_sim)
 

@@ -11,6 +11,7 @@ foreach(source ${JOINTSIM_TEST_SOURCES})
   set(target ${folder}_${stem})
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE jointsim_sim GTest::gtest_main)
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   target_compile_definitions(${target} PRIVATE
     JOINTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     JOINTSIM_BINARY="$<TARGET_FILE:jointsim>")
