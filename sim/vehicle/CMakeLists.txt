@@ -1,1 +1,1 @@
-target_sources(jointsim_sim PRIVATE vehicle_model.cpp physics.cpp)
+target_sources(jointsim_sim PRIVATE vehicle_model.cpp physics.cpp bicycle.cpp)
