@@ -19,8 +19,9 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(core)
 # Algorithm modules (each depends on core only); a module joins the build once it has sources.
+set(JOINTSIM_EXCLUDE_MODULES "" CACHE STRING "Algorithm modules to leave out of this build (development aid)")
 foreach(module perception planning control)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST JOINTSIM_EXCLUDE_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()

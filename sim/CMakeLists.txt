@@ -15,6 +15,7 @@ add_subdirectory(vehicle)
 add_subdirectory(traffic)
 add_subdirectory(output)
 add_subdirectory(metrics)
+add_subdirectory(route)
 target_sources(jointsim_sim PRIVATE world.cpp run.cpp)
 target_compile_definitions(jointsim_sim PRIVATE
   JOINTSIM_BUILD_INFO="jointsim ${PROJECT_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")

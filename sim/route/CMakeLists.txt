@@ -1,0 +1,1 @@
+target_sources(jointsim_sim PRIVATE route.cpp)
