@@ -1,4 +1,5 @@
 add_library(jointsim_core
+  oriented_box.cpp
   pose2.cpp
   polyline.cpp
   profiler.cpp

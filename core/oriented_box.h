@@ -27,4 +27,8 @@ struct OrientedBox {
   double area() const { return length_m * width_m; }
 };
 
+/// True when two boxes overlap (separating-axis test on the four edge normals); touching
+/// counts as overlapping.
+bool BoxesOverlap(const OrientedBox& a, const OrientedBox& b);
+
 }  // namespace jointsim::core

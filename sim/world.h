@@ -53,6 +53,7 @@ class World {
   const std::vector<VehicleState>& vehicles() const { return vehicles_; }
   /// Traffic's view of each driver, index == actor id (every actor is lane-driven for now).
   const std::vector<DriverStatus>& drivers() const { return traffic_.drivers(); }
+  const Traffic& traffic() const { return traffic_; }
   /// Contacts that began during the last Step.
   const std::vector<ContactEvent>& new_contacts() const { return physics_.new_contacts(); }
   core::StageProfiler& profiler() { return profiler_; }

@@ -72,6 +72,8 @@ void ComputeConflicts(Town* town) {
   for (Lane& lane : town->lanes) std::sort(lane.conflicts.begin(), lane.conflicts.end());
 }
 
+constexpr double kOpposingToleranceRad = 0.5;  // about 30 degrees
+
 void AddTrafficLights(const NetworkSpec& spec, const std::vector<RoadLanes>& road_lanes,
                       Town* town) {
   int junction_id = 0;
@@ -95,7 +97,24 @@ void AddTrafficLights(const NetworkSpec& spec, const std::vector<RoadLanes>& roa
     std::sort(approaches.begin(), approaches.end());
     TrafficLight light;
     light.junction_id = junction.id;
-    for (auto& approach : approaches) light.phases.push_back(std::move(approach.second));
+    // Opposing approaches (bearings about pi apart) share a phase, as in a two-phase signal;
+    // their left turns cross the opposing straight traffic and take turns with it through the
+    // traffic module's connector reservation.
+    std::vector<char> used(approaches.size(), 0);
+    for (size_t i = 0; i < approaches.size(); ++i) {
+      if (used[i]) continue;
+      used[i] = 1;
+      std::vector<int> phase = approaches[i].second;
+      for (size_t j = i + 1; j < approaches.size(); ++j) {
+        const double apart = std::abs(core::WrapAngle(approaches[j].first - approaches[i].first));
+        if (used[j] || apart < core::kPi - kOpposingToleranceRad) continue;
+        used[j] = 1;
+        phase.insert(phase.end(), approaches[j].second.begin(), approaches[j].second.end());
+        break;
+      }
+      std::sort(phase.begin(), phase.end());
+      light.phases.push_back(std::move(phase));
+    }
     // Offsets differ per junction so the town's lights do not all switch at once.
     light.offset_s = std::fmod(7.0 * junction.id, light.cycle_s());
     junction.traffic_light = static_cast<int>(town->traffic_lights.size());

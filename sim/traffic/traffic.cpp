@@ -14,6 +14,7 @@ constexpr double kLookAheadM = 100.0;      // leaders searched this far along th
 constexpr double kMaxLateralAccel = 2.5;   // m/s^2, sets the speed cap in curves
 constexpr double kStopLineMarginM = 0.5;   // stop this far before the line
 constexpr double kFollowingRangeM = 40.0;  // a binding leader closer than this is "following"
+constexpr double kConflictMarginM = 0.4;   // added to the largest vehicle's length and width
 
 // Largest turning angle per unit length at any vertex: a discrete curvature.
 double MaxCurvature(const core::Polyline& line) {
@@ -28,7 +29,61 @@ double MaxCurvature(const core::Polyline& line) {
   return kappa;
 }
 
+// Centre poses of a vehicle of length L driving through a connector, from when its front
+// reaches the stop line to when its rear leaves the junction, every 0.5 m.
+std::vector<core::OrientedBox> SweptBoxes(const Town& town, const Lane& connector, double length_m,
+                                          double width_m) {
+  std::vector<core::OrientedBox> boxes;
+  const Lane& before = town.lanes[static_cast<size_t>(connector.predecessors.front())];
+  const Lane& after = town.lanes[static_cast<size_t>(connector.successors.front())];
+  const auto add = [&](const core::Polyline& line, double s) {
+    boxes.push_back({line.PointAt(s), line.HeadingAt(s), length_m, width_m});
+  };
+  const double half = 0.5 * length_m;
+  for (double s = std::max(0.0, before.centre.length() - half); s < before.centre.length(); s += 0.5) add(before.centre, s);
+  for (double s = 0.0; s < connector.centre.length(); s += 0.5) add(connector.centre, s);
+  for (double s = 0.0; s <= std::min(half, after.centre.length()); s += 0.5) add(after.centre, s);
+  return boxes;
+}
+
+bool AnyOverlap(const std::vector<core::OrientedBox>& a, const std::vector<core::OrientedBox>& b) {
+  for (const auto& x : a) {
+    for (const auto& y : b) {
+      const double reach = 0.5 * (x.length_m + y.length_m) + 0.5 * (x.width_m + y.width_m);
+      if ((x.centre - y.centre).squaredNorm() > reach * reach) continue;
+      if (core::BoxesOverlap(x, y)) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
+
+std::vector<std::vector<int>> ConnectorConflicts(const Town& town, double length_m, double width_m) {
+  std::vector<std::vector<int>> conflicts(town.lanes.size());
+  for (const Lane& lane : town.lanes) conflicts[static_cast<size_t>(lane.id)] = lane.conflicts;
+  for (const Junction& junction : town.junctions) {
+    std::vector<std::vector<core::OrientedBox>> swept;
+    for (int c : junction.connectors) {
+      swept.push_back(SweptBoxes(town, town.lanes[static_cast<size_t>(c)], length_m, width_m));
+    }
+    for (size_t i = 0; i < junction.connectors.size(); ++i) {
+      for (size_t j = i + 1; j < junction.connectors.size(); ++j) {
+        const Lane& a = town.lanes[static_cast<size_t>(junction.connectors[i])];
+        const Lane& b = town.lanes[static_cast<size_t>(junction.connectors[j])];
+        if (a.predecessors == b.predecessors) continue;  // one after the other, never side by side
+        if (!AnyOverlap(swept[i], swept[j])) continue;
+        conflicts[static_cast<size_t>(a.id)].push_back(b.id);
+        conflicts[static_cast<size_t>(b.id)].push_back(a.id);
+      }
+    }
+  }
+  for (auto& list : conflicts) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return conflicts;
+}
 
 const char* DriveCaseName(DriveCase c) {
   switch (c) {
@@ -46,6 +101,14 @@ Traffic::Traffic(const Town& town, const IdmConfig& idm, uint64_t seed)
     const double curve_cap = kappa > 1e-6 ? std::sqrt(kMaxLateralAccel / kappa) : INFINITY;
     lane_speed_cap_.push_back(std::min(lane.speed_limit_mps, curve_cap));
   }
+  // Connectors conflict when the largest vehicle's footprint on one can touch it on the other
+  // (the town's centre-line conflicts miss a truck's overhang on a tight turn).
+  double length = 0.0, width = 0.0;
+  for (const VehicleModel& m : VehicleModels()) {
+    length = std::max(length, m.length_m);
+    width = std::max(width, m.width_m);
+  }
+  conflicts_ = ConnectorConflicts(town, length + kConflictMarginM, width + kConflictMarginM);
   occupancy_.resize(town.lanes.size());
   connector_holders_.assign(town.lanes.size(), 0);
   blocked_.assign(town.lanes.size(), 0);
@@ -107,7 +170,7 @@ void Traffic::BuildOccupancy() {
   for (auto& lane : occupancy_) std::sort(lane.begin(), lane.end());
 }
 
-void Traffic::ReleaseGrants() {
+void Traffic::ReleaseGrants(double t_s) {
   std::fill(connector_holders_.begin(), connector_holders_.end(), 0);
   for (size_t i = 0; i < drivers_.size(); ++i) {
     Driver& d = drivers_[i];
@@ -116,6 +179,12 @@ void Traffic::ReleaseGrants() {
     const bool rear_on_it = d.previous_lane == d.granted_connector &&
                             status_[i].s_m - d.model->length_m / 2 < 0.0;
     const bool before_it = d.path.size() > 1 && d.path[1] == d.granted_connector;
+    // A grant not yet used lapses when the light turns against the driver while it can still
+    // stop (yellow far enough away, or red): a grant is a permission, not a commitment.
+    if (before_it && !SignalAllows(i, t_s)) {
+      d.granted_connector = -1;
+      continue;
+    }
     if (on_it || rear_on_it || before_it) {
       ++connector_holders_[static_cast<size_t>(d.granted_connector)];
     } else {
@@ -168,8 +237,13 @@ void Traffic::GrantJunctions(double t_s) {
       first = it->driver == static_cast<int>(i);
       break;
     }
+    // Request as soon as the stop line enters the IDM's interaction range (its desired gap to a
+    // standing obstacle), so a driver with a free junction never brakes for the line at all.
     const double v = status_[i].speed_mps;
-    const double approach_m = std::max(15.0, v * v / (2.0 * idm_.comfort_decel_mps2) + 10.0);
+    const double interaction_m =
+        idm_.min_gap_m + v * idm_.time_headway_s +
+        v * v / (2.0 * std::sqrt(idm_.max_accel_mps2 * idm_.comfort_decel_mps2));
+    const double approach_m = std::max(15.0, interaction_m + 10.0);
     if (!first || DistanceToStopLine(i) > approach_m) continue;
     if (d.request_tick < 0) d.request_tick = tick_;
     requesters_.push_back(i);
@@ -183,7 +257,7 @@ void Traffic::GrantJunctions(double t_s) {
     const int connector = d.path[1];
     if (!SignalAllows(i, t_s)) continue;
     bool conflict = false;
-    for (int other : town_.lanes[static_cast<size_t>(connector)].conflicts) {
+    for (int other : conflicts_[static_cast<size_t>(connector)]) {
       const auto o = static_cast<size_t>(other);
       conflict = conflict || connector_holders_[o] > 0 || blocked_[o] != 0;
     }
@@ -327,7 +401,7 @@ void Traffic::Integrate(size_t i, double dt_s) {
 
 void Traffic::Step(double t_s, double dt_s) {
   BuildOccupancy();
-  ReleaseGrants();
+  ReleaseGrants(t_s);
   GrantJunctions(t_s);
   for (size_t i = 0; i < drivers_.size(); ++i) ComputeAcceleration(i, t_s);
   for (size_t i = 0; i < drivers_.size(); ++i) Integrate(i, dt_s);

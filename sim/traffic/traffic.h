@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/oriented_box.h"
 #include "core/pose2.h"
 #include "core/random.h"
 #include "sim/scenario/scenario.h"
@@ -43,6 +44,12 @@ struct DriverStatus {
   bool held_by_red = false;     ///< its next stop line shows red (or yellow it must stop for)
 };
 
+/// Per lane: the connectors of the same junction that may not be used at the same time as it —
+/// the town's centre-line conflicts plus every pair on which footprints of the given size,
+/// swept from stop line to exit, can touch. Connectors from the same incoming lane never
+/// conflict (their drivers follow each other).
+std::vector<std::vector<int>> ConnectorConflicts(const Town& town, double length_m, double width_m);
+
 class Traffic {
  public:
   Traffic(const Town& town, const IdmConfig& idm, uint64_t seed);
@@ -54,6 +61,8 @@ class Traffic {
   void Step(double t_s, double dt_s);
 
   const std::vector<DriverStatus>& drivers() const { return status_; }
+  /// The connector conflicts this traffic uses (see ConnectorConflicts).
+  const std::vector<int>& ConflictsOf(int lane_id) const { return conflicts_[static_cast<size_t>(lane_id)]; }
   /// Posted limit capped by the lane's curvature (lateral acceleration <= 2.5 m/s^2).
   double LaneSpeedCap(int lane_id) const { return lane_speed_cap_[static_cast<size_t>(lane_id)]; }
 
@@ -82,7 +91,7 @@ class Traffic {
   bool SignalAllows(size_t driver, double t_s) const;
   bool MustStopAtLine(size_t driver) const;
   void BuildOccupancy();
-  void ReleaseGrants();
+  void ReleaseGrants(double t_s);
   void GrantJunctions(double t_s);
   bool ExitHasRoom(size_t driver, int connector) const;
   double DistanceToStopLine(size_t driver) const;
@@ -93,6 +102,7 @@ class Traffic {
   IdmConfig idm_;
   core::CounterRng route_rng_;
   std::vector<double> lane_speed_cap_;
+  std::vector<std::vector<int>> conflicts_;
   std::vector<Driver> drivers_;
   std::vector<DriverStatus> status_;
   std::vector<std::vector<Occupant>> occupancy_;  ///< per lane, sorted by s

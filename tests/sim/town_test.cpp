@@ -346,13 +346,19 @@ TEST(Town, RoadLanesDriveOnTheRightAndEndAtTheirJunction) {
   }
 }
 
-TEST(Town, TrafficLightsGiveGreenToOneApproachAtATime) {
+TEST(Town, TrafficLightsGiveGreenToOnePhaseAtATime) {
   const Town town = Build("town10");
   ASSERT_FALSE(town.traffic_lights.empty());
   std::set<double> offsets;
   for (const TrafficLight& light : town.traffic_lights) {
     offsets.insert(light.offset_s);
-    ASSERT_GE(light.phases.size(), 3u);
+    // Two-phase signals: opposing approaches share a phase (4-way: two pairs; T: the through
+    // road's two approaches, then the stem).
+    const Junction& junction = town.junctions[static_cast<size_t>(light.junction_id)];
+    size_t approaches = 0;
+    for (const auto& phase : light.phases) approaches += phase.size();
+    EXPECT_EQ(approaches, junction.incoming_lanes.size());
+    ASSERT_EQ(light.phases.size(), 2u);
     for (double t = -30.0; t < 2.0 * light.cycle_s(); t += 0.25) {
       int open = 0;
       for (const auto& phase : light.phases) {

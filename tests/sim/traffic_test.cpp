@@ -32,15 +32,60 @@ TEST(Traffic, ConflictingConnectorsAreNeverOccupiedTogether) {
       const Lane& a = world.town().lanes[static_cast<size_t>(drivers[i].lane_id)];
       if (a.kind != LaneKind::kConnector) continue;
       ++connector_ticks;
+      const auto& conflicts = world.traffic().ConflictsOf(a.id);
       for (size_t j = i + 1; j < drivers.size(); ++j) {
         const int b = drivers[j].lane_id;
-        ASSERT_FALSE(std::binary_search(a.conflicts.begin(), a.conflicts.end(), b))
+        ASSERT_FALSE(std::binary_search(conflicts.begin(), conflicts.end(), b))
             << "t = " << world.time_s() << ": actors " << i << " and " << j
             << " on conflicting connectors " << a.id << " and " << b;
       }
     }
   }
   EXPECT_GT(connector_ticks, 1000);  // the junction was really used
+}
+
+TEST(Traffic, SweptConflictsIncludeTheTownsAndTruckOverhangs) {
+  const Town town = BuildTown({"junction"});
+  const auto conflicts = ConnectorConflicts(town, 7.8, 2.8);
+  size_t town_pairs = 0, swept_pairs = 0;
+  for (const Lane& lane : town.lanes) {
+    const auto& mine = conflicts[static_cast<size_t>(lane.id)];
+    for (int c : lane.conflicts) EXPECT_TRUE(std::binary_search(mine.begin(), mine.end(), c));
+    town_pairs += lane.conflicts.size();
+    swept_pairs += mine.size();
+    for (int c : mine) {  // symmetric, same junction, never from the same incoming lane
+      const Lane& other = town.lanes[static_cast<size_t>(c)];
+      const auto& back = conflicts[static_cast<size_t>(c)];
+      EXPECT_TRUE(std::binary_search(back.begin(), back.end(), lane.id));
+      EXPECT_EQ(other.junction_id, lane.junction_id);
+      EXPECT_NE(other.predecessors, lane.predecessors);
+    }
+  }
+  EXPECT_GT(swept_pairs, town_pairs);  // right turns at neighbouring corners, for one
+}
+
+TEST(Traffic, NoTwoVehiclesEverOverlapInADenseJunctionTown) {
+  for (const uint64_t seed : {1, 6, 7}) {
+    Scenario sc = TownScenario("junction", 50, 300.0);
+    sc.seed = seed;
+    World world(sc);
+    while (!world.done()) {
+      world.Step();
+      const auto& v = world.vehicles();
+      for (size_t i = 0; i < v.size(); ++i) {
+        const VehicleModel& mi = *world.actors()[i].model;
+        const core::OrientedBox a{v[i].T_world_vehicle.translation(), v[i].T_world_vehicle.yaw_rad,
+                                  mi.length_m, mi.width_m};
+        for (size_t j = i + 1; j < v.size(); ++j) {
+          const VehicleModel& mj = *world.actors()[j].model;
+          const core::OrientedBox b{v[j].T_world_vehicle.translation(),
+                                    v[j].T_world_vehicle.yaw_rad, mj.length_m, mj.width_m};
+          ASSERT_FALSE(core::BoxesOverlap(a, b)) << "seed " << seed << " t = " << world.time_s()
+                                                 << ": actors " << i << " and " << j;
+        }
+      }
+    }
+  }
 }
 
 TEST(Traffic, NobodyEntersAJunctionOnRed) {
