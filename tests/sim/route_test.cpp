@@ -36,7 +36,9 @@ TEST(FindLanePath, IsShortestOnTheRing) {
   const int lane = 0;
   EXPECT_EQ(FindLanePath(town, lane, lane)->size(), 1u);
   const int next = town.lanes[0].successors.front();
-  if (next != lane) EXPECT_EQ(FindLanePath(town, lane, next)->size(), 2u);
+  if (next != lane) {
+    EXPECT_EQ(FindLanePath(town, lane, next)->size(), 2u);
+  }
 }
 
 TEST(Route, WaypointsEveryTwoMetresAlongTheLanes) {
