@@ -29,7 +29,8 @@ ActuatorCommand VehicleController::Step(const core::Pose2& target_ego, double ta
   // Heading error: the signed angle from the ego's forward axis to the target point (CARLA's
   // acos of the normalised dot product, signed by the cross product).
   const double error = std::atan2(target_ego.y_m, target_ego.x_m);
-  const double steer = lateral_.Step(std::hypot(target_ego.x_m, target_ego.y_m) > 1e-6 ? error : 0.0);
+  const double steer =
+      lateral_.Step(std::hypot(target_ego.x_m, target_ego.y_m) > 1e-6 ? error : 0.0);
   const double limited = std::clamp(steer, last_steer_ - config_.max_steer_change,
                                     last_steer_ + config_.max_steer_change);
   command.steer = std::clamp(limited, -config_.max_steer, config_.max_steer);

@@ -13,10 +13,10 @@ struct ControllerConfig {
   PidGains lateral{1.95, 0.05, 0.2};      ///< on the heading error to the target, rad
   double dt_s = 0.05;
   double max_throttle = 0.75;
-  double max_brake = 0.3;          ///< normal driving
-  double emergency_brake = 1.0;    ///< when the planner asks for an emergency stop
-  double max_steer = 0.8;          ///< of full lock
-  double max_steer_change = 0.1;   ///< per tick
+  double max_brake = 0.3;         ///< normal driving
+  double emergency_brake = 1.0;   ///< when the planner asks for an emergency stop
+  double max_steer = 0.8;         ///< of full lock
+  double max_steer_change = 0.1;  ///< per tick
 };
 
 /// Normalised actuator command: throttle and brake in [0, 1], steer in [-1, 1] (left positive).

@@ -10,8 +10,8 @@
 namespace jointsim::core {
 
 struct Obstacle {
-  int id = -1;         ///< stable per tracked object (the actor id for ground truth)
-  OrientedBox box;     ///< ego frame: x forward, y left, origin at the ego's ground centre
+  int id = -1;      ///< stable per tracked object (the actor id for ground truth)
+  OrientedBox box;  ///< ego frame: x forward, y left, origin at the ego's ground centre
   /// Velocity over the ground, expressed in the ego frame's axes (m/s). Not relative to the
   /// ego: a parked car has zero velocity whatever the ego does.
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();

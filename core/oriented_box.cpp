@@ -7,7 +7,8 @@ namespace {
 
 // Half the extent of box b projected onto the unit axis n.
 double HalfExtentOn(const OrientedBox& b, const Eigen::Vector2d& n) {
-  return 0.5 * b.length_m * std::abs(b.axis().dot(n)) + 0.5 * b.width_m * std::abs(b.normal().dot(n));
+  return 0.5 * b.length_m * std::abs(b.axis().dot(n)) +
+         0.5 * b.width_m * std::abs(b.normal().dot(n));
 }
 
 }  // namespace

@@ -7,9 +7,9 @@
 namespace jointsim::core {
 
 struct CloudPoint {
-  float x_m = 0.0f;  ///< ego frame: forward
-  float y_m = 0.0f;  ///< ego frame: left
-  float z_m = 0.0f;  ///< ego frame: up from the ground under the ego
+  float x_m = 0.0f;        ///< ego frame: forward
+  float y_m = 0.0f;        ///< ego frame: left
+  float z_m = 0.0f;        ///< ego frame: up from the ground under the ego
   float intensity = 0.0f;  ///< [0, 1]
 };
 

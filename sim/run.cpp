@@ -58,8 +58,11 @@ nlohmann::ordered_json TimingsJson(const World& world, double setup_s, double lo
   j["real_time_factor"] = loop_s > 0.0 ? world.time_s() / loop_s : 0.0;
   nlohmann::ordered_json stages;
   for (const auto& s : world.profiler().Stats()) {
-    stages[s.name] = {{"samples", s.samples}, {"mean_ms", s.mean_ms}, {"p50_ms", s.p50_ms},
-                      {"p99_ms", s.p99_ms},   {"max_ms", s.max_ms}};
+    stages[s.name] = {{"samples", s.samples},
+                      {"mean_ms", s.mean_ms},
+                      {"p50_ms", s.p50_ms},
+                      {"p99_ms", s.p99_ms},
+                      {"max_ms", s.max_ms}};
   }
   j["stages"] = stages;
   return j;

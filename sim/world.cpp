@@ -72,9 +72,9 @@ void World::SpawnActors() {
   if (ego.spawn_lane >= 0) {
     if (ego.spawn_lane >= static_cast<int>(town_.lanes.size()) ||
         town_.lanes[static_cast<size_t>(ego.spawn_lane)].kind != LaneKind::kRoad) {
-      throw MakeScenarioError(scenario_, "ego.spawn_lane",
-                              "no road lane " + std::to_string(ego.spawn_lane) + " in town '" +
-                                  town_.name + "'");
+      throw MakeScenarioError(
+          scenario_, "ego.spawn_lane",
+          "no road lane " + std::to_string(ego.spawn_lane) + " in town '" + town_.name + "'");
     }
     const double length = town_.lanes[static_cast<size_t>(ego.spawn_lane)].centre.length();
     const double s = ego.spawn_s_m >= 0.0 ? ego.spawn_s_m : 0.5 * length;
@@ -89,7 +89,8 @@ void World::SpawnActors() {
   std::vector<SpawnSlot> npc_slots;
   for (const SpawnSlot& slot : slots) {
     if (npc_slots.size() == static_cast<size_t>(traffic.vehicles)) break;
-    if (slot.lane_id == ego_slot.lane_id && std::abs(slot.s_m - ego_slot.s_m) < traffic.spawn_gap_m) continue;
+    if (slot.lane_id == ego_slot.lane_id && std::abs(slot.s_m - ego_slot.s_m) < traffic.spawn_gap_m)
+      continue;
     npc_slots.push_back(slot);
   }
   if (npc_slots.size() < static_cast<size_t>(traffic.vehicles)) {
@@ -145,7 +146,8 @@ void World::Step() {
   }
   ++tick_;
   const auto tick_end = std::chrono::steady_clock::now();
-  profiler_.Record(stage_tick_, std::chrono::duration<double, std::milli>(tick_end - tick_start).count());
+  profiler_.Record(stage_tick_,
+                   std::chrono::duration<double, std::milli>(tick_end - tick_start).count());
 }
 
 }  // namespace jointsim::sim

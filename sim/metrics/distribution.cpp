@@ -17,12 +17,12 @@ nlohmann::ordered_json Summary(const std::vector<double>& samples, const std::st
   nlohmann::ordered_json j;
   j["samples"] = samples.size();
   const auto put = [&](const std::string& key, double value) {
-    j[key + "_" + unit] = samples.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(value);
+    j[key + "_" + unit] =
+        samples.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(value);
   };
-  const double mean =
-      samples.empty() ? 0.0
-                      : std::accumulate(samples.begin(), samples.end(), 0.0) /
-                            static_cast<double>(samples.size());
+  const double mean = samples.empty() ? 0.0
+                                      : std::accumulate(samples.begin(), samples.end(), 0.0) /
+                                            static_cast<double>(samples.size());
   put("min", Percentile(samples, 0.0));
   put("p5", Percentile(samples, 0.05));
   put("mean", mean);

@@ -55,7 +55,8 @@ void RunMetrics::Record(const World& world) {
     }
     const int id = static_cast<int>(i);
     if (clock.stopped_s > kDeadlockLimitS &&
-        std::find(stopped_over_90s_.begin(), stopped_over_90s_.end(), id) == stopped_over_90s_.end()) {
+        std::find(stopped_over_90s_.begin(), stopped_over_90s_.end(), id) ==
+            stopped_over_90s_.end()) {
       stopped_over_90s_.push_back(id);
     }
   }
@@ -133,10 +134,12 @@ nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
   ego["model"] = sc.ego.model;
   ego["driver"] = sc.ego.driver;
   ego["distance_m"] = ego_distance_m_;
-  ego["mean_speed_mps"] = ticks_ > 0 ? ego_distance_m_ / (static_cast<double>(ticks_) * sc.dt_s) : 0.0;
+  ego["mean_speed_mps"] =
+      ticks_ > 0 ? ego_distance_m_ / (static_cast<double>(ticks_) * sc.dt_s) : 0.0;
   ego["time_stopped_s"] = ego_time_stopped_s_;
   Json by_case;
-  for (int c = 0; c < 3; ++c) by_case[DriveCaseName(static_cast<DriveCase>(c))] = ego_ticks_by_case_[c];
+  for (int c = 0; c < 3; ++c)
+    by_case[DriveCaseName(static_cast<DriveCase>(c))] = ego_ticks_by_case_[c];
   ego["ticks_by_case"] = by_case;
   j["ego"] = ego;
 
@@ -155,7 +158,8 @@ const nlohmann::ordered_json* FindMetric(const nlohmann::ordered_json& metrics,
   size_t start = 0;
   while (start <= dotted_key.size()) {
     const size_t dot = dotted_key.find('.', start);
-    const std::string part = dotted_key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string part =
+        dotted_key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (!node->is_object() || !node->contains(part)) return nullptr;
     node = &(*node)[part];
     if (dot == std::string::npos) break;

@@ -22,8 +22,8 @@ class RunMetrics {
 
  private:
   struct VehicleClock {
-    double stopped_s = 0.0;          ///< current stop, not counting time held by a red light
-    double stopped_any_s = 0.0;      ///< current stop, all of it
+    double stopped_s = 0.0;      ///< current stop, not counting time held by a red light
+    double stopped_any_s = 0.0;  ///< current stop, all of it
   };
 
   core::Fnv1a64 hash_;

@@ -73,7 +73,8 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
      << Num(timings["setup_s"], 2) << " s, loop " << Num(timings["loop_wall_s"], 2) << " s)\n\n";
 
   md << "## Expectations\n\n";
-  if (verdicts.empty()) md << "None.\n";
+  if (verdicts.empty())
+    md << "None.\n";
   else {
     md << "| metric | min | max | value | verdict |\n|---|---|---|---|---|\n";
     for (const auto& v : verdicts) {

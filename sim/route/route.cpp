@@ -30,7 +30,8 @@ std::optional<std::vector<int>> FindLanePath(const Town& town, int from_lane, in
     closed[static_cast<size_t>(lane)] = 1;
     if (lane == to_lane) break;
     for (int next : town.lanes[static_cast<size_t>(lane)].successors) {
-      const double c = cost[static_cast<size_t>(lane)] + town.lanes[static_cast<size_t>(next)].centre.length();
+      const double c =
+          cost[static_cast<size_t>(lane)] + town.lanes[static_cast<size_t>(next)].centre.length();
       if (next == from_lane || c >= cost[static_cast<size_t>(next)]) continue;
       cost[static_cast<size_t>(next)] = c;
       parent[static_cast<size_t>(next)] = lane;
@@ -55,12 +56,14 @@ Route MakeRoute(const Town& town, const std::vector<int>& lanes, double start_s_
   return route;
 }
 
-void Route::Extend(const Town& town, const std::vector<int>& more_lanes, double goal_s_on_last_lane) {
+void Route::Extend(const Town& town, const std::vector<int>& more_lanes,
+                   double goal_s_on_last_lane) {
   for (size_t i = 0; i < more_lanes.size(); ++i) {
     if (i == 0 && !lanes.empty() && more_lanes[0] == lanes.back()) continue;
-    const double start = lanes.empty() ? 0.0
-                                       : lane_start_m.back() +
-                                             town.lanes[static_cast<size_t>(lanes.back())].centre.length();
+    const double start =
+        lanes.empty()
+            ? 0.0
+            : lane_start_m.back() + town.lanes[static_cast<size_t>(lanes.back())].centre.length();
     lanes.push_back(more_lanes[i]);
     lane_start_m.push_back(start);
   }

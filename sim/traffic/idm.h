@@ -21,10 +21,10 @@ inline double IdmAcceleration(const IdmConfig& idm, double speed_mps, double des
   if (!std::isfinite(gap_m)) return idm.max_accel_mps2 * (1.0 - free_term);
   const double closing = speed_mps - leader_speed_mps;
   const double s_star =
-      idm.min_gap_m + std::max(0.0, speed_mps * idm.time_headway_s +
-                                        speed_mps * closing /
-                                            (2.0 * std::sqrt(idm.max_accel_mps2 *
-                                                             idm.comfort_decel_mps2)));
+      idm.min_gap_m +
+      std::max(0.0, speed_mps * idm.time_headway_s +
+                        speed_mps * closing /
+                            (2.0 * std::sqrt(idm.max_accel_mps2 * idm.comfort_decel_mps2)));
   const double s = std::max(gap_m, 0.05);
   return idm.max_accel_mps2 * (1.0 - free_term - (s_star / s) * (s_star / s));
 }

@@ -40,7 +40,9 @@ std::vector<core::OrientedBox> SweptBoxes(const Town& town, const Lane& connecto
     boxes.push_back({line.PointAt(s), line.HeadingAt(s), length_m, width_m});
   };
   const double half = 0.5 * length_m;
-  for (double s = std::max(0.0, before.centre.length() - half); s < before.centre.length(); s += 0.5) add(before.centre, s);
+  for (double s = std::max(0.0, before.centre.length() - half); s < before.centre.length();
+       s += 0.5)
+    add(before.centre, s);
   for (double s = 0.0; s < connector.centre.length(); s += 0.5) add(connector.centre, s);
   for (double s = 0.0; s <= std::min(half, after.centre.length()); s += 0.5) add(after.centre, s);
   return boxes;
@@ -59,7 +61,8 @@ bool AnyOverlap(const std::vector<core::OrientedBox>& a, const std::vector<core:
 
 }  // namespace
 
-std::vector<std::vector<int>> ConnectorConflicts(const Town& town, double length_m, double width_m) {
+std::vector<std::vector<int>> ConnectorConflicts(const Town& town, double length_m,
+                                                 double width_m) {
   std::vector<std::vector<int>> conflicts(town.lanes.size());
   for (const Lane& lane : town.lanes) conflicts[static_cast<size_t>(lane.id)] = lane.conflicts;
   for (const Junction& junction : town.junctions) {
@@ -87,9 +90,12 @@ std::vector<std::vector<int>> ConnectorConflicts(const Town& town, double length
 
 const char* DriveCaseName(DriveCase c) {
   switch (c) {
-    case DriveCase::kFree: return "free";
-    case DriveCase::kFollowing: return "following";
-    case DriveCase::kStopLine: return "stop";
+    case DriveCase::kFree:
+      return "free";
+    case DriveCase::kFollowing:
+      return "following";
+    case DriveCase::kStopLine:
+      return "stop";
   }
   return "?";
 }
@@ -123,6 +129,7 @@ void Traffic::AddDriver(const DriverSpec& spec) {
   d.model = spec.model;
   d.speed_factor = spec.speed_factor;
   d.path = {spec.lane_id};
+  d.external = spec.external;
   drivers_.push_back(d);
   DriverStatus st;
   st.actor_id = spec.actor_id;
@@ -138,6 +145,7 @@ void Traffic::AddDriver(const DriverSpec& spec) {
 
 void Traffic::ExtendPath(size_t i) {
   Driver& d = drivers_[i];
+  if (d.external) return;  // its route is given
   double remaining = town_.lanes[static_cast<size_t>(d.path[0])].centre.length() - status_[i].s_m;
   for (size_t k = 1; k < d.path.size(); ++k) {
     remaining += town_.lanes[static_cast<size_t>(d.path[k])].centre.length();
@@ -176,8 +184,8 @@ void Traffic::ReleaseGrants(double t_s) {
     Driver& d = drivers_[i];
     if (d.granted_connector < 0) continue;
     const bool on_it = d.path[0] == d.granted_connector;
-    const bool rear_on_it = d.previous_lane == d.granted_connector &&
-                            status_[i].s_m - d.model->length_m / 2 < 0.0;
+    const bool rear_on_it =
+        d.previous_lane == d.granted_connector && status_[i].s_m - d.model->length_m / 2 < 0.0;
     const bool before_it = d.path.size() > 1 && d.path[1] == d.granted_connector;
     // A grant not yet used lapses when the light turns against the driver while it can still
     // stop (yellow far enough away, or red): a grant is a permission, not a commitment.
@@ -278,8 +286,10 @@ bool Traffic::SignalAllows(size_t i, double t_s) const {
   if (junction.traffic_light < 0) return true;
   const TrafficLight& light = town_.traffic_lights[static_cast<size_t>(junction.traffic_light)];
   switch (light.StateFor(lane.id, t_s)) {
-    case SignalState::kGreen: return true;
-    case SignalState::kRed: return false;
+    case SignalState::kGreen:
+      return true;
+    case SignalState::kRed:
+      return false;
     case SignalState::kYellow: {
       // Go on yellow only when stopping would take more than the comfortable deceleration.
       const double v = status_[i].speed_mps;
@@ -331,7 +341,8 @@ void Traffic::ComputeAcceleration(size_t i, double t_s) {
   const Leader leader = FindLeader(i);
   st.leader_actor = leader.driver >= 0 ? status_[static_cast<size_t>(leader.driver)].actor_id : -1;
   st.leader_gap_m = leader.gap_m;
-  st.leader_speed_mps = leader.driver >= 0 ? status_[static_cast<size_t>(leader.driver)].speed_mps : 0.0;
+  st.leader_speed_mps =
+      leader.driver >= 0 ? status_[static_cast<size_t>(leader.driver)].speed_mps : 0.0;
   if (leader.driver >= 0) {
     const double a_follow =
         IdmAcceleration(idm_, v, st.desired_speed_mps, leader.gap_m, st.leader_speed_mps);
@@ -381,7 +392,8 @@ void Traffic::Integrate(size_t i, double dt_s) {
   if (MustStopAtLine(i)) {
     // Never roll past a stop line we have no grant for (IDM brakes in time except when a light
     // changes under a driver that was already too close to stop comfortably).
-    const double limit = town_.lanes[static_cast<size_t>(d.path[0])].centre.length() - d.model->length_m / 2;
+    const double limit =
+        town_.lanes[static_cast<size_t>(d.path[0])].centre.length() - d.model->length_m / 2;
     if (st.s_m > limit) {
       st.s_m = limit;
       st.speed_mps = 0.0;
@@ -399,12 +411,41 @@ void Traffic::Integrate(size_t i, double dt_s) {
   st.T_world_vehicle = {p.x(), p.y(), lane.centre.HeadingAt(st.s_m)};
 }
 
+void Traffic::SetExternalState(int driver, const std::vector<int>& lanes_ahead, double s_m,
+                               double speed_mps, const core::Pose2& T_world_vehicle) {
+  const auto i = static_cast<size_t>(driver);
+  Driver& d = drivers_[i];
+  if (!d.external || lanes_ahead.empty()) {
+    throw std::logic_error("Traffic::SetExternalState: not an external driver, or no lanes");
+  }
+  if (lanes_ahead.front() != d.path.front()) d.previous_lane = d.path.front();
+  d.path.assign(lanes_ahead.begin(), lanes_ahead.end());
+  DriverStatus& st = status_[i];
+  st.lane_id = d.path.front();
+  st.s_m = s_m;
+  st.speed_mps = speed_mps;
+  st.T_world_vehicle = T_world_vehicle;
+}
+
+double Traffic::StopLineDistance(int driver) const {
+  const auto i = static_cast<size_t>(driver);
+  return MustStopAtLine(i) ? DistanceToStopLine(i) : -1.0;
+}
+
 void Traffic::Step(double t_s, double dt_s) {
   BuildOccupancy();
   ReleaseGrants(t_s);
   GrantJunctions(t_s);
-  for (size_t i = 0; i < drivers_.size(); ++i) ComputeAcceleration(i, t_s);
-  for (size_t i = 0; i < drivers_.size(); ++i) Integrate(i, dt_s);
+  for (size_t i = 0; i < drivers_.size(); ++i) {
+    if (!drivers_[i].external) {
+      ComputeAcceleration(i, t_s);
+    } else {
+      status_[i].held_by_red = MustStopAtLine(i) && !SignalAllows(i, t_s);
+    }
+  }
+  for (size_t i = 0; i < drivers_.size(); ++i) {
+    if (!drivers_[i].external) Integrate(i, dt_s);
+  }
   ++tick_;
 }
 

@@ -23,6 +23,9 @@ struct DriverSpec {
   double s_m = 0.0;  ///< arc length of the vehicle centre on the lane
   double speed_mps = 0.0;
   double speed_factor = 1.0;  ///< desired speed = factor x lane speed cap
+  /// Driven from outside (the planner-driven ego): traffic neither accelerates nor moves it,
+  /// but keeps it in the lanes' occupancy (so others follow it) and in junction reservations.
+  bool external = false;
 };
 
 /// What binds a driver's acceleration this tick.
@@ -38,10 +41,10 @@ struct DriverStatus {
   double desired_speed_mps = 0.0;
   core::Pose2 T_world_vehicle;
   DriveCase drive_case = DriveCase::kFree;
-  int leader_actor = -1;        ///< the vehicle followed, -1 if none within look-ahead
-  double leader_gap_m = 0.0;    ///< bumper to bumper along the path
+  int leader_actor = -1;      ///< the vehicle followed, -1 if none within look-ahead
+  double leader_gap_m = 0.0;  ///< bumper to bumper along the path
   double leader_speed_mps = 0.0;
-  bool held_by_red = false;     ///< its next stop line shows red (or yellow it must stop for)
+  bool held_by_red = false;  ///< its next stop line shows red (or yellow it must stop for)
 };
 
 /// Per lane: the connectors of the same junction that may not be used at the same time as it —
@@ -57,12 +60,23 @@ class Traffic {
   /// Adds a driver; drivers are stepped in the order added (actor id order).
   void AddDriver(const DriverSpec& spec);
 
+  /// External drivers: where the vehicle is this tick. lanes_ahead[0] is the lane it is on,
+  /// then its route's next lanes (at least up to the next junction's exit).
+  void SetExternalState(int driver, const std::vector<int>& lanes_ahead, double s_m,
+                        double speed_mps, const core::Pose2& T_world_vehicle);
+
+  /// Distance from the driver's front bumper to the stop line it may not pass (a red light or
+  /// a junction not granted to it yet), or a negative value when there is none.
+  double StopLineDistance(int driver) const;
+
   /// Advances every driver by dt from the state at time t (all decisions use the state at t).
   void Step(double t_s, double dt_s);
 
   const std::vector<DriverStatus>& drivers() const { return status_; }
   /// The connector conflicts this traffic uses (see ConnectorConflicts).
-  const std::vector<int>& ConflictsOf(int lane_id) const { return conflicts_[static_cast<size_t>(lane_id)]; }
+  const std::vector<int>& ConflictsOf(int lane_id) const {
+    return conflicts_[static_cast<size_t>(lane_id)];
+  }
   /// Posted limit capped by the lane's curvature (lateral acceleration <= 2.5 m/s^2).
   double LaneSpeedCap(int lane_id) const { return lane_speed_cap_[static_cast<size_t>(lane_id)]; }
 
@@ -75,11 +89,14 @@ class Traffic {
     uint64_t choices = 0;        ///< turn choices drawn so far (counter for the generator)
     int granted_connector = -1;  ///< connector reserved at the next/current junction
     int64_t request_tick = -1;   ///< tick of the first request at the next junction
+    bool external = false;
   };
   struct Occupant {
     double s_m;
     int driver;
-    bool operator<(const Occupant& o) const { return s_m < o.s_m || (s_m == o.s_m && driver < o.driver); }
+    bool operator<(const Occupant& o) const {
+      return s_m < o.s_m || (s_m == o.s_m && driver < o.driver);
+    }
   };
 
   struct Leader {

@@ -10,9 +10,9 @@
 namespace jointsim::sim {
 
 struct BicycleConfig {
-  double actuator_lag_s = 0.2;           ///< time constant of the acceleration response
-  double rolling_resistance = 0.012;     ///< x g, opposing motion
-  double drag_per_m = 1.8e-4;            ///< a_drag = drag_per_m x v^2 (0.5 rho Cd A / m)
+  double actuator_lag_s = 0.2;        ///< time constant of the acceleration response
+  double rolling_resistance = 0.012;  ///< x g, opposing motion
+  double drag_per_m = 1.8e-4;         ///< a_drag = drag_per_m x v^2 (0.5 rho Cd A / m)
 };
 
 struct BicycleState {

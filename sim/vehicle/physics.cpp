@@ -50,7 +50,8 @@ void PhysicsWorld::AddVehicle(int actor_id, const VehicleModel& model,
   }
   b2BodyDef def;
   def.type = b2_dynamicBody;
-  def.position.Set(static_cast<float>(T_world_vehicle.x_m), static_cast<float>(T_world_vehicle.y_m));
+  def.position.Set(static_cast<float>(T_world_vehicle.x_m),
+                   static_cast<float>(T_world_vehicle.y_m));
   def.angle = static_cast<float>(T_world_vehicle.yaw_rad);
   def.userData.pointer = static_cast<uintptr_t>(actor_id + 1);
   def.bullet = true;  // continuous collision between fast vehicles
@@ -109,9 +110,9 @@ void PhysicsWorld::Step(double time_s, double dt_s) {
     const Eigen::Vector2d va = commanded_velocity_[static_cast<size_t>(t.actor_a)];
     const Eigen::Vector2d vb = t.actor_b >= 0 ? commanded_velocity_[static_cast<size_t>(t.actor_b)]
                                               : Eigen::Vector2d::Zero();
-    new_contacts_.push_back(
-        {time_s, t.actor_a, t.actor_b, t.actor_b >= 0 ? SemanticClass::kNone : t.static_class,
-         (va - vb).norm()});
+    new_contacts_.push_back({time_s, t.actor_a, t.actor_b,
+                             t.actor_b >= 0 ? SemanticClass::kNone : t.static_class,
+                             (va - vb).norm()});
   }
   touching_.swap(scratch_);
 }

@@ -28,11 +28,14 @@ void BM_TrafficAndPhysicsTick(benchmark::State& state, const std::string& town) 
   state.counters["vehicles"] = static_cast<double>(world.vehicles().size());
   const auto stats = world.profiler().Stats();
   for (const auto& s : stats) {
-    if (s.name == "traffic" || s.name == "physics") state.counters[s.name + "_us"] = s.mean_ms * 1e3;
+    if (s.name == "traffic" || s.name == "physics")
+      state.counters[s.name + "_us"] = s.mean_ms * 1e3;
   }
 }
-BENCHMARK_CAPTURE(BM_TrafficAndPhysicsTick, town01, std::string("town01"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_TrafficAndPhysicsTick, town10, std::string("town10"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TrafficAndPhysicsTick, town01, std::string("town01"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TrafficAndPhysicsTick, town10, std::string("town10"))
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace jointsim::sim

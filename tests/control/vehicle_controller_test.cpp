@@ -38,7 +38,8 @@ TEST(VehicleController, SteersTowardTheTargetAtALimitedRate) {
 
 TEST(VehicleController, StraightAheadDoesNotSteer) {
   VehicleController controller(ControllerConfig{});
-  for (int i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(controller.Step({8.0, 0.0, 0.0}, 5.0, 5.0, false).steer, 0.0);
+  for (int i = 0; i < 5; ++i)
+    EXPECT_DOUBLE_EQ(controller.Step({8.0, 0.0, 0.0}, 5.0, 5.0, false).steer, 0.0);
 }
 
 }  // namespace

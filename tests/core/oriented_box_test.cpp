@@ -19,7 +19,7 @@ TEST(OrientedBox, CornersCounterClockwiseFromRearRight) {
 TEST(BoxesOverlap, SeparatedTouchingAndRotated) {
   const OrientedBox a{{0.0, 0.0}, 0.0, 4.0, 2.0};
   EXPECT_TRUE(BoxesOverlap(a, {{3.9, 0.0}, 0.0, 4.0, 2.0}));
-  EXPECT_TRUE(BoxesOverlap(a, {{4.0, 0.0}, 0.0, 4.0, 2.0}));   // touching
+  EXPECT_TRUE(BoxesOverlap(a, {{4.0, 0.0}, 0.0, 4.0, 2.0}));  // touching
   EXPECT_FALSE(BoxesOverlap(a, {{4.01, 0.0}, 0.0, 4.0, 2.0}));
   // A box rotated 45 degrees whose corner points at a's side: its corner reaches 1.414 m.
   EXPECT_TRUE(BoxesOverlap(a, {{0.0, 2.4}, kPi / 4, 2.0, 2.0}));

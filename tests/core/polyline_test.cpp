@@ -25,8 +25,8 @@ TEST(Polyline, HeadingBlendsAcrossTheCorner) {
   const Polyline line = LShape();
   EXPECT_NEAR(line.HeadingAt(5.0), 0.0, 1e-12);
   EXPECT_NEAR(line.HeadingAt(15.0), kPi / 2, 1e-12);
-  EXPECT_NEAR(line.HeadingAt(10.0), kPi / 4, 1e-9);   // halfway through the blend
-  EXPECT_NEAR(line.HeadingAt(9.5), kPi / 8, 1e-9);    // a quarter of the way
+  EXPECT_NEAR(line.HeadingAt(10.0), kPi / 4, 1e-9);  // halfway through the blend
+  EXPECT_NEAR(line.HeadingAt(9.5), kPi / 8, 1e-9);   // a quarter of the way
 }
 
 TEST(Polyline, ProjectGivesArcLengthAndSignedOffset) {

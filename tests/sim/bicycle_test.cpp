@@ -30,8 +30,8 @@ TEST(Bicycle, BrakesStopAndHoldTheCar) {
   for (int i = 0; i < 60; ++i) s = StepBicycle(s, sedan, brake, BicycleConfig{}, kDt);
   EXPECT_DOUBLE_EQ(s.speed_mps, 0.0);
   const double x = s.T_world_vehicle.x_m;
-  EXPECT_GT(x, 6.25);   // cannot beat 10^2 / (2 x 8)
-  EXPECT_LT(x, 10.0);   // the lag costs about 0.2 s at 10 m/s
+  EXPECT_GT(x, 6.25);  // cannot beat 10^2 / (2 x 8)
+  EXPECT_LT(x, 10.0);  // the lag costs about 0.2 s at 10 m/s
   s = StepBicycle(s, sedan, brake, BicycleConfig{}, kDt);
   EXPECT_DOUBLE_EQ(s.T_world_vehicle.x_m, x);  // no reverse
 }
@@ -44,7 +44,8 @@ TEST(Bicycle, ConstantSteerDrivesACircleOfTheKinematicRadius) {
   s.accel_mps2 = 0.12 * 9.81 * 0.1;  // irrelevant: throttle holds speed roughly
   const control::ActuatorCommand cmd{0.0, 0.0, 0.2};
   const double delta = 0.2 * sedan.max_steer_rad;
-  const double radius = sedan.wheelbase_m / (std::cos(std::atan(0.5 * std::tan(delta))) * std::tan(delta));
+  const double radius =
+      sedan.wheelbase_m / (std::cos(std::atan(0.5 * std::tan(delta))) * std::tan(delta));
   // The centre of the circle is to the left of the start: (0, R) rotated by the slip angle.
   double max_dist = 0.0, min_dist = 1e9;
   const double beta = std::atan(0.5 * std::tan(delta));

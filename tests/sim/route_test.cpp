@@ -45,7 +45,8 @@ TEST(Route, WaypointsEveryTwoMetresAlongTheLanes) {
   const Town town = BuildTown({"town01"});
   const auto path = FindLanePath(town, 0, town.lanes[0].successors.front());
   ASSERT_TRUE(path.has_value());
-  const Route route = MakeRoute(town, *path, 5.0, town.lanes[static_cast<size_t>(path->back())].centre.length() - 1.0);
+  const Route route = MakeRoute(
+      town, *path, 5.0, town.lanes[static_cast<size_t>(path->back())].centre.length() - 1.0);
   std::vector<Eigen::Vector2d> wps;
   route.Waypoints(town, 5.0, 60.0, 2.0, wps);
   ASSERT_GE(wps.size(), 29u);

@@ -80,8 +80,8 @@ TEST(Traffic, NoTwoVehiclesEverOverlapInADenseJunctionTown) {
           const VehicleModel& mj = *world.actors()[j].model;
           const core::OrientedBox b{v[j].T_world_vehicle.translation(),
                                     v[j].T_world_vehicle.yaw_rad, mj.length_m, mj.width_m};
-          ASSERT_FALSE(core::BoxesOverlap(a, b)) << "seed " << seed << " t = " << world.time_s()
-                                                 << ": actors " << i << " and " << j;
+          ASSERT_FALSE(core::BoxesOverlap(a, b))
+              << "seed " << seed << " t = " << world.time_s() << ": actors " << i << " and " << j;
         }
       }
     }
@@ -124,7 +124,8 @@ TEST(Traffic, EveryVehicleMakesProgressInTown01) {
     world.Step();
     for (size_t i = 0; i < distance.size(); ++i) {
       distance[i] += (world.vehicles()[i].T_world_vehicle.translation() -
-                      last[i].T_world_vehicle.translation()).norm();
+                      last[i].T_world_vehicle.translation())
+                         .norm();
     }
     last = world.vehicles();
   }

@@ -47,9 +47,11 @@ TEST(World, SpawnsEgoAndNpcsApartOnRoadLanes) {
   EXPECT_EQ(world.actors()[0].role, ActorRole::kEgo);
   const auto& v = world.vehicles();
   for (size_t i = 0; i < v.size(); ++i) {
-    EXPECT_EQ(world.town().lanes[static_cast<size_t>(world.drivers()[i].lane_id)].kind, LaneKind::kRoad);
+    EXPECT_EQ(world.town().lanes[static_cast<size_t>(world.drivers()[i].lane_id)].kind,
+              LaneKind::kRoad);
     for (size_t j = i + 1; j < v.size(); ++j) {
-      const double d = (v[i].T_world_vehicle.translation() - v[j].T_world_vehicle.translation()).norm();
+      const double d =
+          (v[i].T_world_vehicle.translation() - v[j].T_world_vehicle.translation()).norm();
       EXPECT_GT(d, 3.0) << "actors " << i << " and " << j;
     }
   }
@@ -63,7 +65,8 @@ TEST(World, VehiclesMoveAlongTheirLanes) {
   while (!world.done()) world.Step();
   for (size_t i = 0; i < start.size(); ++i) {
     const double moved =
-        (world.vehicles()[i].T_world_vehicle.translation() - start[i].T_world_vehicle.translation()).norm();
+        (world.vehicles()[i].T_world_vehicle.translation() - start[i].T_world_vehicle.translation())
+            .norm();
     EXPECT_GT(moved, 20.0) << "actor " << i;  // IDM from rest: ~1.5 m/s^2 for 10 s
     // The body follows the lane: the driver's lane pose and the physics pose agree.
     const auto& lane_pose = world.drivers()[i].T_world_vehicle;
@@ -94,7 +97,9 @@ TEST(World, CapacityErrorNamesTheOverrideThatSetIt) {
     FAIL() << "expected a ScenarioError";
   } catch (const ScenarioError& e) {
     const std::string what = e.what();
-    EXPECT_EQ(what.rfind("--set traffic.vehicles=900: key 'traffic.vehicles': town 'ring' has room", 0), 0u)
+    EXPECT_EQ(
+        what.rfind("--set traffic.vehicles=900: key 'traffic.vehicles': town 'ring' has room", 0),
+        0u)
         << what;
   }
   std::filesystem::remove(path);
