@@ -16,6 +16,9 @@ find_package(box2d REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(TBB REQUIRED)
 
 add_subdirectory(core)
 # Algorithm modules (each depends on core only); a module joins the build once it has sources.

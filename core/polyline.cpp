@@ -57,9 +57,15 @@ double Polyline::HeadingAt(double s_m, double blend_m) const {
 }
 
 Polyline::Projection Polyline::Project(const Eigen::Vector2d& p) const {
+  return ProjectWithin(p, -INFINITY, INFINITY);
+}
+
+Polyline::Projection Polyline::ProjectWithin(const Eigen::Vector2d& p, double s_min_m,
+                                             double s_max_m) const {
   Projection best;
   best.distance_m = INFINITY;
-  for (size_t i = 0; i + 1 < points_.size(); ++i) {
+  const size_t first = std::isfinite(s_min_m) ? SegmentAt(s_min_m) : 0;
+  for (size_t i = first; i + 1 < points_.size() && arc_lengths_m_[i] <= s_max_m; ++i) {
     const Eigen::Vector2d a = points_[i];
     const Eigen::Vector2d d = points_[i + 1] - a;
     const double len = arc_lengths_m_[i + 1] - arc_lengths_m_[i];

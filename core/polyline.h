@@ -30,6 +30,9 @@ class Polyline {
     double distance_m = 0.0;
   };
   Projection Project(const Eigen::Vector2d& p) const;
+  /// The same over the segments overlapping arc lengths [s_min, s_max] only: for tracking a
+  /// vehicle along a line that loops back on itself.
+  Projection ProjectWithin(const Eigen::Vector2d& p, double s_min_m, double s_max_m) const;
 
  private:
   size_t SegmentAt(double s_m) const;

@@ -9,26 +9,31 @@
 #include <vector>
 
 #include "core/profiler.h"
+#include "core/obstacle.h"
+#include "sim/ego/planner_ego.h"
 #include "sim/scenario/scenario.h"
 #include "sim/town/town.h"
 #include "sim/traffic/traffic.h"
 #include "sim/vehicle/physics.h"
+#include "sim/vehicle/vehicle_state.h"
 
 namespace jointsim::sim {
 
-enum class ActorRole : uint8_t { kEgo, kNpc };
+/// The ego's decision in a tick, whatever drives it (METRICS.md "Planning and safety").
+enum class EgoCase : uint8_t { kFree, kObstacle, kFollowing, kStop };
+const char* EgoCaseName(EgoCase c);
+constexpr int kEgoCaseCount = 4;
 
-struct Actor {
-  int id = -1;  ///< 0 is the ego
-  ActorRole role = ActorRole::kNpc;
-  const VehicleModel* model = nullptr;
-};
-
-/// A vehicle's true state after a tick, from the physics bodies.
-struct VehicleState {
-  core::Pose2 T_world_vehicle;
-  Eigen::Vector2d velocity_world_mps = Eigen::Vector2d::Zero();
-  double speed_mps = 0.0;
+struct EgoStatus {
+  double target_speed_mps = 0.0;
+  EgoCase speed_case = EgoCase::kFree;
+  int lead_actor = -1;             ///< the vehicle followed (ground truth), -1 when not following
+  double lead_speed_mps = 0.0;     ///< its true speed
+  /// Following distance from ground truth: along the ego's path from its front bumper to the
+  /// lead's rear bumper. Only meaningful when lead_actor >= 0.
+  double gap_m = 0.0;
+  bool held_by_red = false;        ///< waiting at (or for) a red light
+  bool entered_on_red = false;     ///< crossed a stop line into a junction on red this tick
 };
 
 class World {
@@ -51,8 +56,16 @@ class World {
   const Town& town() const { return town_; }
   const std::vector<Actor>& actors() const { return actors_; }
   const std::vector<VehicleState>& vehicles() const { return vehicles_; }
-  /// Traffic's view of each driver, index == actor id (every actor is lane-driven for now).
+  /// Traffic's view of each driver, index == actor id. The planner-driven ego is an external
+  /// driver there: its pose and lane, but no IDM decision.
   const std::vector<DriverStatus>& drivers() const { return traffic_.drivers(); }
+  const EgoStatus& ego_status() const { return ego_status_; }
+  /// The planner-driven ego, or nullptr when the ego is IDM-driven.
+  const PlannerEgo* planner_ego() const { return planner_ego_.get(); }
+  /// The obstacles the planner received this tick (ego frame).
+  const core::Obstacles& obstacles() const { return obstacles_; }
+  /// The lane the ego is on.
+  int ego_lane() const;
   const Traffic& traffic() const { return traffic_; }
   /// Contacts that began during the last Step.
   const std::vector<ContactEvent>& new_contacts() const { return physics_.new_contacts(); }
@@ -66,6 +79,10 @@ class World {
  private:
   void SpawnActors();
   void ReadPhysics();
+  void PlanEgo(double dt_s);
+  void IdmEgoStatus();
+  double GroundTruthGap(int lead_actor) const;
+  void CheckRedLight(int lane_before, double t_s);
 
   Scenario scenario_;
   Town town_;
@@ -74,6 +91,15 @@ class World {
   std::vector<Actor> actors_;
   std::vector<VehicleState> vehicles_;
   core::StageProfiler profiler_;
+  std::unique_ptr<PlannerEgo> planner_ego_;
+  core::Obstacles obstacles_;
+  EgoStatus ego_status_;
+  core::Pose2 ego_target_;
+  int stage_perception_ = -1;
+  int stage_path_ = -1;
+  int stage_speed_ = -1;
+  int stage_local_planner_ = -1;
+  int stage_control_ = -1;
   int stage_traffic_ = -1;
   int stage_physics_ = -1;
   int stage_tick_ = -1;

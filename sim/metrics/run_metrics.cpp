@@ -67,16 +67,17 @@ void RunMetrics::Record(const World& world) {
   }
 
   const VehicleState& ego = vehicles.front();
-  const DriverStatus& ego_driver = drivers.front();
+  const EgoStatus& status = world.ego_status();
   ego_distance_m_ += (ego.T_world_vehicle.translation() - ego_last_position_).norm();
   ego_last_position_ = ego.T_world_vehicle.translation();
   if (ego.speed_mps < kStoppedSpeedMps) ego_time_stopped_s_ += dt;
-  ++ego_ticks_by_case_[static_cast<int>(ego_driver.drive_case)];
-  if (ego_driver.drive_case == DriveCase::kFollowing) {
-    const double gap = ego_driver.leader_gap_m;
+  ++ego_ticks_by_case_[static_cast<int>(status.speed_case)];
+  red_light_violations_ += status.entered_on_red ? 1 : 0;
+  if (status.lead_actor >= 0) {
+    const double gap = status.gap_m;
     following_m_.push_back(gap);
     if (ego.speed_mps > 1.0) headway_s_.push_back(gap / ego.speed_mps);
-    const double closing = ego.speed_mps - ego_driver.leader_speed_mps;
+    const double closing = ego.speed_mps - status.lead_speed_mps;
     if (closing > 0.1) ttc_s_.push_back(gap / closing);
   }
   const double accel = (ego.speed_mps - ego_last_speed_) / dt;
@@ -138,9 +139,26 @@ nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
       ticks_ > 0 ? ego_distance_m_ / (static_cast<double>(ticks_) * sc.dt_s) : 0.0;
   ego["time_stopped_s"] = ego_time_stopped_s_;
   Json by_case;
-  for (int c = 0; c < 3; ++c)
-    by_case[DriveCaseName(static_cast<DriveCase>(c))] = ego_ticks_by_case_[c];
+  for (int c = 0; c < kEgoCaseCount; ++c) {
+    by_case[EgoCaseName(static_cast<EgoCase>(c))] = ego_ticks_by_case_[c];
+  }
   ego["ticks_by_case"] = by_case;
+  ego["red_light_violations"] = red_light_violations_;
+  Json route;
+  if (const PlannerEgo* planner = world.planner_ego()) {
+    route["kind"] = planner->random_goals() ? "random goals" : "fixed goal";
+    route["driven_m"] = planner->route_driven_m();
+    route["goals_reached"] = planner->goals_reached();
+    route["completion_pct"] = planner->random_goals()
+                                  ? Json(nullptr)
+                                  : Json(100.0 * planner->route_driven_m() / planner->route_length_m());
+  } else {
+    route["kind"] = "lane following (idm)";
+    route["driven_m"] = ego_distance_m_;
+    route["goals_reached"] = nullptr;
+    route["completion_pct"] = nullptr;
+  }
+  ego["route"] = route;
   j["ego"] = ego;
 
   Json following = Summary(following_m_, "m");

@@ -40,7 +40,8 @@ class RunMetrics {
   // The ego.
   double ego_distance_m_ = 0.0;
   double ego_time_stopped_s_ = 0.0;
-  int64_t ego_ticks_by_case_[3] = {0, 0, 0};
+  int64_t ego_ticks_by_case_[kEgoCaseCount] = {};
+  int red_light_violations_ = 0;
   Eigen::Vector2d ego_last_position_ = Eigen::Vector2d::Zero();
   double ego_last_speed_ = 0.0;
   double ego_last_accel_ = 0.0;

@@ -16,30 +16,27 @@ const char* TraceWriter::Header() {
 
 void TraceWriter::Append(const World& world) {
   const VehicleState& ego = world.vehicles().front();
-  const DriverStatus& d = world.drivers().front();
+  const EgoStatus& st = world.ego_status();
   bool collision = false;
   for (const ContactEvent& c : world.new_contacts()) collision = collision || c.actor_a == 0;
 
   char row[320];
-  int n =
-      std::snprintf(row, sizeof row, "%.2f,%.4f,%.4f,%.5f,%.4f,%.4f,%s,", world.time_s(),
-                    ego.T_world_vehicle.x_m, ego.T_world_vehicle.y_m, ego.T_world_vehicle.yaw_rad,
-                    ego.speed_mps, d.desired_speed_mps, DriveCaseName(d.drive_case));
-  if (d.drive_case == DriveCase::kFollowing) {
-    const double gap = d.leader_gap_m;
-    const double closing = ego.speed_mps - d.leader_speed_mps;
-    n += std::snprintf(row + n, sizeof row - static_cast<size_t>(n), "%d,%.4f,%.4f,",
-                       d.leader_actor, d.leader_speed_mps, gap);
-    n += ego.speed_mps > 1.0 ? std::snprintf(row + n, sizeof row - static_cast<size_t>(n), "%.4f,",
-                                             gap / ego.speed_mps)
-                             : std::snprintf(row + n, sizeof row - static_cast<size_t>(n), ",");
-    n += closing > 0.1
-             ? std::snprintf(row + n, sizeof row - static_cast<size_t>(n), "%.4f,", gap / closing)
-             : std::snprintf(row + n, sizeof row - static_cast<size_t>(n), ",");
+  const auto rest = [&](int n) { return sizeof row - static_cast<size_t>(n); };
+  int n = std::snprintf(row, sizeof row, "%.2f,%.4f,%.4f,%.5f,%.4f,%.4f,%s,", world.time_s(),
+                        ego.T_world_vehicle.x_m, ego.T_world_vehicle.y_m,
+                        ego.T_world_vehicle.yaw_rad, ego.speed_mps, st.target_speed_mps,
+                        EgoCaseName(st.speed_case));
+  if (st.lead_actor >= 0) {
+    const double closing = ego.speed_mps - st.lead_speed_mps;
+    n += std::snprintf(row + n, rest(n), "%d,%.4f,%.4f,", st.lead_actor, st.lead_speed_mps, st.gap_m);
+    n += ego.speed_mps > 1.0 ? std::snprintf(row + n, rest(n), "%.4f,", st.gap_m / ego.speed_mps)
+                             : std::snprintf(row + n, rest(n), ",");
+    n += closing > 0.1 ? std::snprintf(row + n, rest(n), "%.4f,", st.gap_m / closing)
+                       : std::snprintf(row + n, rest(n), ",");
   } else {
-    n += std::snprintf(row + n, sizeof row - static_cast<size_t>(n), ",,,,,");
+    n += std::snprintf(row + n, rest(n), ",,,,,");
   }
-  std::snprintf(row + n, sizeof row - static_cast<size_t>(n), "%d\n", collision ? 1 : 0);
+  std::snprintf(row + n, rest(n), "%d\n", collision ? 1 : 0);
   csv_ += row;
 }
 

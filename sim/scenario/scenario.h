@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "control/vehicle_controller.h"
+#include "planning/planner_config.h"
 #include "sim/town/town.h"
 
 namespace jointsim::sim {
@@ -34,11 +36,20 @@ struct TrafficConfig {
 
 struct EgoConfig {
   std::string model = "sedan";
-  std::string driver = "idm";  ///< idm (planner arrives with the planner issue)
+  std::string driver = "planner";  ///< planner (the paper's local planner + PID) or idm
   int spawn_lane = -1;         ///< road lane id; -1: chosen from the seed
   double spawn_s_m = -1.0;     ///< arc length on that lane; -1: chosen (middle of the lane)
   double initial_speed_mps = 0.0;
   double speed_factor = 1.0;   ///< idm driver: desired speed = factor × posted limit
+  /// planner driver: the route's goal. -1: random goals chained for as long as the run lasts.
+  int goal_lane = -1;
+  double goal_s_m = -1.0;  ///< on goal_lane; -1: its middle
+};
+
+/// Where the planner's obstacles come from.
+struct PerceptionConfig {
+  std::string source = "ground_truth";  ///< ground_truth (lidar arrives with the lidar issue)
+  double sensing_range_m = 60.0;        ///< ground truth: vehicles whose centre is this close
 };
 
 struct OutputConfig {
@@ -69,6 +80,11 @@ struct Scenario {
   TownConfig town;
   TrafficConfig traffic;
   EgoConfig ego;
+  PerceptionConfig perception;
+  /// The local planner's parameters (the ego's size and dt are taken from the ego model and
+  /// the scenario's dt_s, not from here).
+  planning::PlannerConfig planner;
+  control::ControllerConfig control;  ///< dt likewise from dt_s
   OutputConfig output;
   std::vector<ExpectBound> expect;
   /// Marks of every key that was read, by dotted path ("traffic.vehicles").

@@ -36,4 +36,9 @@ std::vector<OverrideOrigin> OverrideOrigins(const std::vector<Override>& overrid
 /// ranges checked, marks recorded in context.marks.
 void ReadScenario(const ReadContext& context, const YAML::Node& root, Scenario& scenario);
 
+/// The module sections (scenario_modules.cpp).
+void ReadPerception(const ReadContext& context, const Field& field, PerceptionConfig& perception);
+void ReadPlanner(const ReadContext& context, const Field& field, planning::PlannerConfig& planner);
+void ReadControl(const ReadContext& context, const Field& field, control::ControllerConfig& control);
+
 }  // namespace jointsim::sim::detail

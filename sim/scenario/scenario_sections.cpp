@@ -11,15 +11,15 @@ const std::vector<std::string> kTopKeys = {
     "name",   "seed",       "duration_s", "dt_s",    "town",    "traffic", "ego",    "actors",
     "events", "perception", "lidar",      "planner", "control", "render",  "output", "expect"};
 /// Keys DESIGN.md defines whose modules are not in this build: rejected, never ignored.
-const std::vector<std::string> kUnsupportedKeys = {"actors",  "events",  "perception", "lidar",
-                                                   "planner", "control", "render"};
+const std::vector<std::string> kUnsupportedKeys = {"actors", "events", "lidar", "render"};
 const std::vector<std::string> kTrafficKeys = {
     "vehicles", "models", "speed_factor_min", "speed_factor_max", "spawn_gap_m", "idm"};
 const std::vector<std::string> kIdmKeys = {"time_headway_s", "min_gap_m", "max_accel_mps2",
                                            "comfort_decel_mps2", "exponent"};
 const std::vector<std::string> kEgoKeys = {
-    "model", "driver", "spawn_lane", "spawn_s_m", "initial_speed_mps", "speed_factor"};
-const std::vector<std::string> kEgoDrivers = {"idm"};
+    "model",        "driver",       "spawn_lane", "spawn_s_m", "initial_speed_mps",
+    "speed_factor", "goal_lane",    "goal_s_m"};
+const std::vector<std::string> kEgoDrivers = {"planner", "idm"};
 const std::vector<std::string> kOutputKeys = {"dir", "trace"};
 const std::vector<std::string> kBoundKeys = {"min", "max"};
 
@@ -178,6 +178,15 @@ void ReadEgo(const ReadContext& context, const Field& field, EgoConfig& ego) {
     Require(context, *f, ego.initial_speed_mps >= 0.0, "must be >= 0");
   }
   if (const Field* f = fields.Find("speed_factor")) ego.speed_factor = ReadSpeedFactor(context, *f);
+  if (const Field* f = fields.Find("goal_lane")) {
+    ego.goal_lane = ReadInt(context, *f);
+    Require(context, *f, ego.goal_lane >= -1, "must be a lane id >= 0, or -1 (random goals)");
+  }
+  if (const Field* f = fields.Find("goal_s_m")) {
+    ego.goal_s_m = ReadDouble(context, *f);
+    Require(context, *f, ego.goal_s_m >= 0.0 || ego.goal_s_m == -1.0,
+            "must be >= 0, or -1 (the lane's middle)");
+  }
 }
 
 void ReadOutput(const ReadContext& context, const Field& field, OutputConfig& output) {
@@ -225,6 +234,9 @@ void ReadScenario(const ReadContext& context, const YAML::Node& root, Scenario& 
   if (const Field* f = top.Find("town")) ReadTown(context, *f, scenario.town);
   if (const Field* f = top.Find("traffic")) ReadTraffic(context, *f, scenario.traffic);
   if (const Field* f = top.Find("ego")) ReadEgo(context, *f, scenario.ego);
+  if (const Field* f = top.Find("perception")) ReadPerception(context, *f, scenario.perception);
+  if (const Field* f = top.Find("planner")) ReadPlanner(context, *f, scenario.planner);
+  if (const Field* f = top.Find("control")) ReadControl(context, *f, scenario.control);
   if (const Field* f = top.Find("output")) ReadOutput(context, *f, scenario.output);
   if (const Field* f = top.Find("expect")) ReadExpect(context, *f, scenario.expect);
 }

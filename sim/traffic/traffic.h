@@ -77,6 +77,7 @@ class Traffic {
   const std::vector<int>& ConflictsOf(int lane_id) const {
     return conflicts_[static_cast<size_t>(lane_id)];
   }
+  const std::vector<double>& lane_speed_caps() const { return lane_speed_cap_; }
   /// Posted limit capped by the lane's curvature (lateral acceleration <= 2.5 m/s^2).
   double LaneSpeedCap(int lane_id) const { return lane_speed_cap_[static_cast<size_t>(lane_id)]; }
 

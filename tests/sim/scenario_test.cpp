@@ -245,7 +245,14 @@ const ErrorCase kErrorCases[] = {
      "bad.yaml:4:5: key 'traffic.idm.delta': unknown key (allowed keys: time_headway_s, "},
     {"name: x\nlidar:\n  pattern: hdl64e\n",
      "bad.yaml:2:1: key 'lidar': is not supported by this build yet"},
-    {"name: x\nplanner: {}\n", "bad.yaml:2:1: key 'planner': is not supported by this build yet"},
+    {"name: x\nevents: []\n", "bad.yaml:2:1: key 'events': is not supported by this build yet"},
+    {"name: x\nplanner:\n  f_safe: 0\n", "bad.yaml:3:3: key 'planner.f_safe': f_safe must be > 0, got 0"},
+    {"name: x\nplanner:\n  same_direction_deg: 120\n",
+     "bad.yaml:3:3: key 'planner.same_direction_deg': same_direction_deg must be in [0, 90], got 120"},
+    {"name: x\ncontrol:\n  max_brake: 1.5\n",
+     "bad.yaml:3:3: key 'control.max_brake': max_brake must be in (0, 1], got 1.5"},
+    {"name: x\nperception:\n  sensing_range_m: -1\n",
+     "bad.yaml:3:3: key 'perception.sensing_range_m': sensing_range_m must be in (0, 500], got -1"},
     {"name: x\ntraffic:\n  vehicles: 3\n  vehicles: 4\n",
      "bad.yaml:4:3: key 'traffic.vehicles': duplicate key (first written at line 3)"},
     {"name: x\ndt_s: fast\n", "bad.yaml:2:1: key 'dt_s': expected a number, got 'fast'"},
@@ -305,8 +312,8 @@ const ErrorCase kErrorCases[] = {
      "bad.yaml:3:3: key 'traffic.models': models must list at least one vehicle model"},
     {"name: x\nego:\n  model: tank\n",
      "bad.yaml:3:3: key 'ego.model': unknown vehicle model 'tank'"},
-    {"name: x\nego:\n  driver: planner\n",
-     "bad.yaml:3:3: key 'ego.driver': unknown driver 'planner' (allowed: idm)"},
+    {"name: x\nego:\n  driver: autopilot\n",
+     "bad.yaml:3:3: key 'ego.driver': unknown driver 'autopilot' (allowed: planner, idm)"},
     {"name: x\nego:\n  initial_speed_mps: -2\n",
      "bad.yaml:3:3: key 'ego.initial_speed_mps': initial_speed_mps must be >= 0, got -2"},
     {"name: x\nego:\n  spawn_lane: -4\n", "bad.yaml:3:3: key 'ego.spawn_lane': spawn_lane must be"},
@@ -329,6 +336,47 @@ TEST_F(ScenarioTest, EveryErrorNamesFileLineColumnAndKey) {
     EXPECT_NE(message.find(error_case.expected), std::string::npos) << message;
     EXPECT_EQ(message.find(dir_.string()), 0u) << message;  // the file path as given
   }
+}
+
+}  // namespace
+}  // namespace jointsim::sim
+
+namespace jointsim::sim {
+namespace {
+
+TEST_F(ScenarioTest, ModuleSectionsMapOntoTheirConfigs) {
+  const Scenario s = Load(R"(name: modules
+ego:
+  goal_lane: 12
+  goal_s_m: 30
+perception:
+  source: ground_truth
+  sensing_range_m: 80
+planner:
+  f_safe: 2.0
+  d_buffer_m: 6.5
+  braking_distance_squared: false
+  w_platoon: 4
+control:
+  longitudinal: {kp: 0.9, ki: 0.1, kd: 0}
+  lateral: {kp: 2.0}
+  max_brake: 0.5
+)");
+  EXPECT_EQ(s.ego.driver, "planner");  // the default
+  EXPECT_EQ(s.ego.goal_lane, 12);
+  EXPECT_EQ(s.ego.goal_s_m, 30.0);
+  EXPECT_EQ(s.perception.sensing_range_m, 80.0);
+  EXPECT_EQ(s.planner.f_safe, 2.0);
+  EXPECT_EQ(s.planner.d_buffer_m, 6.5);
+  EXPECT_FALSE(s.planner.braking_distance_squared);
+  EXPECT_EQ(s.planner.w_platoon, 4.0);
+  EXPECT_EQ(s.planner.mu, 0.35);  // untouched fields keep their defaults
+  EXPECT_EQ(s.control.longitudinal.kp, 0.9);
+  EXPECT_EQ(s.control.longitudinal.ki, 0.1);
+  EXPECT_EQ(s.control.lateral.kp, 2.0);
+  EXPECT_EQ(s.control.lateral.kd, 0.2);
+  EXPECT_EQ(s.control.max_brake, 0.5);
+  EXPECT_EQ(s.MarkOf("planner.d_buffer_m").line, 10);
 }
 
 }  // namespace

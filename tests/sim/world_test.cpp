@@ -68,6 +68,7 @@ TEST(World, VehiclesMoveAlongTheirLanes) {
         (world.vehicles()[i].T_world_vehicle.translation() - start[i].T_world_vehicle.translation())
             .norm();
     EXPECT_GT(moved, 20.0) << "actor " << i;  // IDM from rest: ~1.5 m/s^2 for 10 s
+    if (i == 0) continue;  // the planner-driven ego follows its own path, not the lane
     // The body follows the lane: the driver's lane pose and the physics pose agree.
     const auto& lane_pose = world.drivers()[i].T_world_vehicle;
     EXPECT_NEAR(world.vehicles()[i].T_world_vehicle.x_m, lane_pose.x_m, 1e-3);

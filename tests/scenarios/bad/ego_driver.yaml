@@ -1,5 +1,5 @@
-# expect: ego_driver\.yaml:5:3: key 'ego\.driver': unknown driver 'planner' \(allowed: idm\)
+# expect: ego_driver\.yaml:5:3: key 'ego\.driver': unknown driver 'autopilot' \(allowed: planner, idm\)
 name: ego_driver
 ego:
   model: sedan
-  driver: planner
+  driver: autopilot

@@ -1,0 +1,18 @@
+# Lidar perception (the paper's "Lidar perception" section): point cloud in, obstacles out.
+# Depends on core and Eigen only; knows nothing of the simulator.
+add_library(jointsim_perception
+  preprocess.cpp
+  ground.cpp
+  dbscan.cpp
+  convex_hull.cpp
+  lshape.cpp
+  classifier.cpp
+  ego_motion.cpp
+  ukf_ctrv.cpp
+  hungarian.cpp
+  tracker.cpp
+  pipeline.cpp
+)
+target_include_directories(jointsim_perception PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(jointsim_perception PUBLIC jointsim_core Eigen3::Eigen)
+jointsim_set_warnings(jointsim_perception)

@@ -1,0 +1,52 @@
+#pragma once
+// Stage 3 (paper, "Vehicle Instancing"): DBSCAN (Ester et al. 1996) on the non-ground points.
+// Neighbours come from a dense bird's-eye-view grid of eps-sized cells (a counting sort of the
+// points), so a query touches 3 x 3 cells instead of all n points.
+
+#include <cstdint>
+#include <vector>
+
+#include "perception/preprocess.h"
+
+namespace jointsim::perception {
+
+struct DbscanConfig {
+  double eps_m = 0.8;  ///< neighbourhood radius: well below the 1.5 m between parked cars,
+                       ///< above the column spacing of car sides seen obliquely within 20 m
+  int min_points = 5;  ///< neighbours within eps (the point itself included) of a core point
+  bool use_z = true;   ///< 3-D distance; false clusters in bird's-eye view
+  int max_grid_cells = 1 << 22;  ///< cells grow beyond eps when the extent would need more
+};
+
+inline constexpr int32_t kNoise = -1;
+
+/// Clusters numbered in the order of their lowest-index point; indices ascend within each
+/// cluster. The result depends only on the points and their order.
+struct Clusters {
+  std::vector<int32_t> labels;   ///< per point: cluster index or kNoise
+  std::vector<int32_t> offsets;  ///< cluster c is indices[offsets[c] .. offsets[c + 1])
+  std::vector<int32_t> indices;  ///< point indices grouped by cluster
+  int size() const { return offsets.empty() ? 0 : static_cast<int>(offsets.size()) - 1; }
+  int ClusterSize(int c) const {
+    return offsets[static_cast<size_t>(c) + 1] - offsets[static_cast<size_t>(c)];
+  }
+};
+
+/// Buffers kept by the caller between frames.
+struct DbscanWorkspace {
+  std::vector<int32_t> cell_of_point;
+  std::vector<int32_t> cell_start;
+  std::vector<int32_t> cell_points;      ///< original index of each point in cell order
+  std::vector<int32_t> sorted_of_point;  ///< position in cell order of each original point
+  std::vector<float> xs, ys, zs;         ///< coordinates in cell order (contiguous scans)
+  std::vector<int32_t> sorted_labels;
+  std::vector<int32_t> neighbours;
+  std::vector<int32_t> queue;
+  std::vector<int32_t> cluster_count;
+};
+
+/// Runs DBSCAN; `clusters` is overwritten (its buffers are reused).
+void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace& workspace,
+            Clusters& clusters);
+
+}  // namespace jointsim::perception

@@ -1,0 +1,73 @@
+#pragma once
+// Stage 4 (paper, "L-shape Fitting"): search-based rectangle fitting of Zhang et al. 2017,
+// "Efficient L-Shape Fitting for Vehicle Detection Using Laser Scanners" (IEEE IV), run on the
+// BEV convex hull of a cluster. Boxes of partly seen vehicles are completed to a vehicle's
+// minimum size away from the sensor, so that the corner the sensor saw stays where it was.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/oriented_box.h"
+#include "perception/convex_hull.h"
+#include "perception/preprocess.h"
+
+namespace jointsim::perception {
+
+enum class LShapeCriterion {
+  kVariance,   ///< Zhang et al. 2017, Algorithm 4: -(var(E1) + var(E2))
+  kCloseness,  ///< Zhang et al. 2017, Algorithm 3: sum of 1 / max(d, d0)
+};
+
+struct LShapeConfig {
+  LShapeCriterion criterion = LShapeCriterion::kVariance;
+  bool use_convex_hull = true;  ///< score only the points on the hull (the paper's speed-up)
+  /// Points within this distance inside the hull's boundary count as on it. The bare vertices
+  /// of a noisy edge are few (O(log n)) and bias the heading; a band of a few noise widths
+  /// keeps the visible edges and still drops the roof and the interior.
+  double hull_band_m = 0.08;
+  double coarse_step_deg = 2.0;  ///< search over [0, 90) deg in these steps ...
+  double fine_step_deg = 0.2;    ///< ... then +- one coarse step around the best in these
+  int max_scored_points = 256;   ///< more band points are thinned by an even stride
+  double closeness_d0_m = 0.05;  ///< Zhang et al.'s d0 (0.01 there); ~2.5 noise widths here
+  Eigen::Vector2d sensor_xy_ego = Eigen::Vector2d::Zero();  ///< lidar position in BEV
+  // Completion of partly seen vehicles.
+  double min_length_m = 4.0;       ///< a car at least this long (CARLA cars: 3.7-5.4 m)
+  double min_width_m = 1.7;        ///< and at least this wide
+  double face_max_length_m = 2.6;  ///< a thin cluster this short is a rear or front face ...
+  double face_max_depth_m = 0.35;  ///< ... when it is at most this deep
+};
+
+struct BoxFit {
+  core::OrientedBox observed;  ///< the fitted rectangle (length >= width), yaw in (-pi/2, pi/2]
+  core::OrientedBox box;       ///< completed to the vehicle's minimum size (seen corner kept)
+  Eigen::Vector2d seen_corner = Eigen::Vector2d::Zero();  ///< corner nearest the sensor
+  double z_min_m = 0.0;
+  double z_max_m = 0.0;
+  int num_points = 0;
+  int num_hull_points = 0;   ///< points in the hull band (all points without the hull)
+  double heading_deg = 0.0;  ///< the searched angle theta of Zhang et al., in [0, 90)
+};
+
+/// Buffers kept by the caller between clusters and frames.
+struct LShapeWorkspace {
+  Points2d bev;
+  Points2d hull;
+  Points2d band;
+  Points2d scored;
+  std::vector<double> c1, c2;
+};
+
+/// Best rectangle heading theta (rad, in [0, pi/2)) of BEV points, by the configured criterion.
+double SearchHeading(const Points2d& points, const LShapeConfig& config, LShapeWorkspace& ws);
+
+/// Fits the box of the cluster points[indices[begin..end)].
+BoxFit FitLShape(const Points3f& points, const int32_t* indices, int count,
+                 const LShapeConfig& config, LShapeWorkspace& workspace);
+
+/// Grows `box` to length_m x width_m keeping `corner` fixed; the box grows towards its own
+/// centre, or away from the sensor along an axis where it has no extent.
+core::OrientedBox AnchorBoxAtCorner(const core::OrientedBox& box, const Eigen::Vector2d& corner,
+                                    double length_m, double width_m,
+                                    const Eigen::Vector2d& sensor_xy);
+
+}  // namespace jointsim::perception

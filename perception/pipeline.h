@@ -1,0 +1,106 @@
+#pragma once
+// The perception pipeline of the paper's "Lidar perception" section: per tick, region of
+// interest and voxel filter, RANSAC ground removal, DBSCAN, L-shape fitting, the rule-based
+// classifier and UKF-GNN tracking, each stage timed. Input is the ego-frame cloud (no labels)
+// and the ego's speed and yaw rate (the paper's tachometer and IMU); output is the planner's
+// obstacle message, exactly as ground truth would provide it.
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "core/obstacle.h"
+#include "core/point_cloud.h"
+#include "perception/classifier.h"
+#include "perception/dbscan.h"
+#include "perception/ground.h"
+#include "perception/lshape.h"
+#include "perception/preprocess.h"
+#include "perception/tracker.h"
+
+namespace jointsim::perception {
+
+struct PipelineConfig {
+  RoiConfig roi;
+  VoxelConfig voxel;
+  GroundConfig ground;
+  DbscanConfig dbscan;
+  LShapeConfig lshape;
+  ClassifierConfig classifier;
+  TrackerConfig tracker;
+};
+
+enum PerceptionStage : int {
+  kStageRoiVoxel = 0,
+  kStageGround,
+  kStageClustering,
+  kStageLShape,
+  kStageClassifier,
+  kStageTracking,
+  kStageTotal,
+  kStageCount,
+};
+
+inline constexpr std::array<std::string_view, kStageCount> kPerceptionStageNames = {
+    "roi_voxel", "ground", "clustering", "lshape", "classifier", "tracking", "total"};
+
+/// Wall-clock time of each stage of the last frame, in ms (never reaches deterministic output).
+struct PerceptionTimes {
+  std::array<double, kStageCount> ms{};
+};
+
+/// Sizes at each stage of the last frame (deterministic).
+struct PerceptionCounts {
+  int input_points = 0;
+  int roi_points = 0;
+  int voxel_points = 0;
+  int non_ground_points = 0;
+  int clusters = 0;
+  int detections = 0;
+  int tracks = 0;
+  int confirmed_tracks = 0;
+  bool ground_found = false;
+};
+
+class Pipeline {
+ public:
+  explicit Pipeline(const PipelineConfig& config = {});
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  /// One lidar frame: the cloud in the ego frame, the ego's speed and yaw rate now, and the time
+  /// since the previous frame. Returns the confirmed tracks in the current ego frame.
+  core::Obstacles Process(const core::PointCloud& cloud_ego, double ego_speed_mps,
+                          double ego_yaw_rate_radps, double dt_s);
+
+  const PerceptionTimes& last_times() const { return times_; }
+  const PerceptionCounts& last_counts() const { return counts_; }
+  /// The last frame's intermediate results, for tests and visualisation.
+  const Points3f& non_ground_points() const { return non_ground_; }
+  const Clusters& clusters() const { return clusters_; }
+  const std::vector<BoxFit>& detections() const { return detections_; }
+  const GroundPlane& ground_plane() const { return plane_; }
+  const Tracker& tracker() const { return tracker_; }
+  uint64_t frame_index() const { return frame_index_; }
+  void Reset();
+
+ private:
+  PipelineConfig config_;
+  Tracker tracker_;
+  uint64_t frame_index_ = 0;  ///< keys the RANSAC generator
+  PerceptionTimes times_;
+  PerceptionCounts counts_;
+  // Buffers reused between frames.
+  Points3f roi_, voxels_, non_ground_;
+  VoxelWorkspace voxel_ws_;
+  GroundWorkspace ground_ws_;
+  GroundPlane plane_;
+  DbscanWorkspace dbscan_ws_;
+  Clusters clusters_;
+  LShapeWorkspace lshape_ws_;
+  std::vector<BoxFit> fits_, detections_;
+};
+
+}  // namespace jointsim::perception

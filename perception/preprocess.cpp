@@ -1,0 +1,88 @@
+#include "perception/preprocess.h"
+
+#include <cmath>
+
+namespace jointsim::perception {
+
+void CropRegionOfInterest(const core::PointCloud& cloud_ego, const RoiConfig& config,
+                          Points3f& out_ego) {
+  out_ego.clear();
+  const float r2 = static_cast<float>(config.radius_m * config.radius_m);
+  const float x_min = static_cast<float>(config.x_min_m);
+  const float x_max = static_cast<float>(config.x_max_m);
+  const float y_half = static_cast<float>(config.y_half_width_m);
+  const float z_min = static_cast<float>(config.z_min_m);
+  const float z_max = static_cast<float>(config.z_max_m);
+  const float ego_l = static_cast<float>(config.ego_half_length_m);
+  const float ego_w = static_cast<float>(config.ego_half_width_m);
+  for (const core::CloudPoint& p : cloud_ego) {
+    if (!(p.z_m >= z_min && p.z_m <= z_max)) continue;  // also drops NaN
+    if (config.circular) {
+      if (!(p.x_m * p.x_m + p.y_m * p.y_m <= r2)) continue;
+    } else if (!(p.x_m >= x_min && p.x_m <= x_max && std::abs(p.y_m) <= y_half)) {
+      continue;
+    }
+    if (std::abs(p.x_m) < ego_l && std::abs(p.y_m) < ego_w) continue;  // the ego's own body
+    out_ego.emplace_back(p.x_m, p.y_m, p.z_m);
+  }
+}
+
+namespace {
+
+constexpr uint64_t kEmptyKey = ~uint64_t{0};
+
+// 21 bits per axis (offset so negative indices pack): +-1M voxels covers any lidar range.
+uint64_t PackVoxel(int64_t ix, int64_t iy, int64_t iz) {
+  constexpr int64_t kOffset = int64_t{1} << 20;
+  constexpr uint64_t kMask = (uint64_t{1} << 21) - 1;
+  return (static_cast<uint64_t>(ix + kOffset) & kMask) |
+         ((static_cast<uint64_t>(iy + kOffset) & kMask) << 21) |
+         ((static_cast<uint64_t>(iz + kOffset) & kMask) << 42);
+}
+
+uint64_t HashKey(uint64_t key) {
+  key ^= key >> 33;
+  key *= 0xff51afd7ed558ccdULL;
+  key ^= key >> 33;
+  return key;
+}
+
+}  // namespace
+
+void VoxelDownsample(const Points3f& in_ego, const VoxelConfig& config, VoxelWorkspace& workspace,
+                     Points3f& out_ego) {
+  out_ego.clear();
+  workspace.sums.clear();
+  workspace.counts.clear();
+  if (in_ego.empty()) return;
+  // Table size: a power of two at least twice the point count (load factor <= 0.5).
+  size_t capacity = 1024;
+  while (capacity < 2 * in_ego.size()) capacity *= 2;
+  workspace.keys.assign(capacity, kEmptyKey);
+  workspace.slots.resize(capacity);
+  const uint64_t mask = capacity - 1;
+  const double inv_size = 1.0 / config.voxel_size_m;
+
+  for (const Eigen::Vector3f& p : in_ego) {
+    const uint64_t key = PackVoxel(static_cast<int64_t>(std::floor(p.x() * inv_size)),
+                                   static_cast<int64_t>(std::floor(p.y() * inv_size)),
+                                   static_cast<int64_t>(std::floor(p.z() * inv_size)));
+    uint64_t h = HashKey(key) & mask;
+    while (workspace.keys[h] != kEmptyKey && workspace.keys[h] != key) h = (h + 1) & mask;
+    if (workspace.keys[h] == kEmptyKey) {
+      workspace.keys[h] = key;
+      workspace.slots[h] = static_cast<int32_t>(workspace.sums.size());
+      workspace.sums.push_back(Eigen::Vector3d::Zero());
+      workspace.counts.push_back(0);
+    }
+    const auto slot = static_cast<size_t>(workspace.slots[h]);
+    workspace.sums[slot] += p.cast<double>();
+    ++workspace.counts[slot];
+  }
+  out_ego.reserve(workspace.sums.size());
+  for (size_t i = 0; i < workspace.sums.size(); ++i) {
+    out_ego.push_back((workspace.sums[i] / workspace.counts[i]).cast<float>());
+  }
+}
+
+}  // namespace jointsim::perception

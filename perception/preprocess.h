@@ -1,0 +1,51 @@
+#pragma once
+// Stage 1 (paper, "Down-sampling"): a bird's-eye-view region of interest around the ego, then
+// voxel down-sampling. Both run in the ego frame (x forward, y left, z up from the ground).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/point_cloud.h"
+
+namespace jointsim::perception {
+
+using Points3f = std::vector<Eigen::Vector3f>;  ///< ego frame, metres
+
+struct RoiConfig {
+  bool circular = false;         ///< true: a disc of radius_m; false: the rectangle below
+  double radius_m = 40.0;        ///< BEV radius around the ego (circular only)
+  double x_min_m = -30.0;        ///< behind the ego (rectangle)
+  double x_max_m = 45.0;         ///< ahead: beyond the braking distance at 15 m/s (~33 m)
+  double y_half_width_m = 30.0;  ///< to each side (rectangle)
+  double z_min_m = -1.0;         ///< below the ground near the ego, to keep ground for RANSAC
+  double z_max_m = 2.1;          ///< below tree canopies (their undersides merge with trunks);
+                                 ///< a van's box is as well fitted from its lower 2.1 m
+  /// The ego's own body is cut out (a box centred on the origin).
+  double ego_half_length_m = 2.6;
+  double ego_half_width_m = 1.1;
+};
+
+struct VoxelConfig {
+  double voxel_size_m = 0.15;  ///< cube edge; ~the ring spacing at 20 m, keeps boxes accurate
+};
+
+/// Keeps the points inside the region of interest, in input order.
+void CropRegionOfInterest(const core::PointCloud& cloud_ego, const RoiConfig& config,
+                          Points3f& out_ego);
+
+/// Buffers of the voxel filter, kept by the caller between frames so that a warmed-up filter
+/// does not allocate.
+struct VoxelWorkspace {
+  std::vector<uint64_t> keys;  ///< open-addressing table: packed voxel key, or empty
+  std::vector<int32_t> slots;  ///< output index of each table entry
+  std::vector<Eigen::Vector3d> sums;
+  std::vector<int32_t> counts;
+};
+
+/// Voxel down-sampling: one point per occupied voxel, the mean of its points. Voxels are
+/// emitted in the order their first point arrives, so the result never depends on the hash.
+void VoxelDownsample(const Points3f& in_ego, const VoxelConfig& config, VoxelWorkspace& workspace,
+                     Points3f& out_ego);
+
+}  // namespace jointsim::perception

@@ -1,0 +1,163 @@
+#include "perception/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/pose2.h"
+#include "perception/ego_motion.h"
+
+namespace jointsim::perception {
+
+namespace {
+
+constexpr double kForbidden = 1e9;
+
+// The representative of yaw_rad + k pi nearest to reference_rad (box yaw has period pi).
+double AlignYaw(double yaw_rad, double reference_rad) {
+  double d = core::WrapAngle(yaw_rad - reference_rad);
+  if (d > 0.5 * core::kPi) d -= core::kPi;
+  if (d <= -0.5 * core::kPi) d += core::kPi;
+  return reference_rad + d;
+}
+
+}  // namespace
+
+void Tracker::Reset() {
+  tracks_.clear();
+  next_id_ = 0;
+  has_previous_ego_ = false;
+}
+
+Eigen::Vector2d Tracker::MeasuredCentre(const Track& track, const BoxFit& detection,
+                                        bool* axes_agree) const {
+  const double yaw = AlignYaw(detection.box.yaw_rad, track.filter.x(kYaw));
+  const bool agree = std::abs(yaw - track.filter.x(kYaw)) <= config_.max_yaw_innovation_rad;
+  if (axes_agree != nullptr) *axes_agree = agree;
+  if (!agree) return detection.box.centre;
+  // Partly seen vehicles: the seen corner is right, the far sides come from the track's size.
+  return AnchorBoxAtCorner(detection.box, detection.seen_corner,
+                           std::max(track.length_m, detection.box.length_m),
+                           std::max(track.width_m, detection.box.width_m), Eigen::Vector2d::Zero())
+      .centre;
+}
+
+void Tracker::UpdateTrack(Track& track, const BoxFit& detection) const {
+  bool axes_agree = false;
+  const Eigen::Vector2d centre = MeasuredCentre(track, detection, &axes_agree);
+  const bool moving = std::abs(track.filter.x(kSpeed)) > config_.moving_speed_mps;
+  UkfUpdatePose(track.filter, centre, AlignYaw(detection.box.yaw_rad, track.filter.x(kYaw)),
+                axes_agree, config_.position_std_m,
+                moving ? config_.yaw_std_moving_rad : config_.yaw_std_static_rad);
+  // Moving tracks: the heading follows the velocity (never drive backwards at speed).
+  if (track.filter.x(kSpeed) < -config_.moving_speed_mps) FlipHeading(track.filter);
+  // Size: a robust upper envelope of the extents seen (a partial view only ever shows less
+  // than the car; a one-off merge with a neighbour should not stick).
+  if (axes_agree) {
+    const auto envelope = [this](double current, double seen, double max_m) {
+      if (seen > max_m) return current;
+      const double gain = seen > current ? config_.size_gain_grow : config_.size_gain_shrink;
+      return current + gain * (seen - current);
+    };
+    track.length_m = envelope(track.length_m, detection.box.length_m, config_.max_length_m);
+    track.width_m = envelope(track.width_m, detection.box.width_m, config_.max_width_m);
+  }
+  ++track.hits;
+  track.misses = 0;
+  track.updated = true;
+  if (track.hits >= config_.confirm_hits) track.confirmed = true;
+}
+
+void Tracker::Birth(const BoxFit& detection) {
+  for (const Track& t : tracks_) {
+    const Eigen::Vector2d p(t.filter.x(kX), t.filter.x(kY));
+    if ((p - detection.box.centre).norm() < config_.birth_exclusion_m) return;
+  }
+  Track track;
+  track.id = next_id_++;
+  track.filter.x << detection.box.centre.x(), detection.box.centre.y(), detection.box.yaw_rad, 0.0,
+      0.0;
+  track.filter.P = CtrvCovariance::Zero();
+  track.filter.P.diagonal() << config_.position_std_m * config_.position_std_m,
+      config_.position_std_m * config_.position_std_m,
+      config_.init_yaw_std_rad * config_.init_yaw_std_rad,
+      config_.init_speed_std_mps * config_.init_speed_std_mps,
+      config_.init_yaw_rate_std_radps * config_.init_yaw_rate_std_radps;
+  track.length_m = std::min(detection.box.length_m, config_.max_length_m);
+  track.width_m = std::min(detection.box.width_m, config_.max_width_m);
+  track.hits = 1;
+  track.updated = true;
+  track.confirmed = track.hits >= config_.confirm_hits;
+  tracks_.push_back(track);
+}
+
+core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double ego_speed_mps,
+                                double ego_yaw_rate_radps, double dt_s) {
+  // 1. Predict in the previous ego frame, then move into the current one. The ego's arc uses
+  //    the mean of the previous and current speed and yaw rate (trapezoidal over dt).
+  const double v = has_previous_ego_ ? 0.5 * (previous_speed_mps_ + ego_speed_mps) : ego_speed_mps;
+  const double w = has_previous_ego_ ? 0.5 * (previous_yaw_rate_radps_ + ego_yaw_rate_radps)
+                                     : ego_yaw_rate_radps;
+  const core::Pose2 T_curr_prev = EgoIncrement(v, w, dt_s).inverse();
+  for (Track& track : tracks_) {
+    UkfPredict(track.filter, config_.ukf, dt_s);
+    TransformFilter(T_curr_prev, track.filter);
+    track.updated = false;
+    ++track.age;
+  }
+  has_previous_ego_ = true;
+  previous_speed_mps_ = ego_speed_mps;
+  previous_yaw_rate_radps_ = ego_yaw_rate_radps;
+
+  // 2. Global nearest neighbour: Hungarian assignment on the gated centre distance.
+  const int rows = static_cast<int>(tracks_.size()), cols = static_cast<int>(detections.size());
+  cost_.assign(static_cast<size_t>(rows) * static_cast<size_t>(cols), kForbidden);
+  for (int i = 0; i < rows; ++i) {
+    const Track& track = tracks_[static_cast<size_t>(i)];
+    const Eigen::Vector2d predicted(track.filter.x(kX), track.filter.x(kY));
+    for (int j = 0; j < cols; ++j) {
+      const BoxFit& detection = detections[static_cast<size_t>(j)];
+      if ((detection.box.centre - predicted).norm() > config_.gate_m + config_.max_length_m) {
+        continue;  // cheap pre-gate before anchoring
+      }
+      const double d = (MeasuredCentre(track, detection, nullptr) - predicted).norm();
+      if (d <= config_.gate_m) cost_[static_cast<size_t>(i * cols + j)] = d;
+    }
+  }
+  SolveAssignment(cost_, rows, cols, kForbidden, hungarian_, track_to_detection_);
+
+  // 3. Updates, misses, deletions, births.
+  detection_used_.assign(static_cast<size_t>(cols), 0);
+  for (int i = 0; i < rows; ++i) {
+    const int j = track_to_detection_[static_cast<size_t>(i)];
+    Track& track = tracks_[static_cast<size_t>(i)];
+    if (j >= 0) {
+      UpdateTrack(track, detections[static_cast<size_t>(j)]);
+      detection_used_[static_cast<size_t>(j)] = 1;
+    } else {
+      ++track.misses;
+    }
+  }
+  std::erase_if(tracks_, [this](const Track& t) {
+    return t.misses > (t.confirmed ? config_.max_misses_confirmed : config_.max_misses_tentative);
+  });
+  for (int j = 0; j < cols; ++j) {
+    if (!detection_used_[static_cast<size_t>(j)]) Birth(detections[static_cast<size_t>(j)]);
+  }
+
+  // 4. Confirmed tracks to the planner: box from the track, velocity over ground in ego axes.
+  core::Obstacles obstacles;
+  for (const Track& track : tracks_) {
+    if (!track.confirmed) continue;
+    core::Obstacle& o = obstacles.emplace_back();
+    o.id = track.id;
+    o.box.centre = {track.filter.x(kX), track.filter.x(kY)};
+    o.box.yaw_rad = track.filter.x(kYaw);
+    o.box.length_m = track.length_m;
+    o.box.width_m = track.width_m;
+    o.velocity_mps = track.filter.x(kSpeed) * o.box.axis();
+    o.confirmed = true;
+  }
+  return obstacles;
+}
+
+}  // namespace jointsim::perception

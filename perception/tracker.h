@@ -1,0 +1,80 @@
+#pragma once
+// Stage 6 (paper, "Multi-Vehicle Tracking"): tracking by detection with one CTRV UKF per track
+// and global nearest neighbour association (Hungarian on a gated distance). Tracks live in the
+// ego frame; each tick first moves them into the current ego frame with the ego's speed and yaw
+// rate (eqs. 1-4, as the SE(2) transform of ego_motion.h).
+
+#include <vector>
+
+#include "core/obstacle.h"
+#include "perception/hungarian.h"
+#include "perception/lshape.h"
+#include "perception/ukf_ctrv.h"
+
+namespace jointsim::perception {
+
+struct TrackerConfig {
+  UkfConfig ukf;
+  double gate_m = 2.5;                  ///< max centre distance of an association
+  int confirm_hits = 3;                 ///< a track is handed to the planner after k hits
+  int max_misses_tentative = 1;         ///< a tentative track dies at its 2nd miss in a row
+  int max_misses_confirmed = 6;         ///< a confirmed one coasts 0.3 s at 20 Hz
+  double birth_exclusion_m = 2.0;       ///< no new track this close to an existing one
+  double position_std_m = 0.2;          ///< measured box centre (L-shape jitter)
+  double yaw_std_static_rad = 0.05;     ///< box yaw of a static track: the box decides heading
+  double yaw_std_moving_rad = 0.25;     ///< box yaw of a moving track: the motion decides
+  double max_yaw_innovation_rad = 0.5;  ///< box yaw further off (mod pi) is not used
+  double moving_speed_mps = 1.0;        ///< faster tracks are "moving"
+  double init_speed_std_mps = 8.0;      ///< unknown speed at birth (0 +- 8 m/s)
+  double init_yaw_std_rad = 0.3;
+  double init_yaw_rate_std_radps = 0.3;
+  double max_length_m = 6.5;  ///< the per-track size never grows beyond these
+  double max_width_m = 2.5;
+  double size_gain_grow = 0.3;     ///< a larger extent is adopted quickly (partial views
+  double size_gain_shrink = 0.02;  ///< only ever show less), a smaller one very slowly
+};
+
+struct Track {
+  int id = -1;
+  CtrvFilter filter;
+  double length_m = 4.0;  ///< robust upper estimate of the extents seen (vehicles keep size)
+  double width_m = 1.7;
+  int hits = 0;
+  int misses = 0;  ///< consecutive
+  int age = 0;     ///< ticks since birth
+  bool confirmed = false;
+  bool updated = false;  ///< had a detection this tick
+};
+
+class Tracker {
+ public:
+  explicit Tracker(const TrackerConfig& config = {}) : config_(config) {}
+
+  /// One tick: ego-motion compensation over dt, prediction, association, update, births and
+  /// deletions. Returns the confirmed tracks as obstacles in the current ego frame.
+  core::Obstacles Update(const std::vector<BoxFit>& detections, double ego_speed_mps,
+                         double ego_yaw_rate_radps, double dt_s);
+
+  const std::vector<Track>& tracks() const { return tracks_; }
+  void Reset();
+
+ private:
+  /// Where the detection puts the track's centre: the track's size anchored at the seen corner.
+  Eigen::Vector2d MeasuredCentre(const Track& track, const BoxFit& detection,
+                                 bool* axes_agree) const;
+  void UpdateTrack(Track& track, const BoxFit& detection) const;
+  void Birth(const BoxFit& detection);
+
+  TrackerConfig config_;
+  std::vector<Track> tracks_;  ///< in birth (id) order
+  int next_id_ = 0;
+  bool has_previous_ego_ = false;
+  double previous_speed_mps_ = 0.0;
+  double previous_yaw_rate_radps_ = 0.0;
+  std::vector<double> cost_;
+  std::vector<int> track_to_detection_;
+  std::vector<char> detection_used_;
+  HungarianWorkspace hungarian_;
+};
+
+}  // namespace jointsim::perception

@@ -1,0 +1,71 @@
+#pragma once
+// The world as the lidar sees it: one Embree scene with the town's static meshes (built once,
+// instanced with the identity) and one instance per vehicle of its model's prototype scene,
+// moved every tick. An instance id resolves to the actor and semantic class it stands for.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/pose2.h"
+#include "sim/town/town.h"
+#include "sim/vehicle/vehicle_mesh.h"
+#include "sim/vehicle/vehicle_model.h"
+
+struct RTCSceneTy;  // Embree's scene handle type (embree3/rtcore_scene.h)
+
+namespace jointsim::sim {
+
+/// The meshes of all models, in the table's order. Throws as LoadVehicleMesh does.
+std::vector<VehicleMesh> LoadVehicleMeshes(const std::vector<VehicleModel>& models);
+
+class LidarScene {
+ public:
+  /// What a top-level instance stands for. Static geometry has actor_id -1 and takes its class
+  /// from the hit geometry; a vehicle has its actor id, class kVehicle and its yaw (to turn the
+  /// object-space normals Embree reports into the world frame).
+  struct InstanceLabel {
+    int32_t actor_id = -1;
+    SemanticClass semantic = SemanticClass::kNone;
+    float cos_yaw = 1.0f;
+    float sin_yaw = 0.0f;
+  };
+
+  /// Commits the town's non-empty meshes (world frame) once, and one prototype scene per
+  /// vehicle mesh (body frame, matched to models by name). Throws std::runtime_error on an
+  /// Embree error.
+  LidarScene(const Town& town, const std::vector<VehicleMesh>& prototypes);
+  ~LidarScene();
+  LidarScene(const LidarScene&) = delete;
+  LidarScene& operator=(const LidarScene&) = delete;
+
+  /// Places (first call: adds) the actor's vehicle; the body frame's origin is the footprint
+  /// centre on the ground. Takes effect at the next Commit(). Throws std::invalid_argument for a
+  /// negative actor id or a model without a prototype (set-up errors: the first call per actor
+  /// is where they show).
+  void SetVehiclePose(int actor_id, const core::Pose2& T_world_vehicle, const VehicleModel& model);
+  /// Rebuilds the top level over the moved instances (the static and prototype BVHs stay).
+  void Commit();
+
+  size_t vehicle_count() const { return vehicle_count_; }
+  size_t static_triangle_count() const { return static_triangle_count_; }
+
+  // For the scan (sim/lidar):
+  RTCSceneTy* rtc_scene() const;
+  const InstanceLabel& label(unsigned instance_id) const { return labels_[instance_id]; }
+  /// The class of a hit on the static instance, by geometry id inside the static scene.
+  SemanticClass static_semantic(unsigned geometry_id) const {
+    return static_semantic_[geometry_id];
+  }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<InstanceLabel> labels_;           ///< by top-level instance id
+  std::vector<SemanticClass> static_semantic_;  ///< by geometry id in the static scene
+  size_t vehicle_count_ = 0;
+  size_t static_triangle_count_ = 0;
+};
+
+}  // namespace jointsim::sim

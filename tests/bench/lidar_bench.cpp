@@ -1,0 +1,166 @@
+// The lidar in town01 with 50 vehicles (tests/lidar/lidar_scenes.h, as the tests build it):
+//  - a full HDL-64E revolution (64 x 1042 = 66,688 rays) through the whole sensor — packets,
+//    labels, noise, drop-off, records — on 1 and 2 threads;
+//  - the same rays through a bare rtcIntersect16 loop over the same scene: the limit. The sensor
+//    benchmark also reports `of_bare`, its rays/s as a fraction of the bare loop's, timed
+//    interleaved in the same run in thread CPU time (target: >= 0.70 on one thread);
+//  - moving 50 instances and recommitting the top level, per tick;
+//  - building the static town scene (target: < 1 s).
+
+#include <benchmark/benchmark.h>
+#include <embree3/rtcore.h>
+#include <pmmintrin.h>
+#include <time.h>
+#include <xmmintrin.h>
+
+#include <cmath>
+
+#include "sim/lidar/lidar.h"
+#include "tests/lidar/lidar_scenes.h"
+
+namespace jointsim::sim {
+namespace {
+
+lidar_scenes::TrafficScene& Town01() {
+  static lidar_scenes::TrafficScene scene = lidar_scenes::MakeTrafficScene("town01", 50, 1200);
+  return scene;
+}
+
+// The sensor's rays, with nothing done with the hits but counting them.
+int64_t BareRevolution(const LidarScene& scene, const Lidar& lidar,
+                       const core::Pose2& T_world_ego) {
+  const LidarConfig& config = lidar.config();
+  const BeamPattern& pattern = lidar.pattern();
+  const int channels = static_cast<int>(pattern.elevations_rad.size());
+  const auto ox = static_cast<float>(T_world_ego.x_m), oy = static_cast<float>(T_world_ego.y_m);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int valid[16];
+  int64_t hits = 0;
+  for (int c = 0; c < config.columns; ++c) {
+    const double az = pattern.azimuths_rad[static_cast<size_t>(c)] + T_world_ego.yaw_rad;
+    const auto ca = static_cast<float>(std::cos(az)), sa = static_cast<float>(std::sin(az));
+    for (int r0 = 0; r0 < channels; r0 += 16) {
+      for (int i = 0; i < 16; ++i) {
+        const double e =
+            pattern.elevations_rad[static_cast<size_t>(std::min(r0 + i, channels - 1))];
+        valid[i] = r0 + i < channels ? -1 : 0;
+        packet.ray.org_x[i] = ox;
+        packet.ray.org_y[i] = oy;
+        packet.ray.org_z[i] = static_cast<float>(config.mount_z_m);
+        packet.ray.dir_x[i] = static_cast<float>(std::cos(e)) * ca;
+        packet.ray.dir_y[i] = static_cast<float>(std::cos(e)) * sa;
+        packet.ray.dir_z[i] = static_cast<float>(std::sin(e));
+        packet.ray.tnear[i] = static_cast<float>(config.min_range_m);
+        packet.ray.tfar[i] = static_cast<float>(config.max_range_m);
+        packet.ray.time[i] = 0.0f;
+        packet.ray.mask[i] = 0xFFFFFFFFu;
+        packet.ray.id[i] = 0;
+        packet.ray.flags[i] = 0;
+        packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect16(valid, scene.rtc_scene(), &context, &packet);
+      for (int i = 0; i < 16; ++i)
+        hits += valid[i] != 0 && packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    }
+  }
+  return hits;
+}
+
+// This thread's CPU time: the ratio to the bare loop should not depend on what else the machine
+// is running.
+double ThreadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+void BM_LidarRevolution(benchmark::State& state) {
+  auto& town = Town01();
+  const int threads = static_cast<int>(state.range(0));
+  Lidar lidar(LidarConfig{}, threads);
+  std::vector<LidarPoint> points;
+  LidarScanStats stats;
+  int64_t tick = 0;
+  for (auto _ : state) {
+    stats = lidar.Scan(*town.scene, town.T_world_ego(), tick++, 1, &points);
+    benchmark::DoNotOptimize(points.data());
+  }
+  state.SetItemsProcessed(state.iterations() * stats.rays);
+  state.counters["rays"] = static_cast<double>(stats.rays);
+  state.counters["points"] = static_cast<double>(stats.points);
+  state.counters["vehicle_points"] = 0;
+  for (const LidarPoint& p : points) state.counters["vehicle_points"] += p.actor_id > 0;
+  if (threads == 1) {  // interleaved against the bare loop, so both see the same machine state
+    double sensor_s = 0.0, bare_s = 0.0;
+    const auto ftz = _mm_getcsr();
+    for (int k = 0; k < 30; ++k) {
+      const double t0 = ThreadSeconds();
+      lidar.Scan(*town.scene, town.T_world_ego(), k, 1, &points);
+      const double t1 = ThreadSeconds();
+      _mm_setcsr(ftz | 0x8040);
+      benchmark::DoNotOptimize(BareRevolution(*town.scene, lidar, town.T_world_ego()));
+      _mm_setcsr(ftz);
+      const double t2 = ThreadSeconds();
+      sensor_s += t1 - t0;
+      bare_s += t2 - t1;
+    }
+    state.counters["of_bare"] = bare_s / sensor_s;
+  }
+}
+BENCHMARK(BM_LidarRevolution)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_BareIntersect16Revolution(benchmark::State& state) {
+  auto& town = Town01();
+  const Lidar lidar(LidarConfig{}, 1);
+  const auto csr = _mm_getcsr();
+  _mm_setcsr(csr | 0x8040);
+  int64_t hits = 0;
+  for (auto _ : state) {
+    hits = BareRevolution(*town.scene, lidar, town.T_world_ego());
+    benchmark::DoNotOptimize(hits);
+  }
+  _mm_setcsr(csr);
+  state.SetItemsProcessed(state.iterations() * 64 * lidar.config().columns);
+  state.counters["hits"] = static_cast<double>(hits);
+}
+BENCHMARK(BM_BareIntersect16Revolution)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_MoveInstancesAndCommit(benchmark::State& state) {
+  auto& town = Town01();
+  const auto& actors = town.world->actors();
+  const auto& vehicles = town.world->vehicles();
+  int k = 0;
+  for (auto _ : state) {
+    const double dx = (k++ & 1) ? 0.05 : -0.05;  // every instance moves every tick
+    for (size_t i = 1; i < actors.size(); ++i) {
+      core::Pose2 T = vehicles[i].T_world_vehicle;
+      T.x_m += dx;
+      town.scene->SetVehiclePose(actors[i].id, T, *actors[i].model);
+    }
+    town.scene->Commit();
+  }
+  town.PlaceVehicles();
+  state.counters["instances"] = static_cast<double>(town.scene->vehicle_count());
+}
+BENCHMARK(BM_MoveInstancesAndCommit)->Unit(benchmark::kMicrosecond);
+
+void BM_BuildStaticScene(benchmark::State& state) {
+  auto& town = Town01();
+  const std::vector<VehicleMesh> meshes = LoadVehicleMeshes(VehicleModels());
+  size_t triangles = 0;
+  for (auto _ : state) {
+    LidarScene scene(town.world->town(), meshes);
+    triangles = scene.static_triangle_count();
+  }
+  state.counters["static_triangles"] = static_cast<double>(triangles);
+}
+BENCHMARK(BM_BuildStaticScene)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+}  // namespace
+}  // namespace jointsim::sim
+
+BENCHMARK_MAIN();

@@ -1,0 +1,166 @@
+// L-shape fitting (perception/lshape.h, Zhang et al. 2017) and the convex hull it runs on.
+
+#include "perception/lshape.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/pose2.h"
+#include "perception/convex_hull.h"
+#include "synthetic_scene.h"
+
+namespace jointsim::perception {
+namespace {
+
+constexpr double kDeg = core::kPi / 180.0;
+
+// A box's orientation error, period pi (a rectangle's heading is known up to a half turn).
+double YawErrorDeg(double a, double b) {
+  double d = std::fmod(std::abs(a - b), core::kPi);
+  return std::min(d, core::kPi - d) / kDeg;
+}
+
+Points3f Lift(const std::vector<Eigen::Vector2d>& xy) {
+  Points3f out;
+  for (const Eigen::Vector2d& p : xy) {
+    out.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.8f);
+  }
+  return out;
+}
+
+std::vector<int32_t> Iota(size_t n) {
+  std::vector<int32_t> out(n);
+  for (size_t i = 0; i < n; ++i) out[i] = static_cast<int32_t>(i);
+  return out;
+}
+
+TEST(ConvexHull, SquareWithInteriorAndCollinearPoints) {
+  Points2d points = {{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 1}, {0.5, 1.5}, {0, 1}, {2, 2}};
+  Points2d hull;
+  ConvexHull(points, hull);
+  ASSERT_EQ(hull.size(), 4u);
+  EXPECT_EQ(hull[0], Eigen::Vector2d(0, 0));  // counter-clockwise from the lowest-leftmost
+  EXPECT_EQ(hull[1], Eigen::Vector2d(2, 0));
+  EXPECT_EQ(hull[2], Eigen::Vector2d(2, 2));
+  EXPECT_EQ(hull[3], Eigen::Vector2d(0, 2));
+}
+
+void CheckHeadingsAndCentres(const LShapeConfig& config, const char* name) {
+  // A 4.6 m x 1.9 m box at 5-25 m in several directions, headings 0-90 deg in 5 deg steps;
+  // the two faces that meet at the corner nearest the sensor sampled every 5 cm, 2 cm noise.
+  double worst_yaw = 0.0, worst_centre = 0.0;
+  int cases = 0;
+  for (const double range : {5.0, 12.0, 25.0}) {
+    for (const double bearing : {0.3, 2.0, -1.0}) {
+      for (int deg = 0; deg <= 90; deg += 5) {
+        core::OrientedBox truth;
+        truth.centre = range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+        truth.yaw_rad = deg * kDeg;
+        truth.length_m = 4.6;
+        truth.width_m = 1.9;
+        const auto xy =
+            test::SampleLShapeEdges(truth, 0.05, 0.02, static_cast<uint64_t>(deg + 1000 * range));
+        const Points3f points = Lift(xy);
+        const std::vector<int32_t> idx = Iota(points.size());
+        LShapeWorkspace ws;
+        const BoxFit fit = FitLShape(points, idx.data(), static_cast<int>(idx.size()), config, ws);
+        const double yaw_err = YawErrorDeg(fit.observed.yaw_rad, truth.yaw_rad);
+        const double centre_err = (fit.observed.centre - truth.centre).norm();
+        EXPECT_LT(yaw_err, 1.0) << name << " range " << range << " bearing " << bearing << " deg "
+                                << deg;
+        EXPECT_LT(centre_err, 0.10)
+            << name << " range " << range << " bearing " << bearing << " deg " << deg;
+        EXPECT_NEAR(fit.observed.length_m, 4.6, 0.15);  // extremes of noisy points
+        EXPECT_NEAR(fit.observed.width_m, 1.9, 0.15);
+        worst_yaw = std::max(worst_yaw, yaw_err);
+        worst_centre = std::max(worst_centre, centre_err);
+        ++cases;
+      }
+    }
+  }
+  std::printf("%s: %d cases, worst heading error %.3f deg, worst centre error %.3f m\n", name,
+              cases, worst_yaw, worst_centre);
+}
+
+TEST(LShape, VarianceCriterionOnHullRecoversHeadingAndCentre) {
+  CheckHeadingsAndCentres(LShapeConfig{}, "variance/hull");
+}
+
+TEST(LShape, VarianceCriterionOnAllPoints) {
+  LShapeConfig config;
+  config.use_convex_hull = false;
+  CheckHeadingsAndCentres(config, "variance/all points");
+}
+
+TEST(LShape, ClosenessCriterion) {
+  LShapeConfig config;
+  config.criterion = LShapeCriterion::kCloseness;
+  CheckHeadingsAndCentres(config, "closeness/hull");
+}
+
+TEST(LShape, RearFaceOnlyIsCompletedAwayFromTheSensorKeepingTheSeenCorner) {
+  // The lead car 12 m ahead, seen from straight behind: one 1.9 m face.
+  core::OrientedBox truth;
+  truth.centre = {12.0 + 2.3, 0.2};
+  truth.yaw_rad = 0.0;
+  truth.length_m = 4.6;
+  truth.width_m = 1.9;
+  const auto xy = test::SampleVisibleEdges(truth, 0.05, 0.02, 5);
+  const Points3f points = Lift(xy);
+  const std::vector<int32_t> idx = Iota(points.size());
+  LShapeWorkspace ws;
+  const BoxFit fit =
+      FitLShape(points, idx.data(), static_cast<int>(idx.size()), LShapeConfig{}, ws);
+  EXPECT_LT(YawErrorDeg(fit.box.yaw_rad, 0.0), 1.0);  // the length axis runs away from us
+  EXPECT_NEAR(fit.box.width_m, 1.9, 0.05);
+  EXPECT_NEAR(fit.box.length_m, LShapeConfig{}.min_length_m, 1e-9);
+  // Rear edge at x = 12 stays where it was seen; the box extends forward.
+  const auto corners = fit.box.Corners();
+  double x_min = 1e9;
+  for (const auto& c : corners) x_min = std::min(x_min, c.x());
+  EXPECT_NEAR(x_min, 12.0, 0.05);
+  EXPECT_NEAR(fit.box.centre.x(), 12.0 + 0.5 * LShapeConfig{}.min_length_m, 0.05);
+  EXPECT_NEAR(fit.box.centre.y(), 0.2, 0.05);
+}
+
+TEST(LShape, ShortSideViewIsCompletedAwayFromTheSensor) {
+  // A car's side seen at 8 m to the left (one face, 4.6 m long): width grows away (to +y).
+  core::OrientedBox truth;
+  truth.centre = {3.0, 8.0 + 0.95};
+  truth.yaw_rad = 0.0;
+  truth.length_m = 4.6;
+  truth.width_m = 1.9;
+  // Only the near side: sample it by hand.
+  std::vector<Eigen::Vector2d> xy;
+  for (int i = 0; i <= 92; ++i) xy.emplace_back(0.7 + 0.05 * i, 8.0 + 0.01 * ((i * 7) % 3 - 1));
+  const Points3f points = Lift(xy);
+  const std::vector<int32_t> idx = Iota(points.size());
+  LShapeWorkspace ws;
+  const BoxFit fit =
+      FitLShape(points, idx.data(), static_cast<int>(idx.size()), LShapeConfig{}, ws);
+  EXPECT_LT(YawErrorDeg(fit.box.yaw_rad, 0.0), 1.0);
+  EXPECT_NEAR(fit.box.length_m, 4.6, 0.05);
+  EXPECT_NEAR(fit.box.width_m, LShapeConfig{}.min_width_m, 1e-9);
+  EXPECT_NEAR(fit.box.centre.y(), 8.0 + 0.5 * LShapeConfig{}.min_width_m, 0.03);
+  EXPECT_NEAR(fit.box.centre.x(), 3.0, 0.05);
+}
+
+TEST(LShape, AnchorKeepsTheCornerAndGrowsInward) {
+  core::OrientedBox seen;
+  seen.centre = {10.0, 5.0};
+  seen.yaw_rad = 0.3;
+  seen.length_m = 2.0;
+  seen.width_m = 1.0;
+  const Eigen::Vector2d corner = seen.Corners()[core::OrientedBox::kRearRight];
+  const core::OrientedBox grown =
+      AnchorBoxAtCorner(seen, corner, 4.5, 1.8, Eigen::Vector2d::Zero());
+  EXPECT_NEAR((grown.Corners()[core::OrientedBox::kRearRight] - corner).norm(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(grown.length_m, 4.5);
+  EXPECT_DOUBLE_EQ(grown.width_m, 1.8);
+  EXPECT_DOUBLE_EQ(grown.yaw_rad, 0.3);
+}
+
+}  // namespace
+}  // namespace jointsim::perception

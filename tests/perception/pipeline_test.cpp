@@ -1,0 +1,133 @@
+// The whole pipeline (perception/pipeline.h) on the synthetic town street: detection quality
+// against the scene's ground truth within 20 m, and determinism.
+
+#include "perception/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "core/pose2.h"
+#include "perception/hungarian.h"
+#include "synthetic_scene.h"
+
+namespace jointsim::perception {
+namespace {
+
+constexpr double kDt = 0.05;
+constexpr double kEgoSpeed = 6.0;
+
+core::Pose2 EgoPose(int frame) { return {kEgoSpeed * frame * kDt, -1.75, 0.0}; }
+
+struct Score {
+  int ground_truth = 0, predicted = 0, matched = 0;
+  double speed_err = 0.0, yaw_err_deg = 0.0, centre_err = 0.0;
+};
+
+// METRICS.md matching: Hungarian on BEV centre distance, gate 2 m, within radius_m.
+void Evaluate(const core::Obstacles& truth, const core::Obstacles& predicted, double radius_m,
+              Score& score) {
+  core::Obstacles g, p;
+  for (const auto& o : truth)
+    if (o.box.centre.norm() <= radius_m) g.push_back(o);
+  for (const auto& o : predicted)
+    if (o.box.centre.norm() <= radius_m) p.push_back(o);
+  score.ground_truth += static_cast<int>(g.size());
+  score.predicted += static_cast<int>(p.size());
+  std::vector<double> cost(g.size() * p.size());
+  for (size_t i = 0; i < g.size(); ++i) {
+    for (size_t j = 0; j < p.size(); ++j) {
+      const double d = (g[i].box.centre - p[j].box.centre).norm();
+      cost[i * p.size() + j] = d <= 2.0 ? d : 1e9;
+    }
+  }
+  HungarianWorkspace ws;
+  std::vector<int> match;
+  SolveAssignment(cost, static_cast<int>(g.size()), static_cast<int>(p.size()), 1e9, ws, match);
+  for (size_t i = 0; i < g.size(); ++i) {
+    if (match[i] < 0) continue;
+    const core::Obstacle& q = p[static_cast<size_t>(match[i])];
+    ++score.matched;
+    score.speed_err += std::abs(q.speed_mps() - g[i].speed_mps());
+    double d = std::fmod(std::abs(q.box.yaw_rad - g[i].box.yaw_rad), core::kPi);
+    score.yaw_err_deg += std::min(d, core::kPi - d) * 180.0 / core::kPi;
+    score.centre_err += (q.box.centre - g[i].box.centre).norm();
+  }
+}
+
+TEST(Pipeline, TownStreetWithinTwentyMetres) {
+  const test::Scene scene = test::MakeTownScene(1);
+  test::LidarSpec lidar;
+  lidar.dropout = 0.1;
+  Pipeline pipeline;
+  Score score;
+  for (int frame = 0; frame < 60; ++frame) {
+    const double t = frame * kDt;
+    const core::PointCloud cloud =
+        test::ScanScene(scene, EgoPose(frame), t, lidar, static_cast<uint64_t>(frame));
+    const core::Obstacles out = pipeline.Process(cloud, kEgoSpeed, 0.0, kDt);
+    for (const core::Obstacle& o : out) {
+      EXPECT_TRUE(o.confirmed);
+      EXPECT_TRUE(std::isfinite(o.velocity_mps.x()) && std::isfinite(o.box.centre.x()));
+    }
+    if (frame >= 20)
+      Evaluate(test::GroundTruthVehicles(scene, EgoPose(frame), t), out, 20.0, score);
+  }
+  const double recall = static_cast<double>(score.matched) / score.ground_truth;
+  const double precision = static_cast<double>(score.matched) / score.predicted;
+  std::printf(
+      "R = 20 m over 40 frames: recall %.3f (%d/%d, occluded included), precision %.3f, "
+      "mean centre error %.3f m, E_theta %.2f deg, E_v %.3f m/s\n",
+      recall, score.matched, score.ground_truth, precision, score.centre_err / score.matched,
+      score.yaw_err_deg / score.matched, score.speed_err / score.matched);
+  // Measured: recall 0.80 (occluded vehicles count as misses), precision 0.96, E_theta 7.3 deg
+  // (a few 90-degree flips of partly seen boxes dominate the mean), E_v 0.40 m/s.
+  EXPECT_GE(recall, 0.75);
+  EXPECT_GE(precision, 0.9);
+  EXPECT_LT(score.yaw_err_deg / score.matched, 10.0);
+  EXPECT_LT(score.speed_err / score.matched, 0.5);
+  const PerceptionCounts& n = pipeline.last_counts();
+  EXPECT_GT(n.input_points, 30000);
+  EXPECT_LT(n.input_points, 66000);
+  EXPECT_TRUE(n.ground_found);
+}
+
+TEST(Pipeline, SameInputSameBytes) {
+  const test::Scene scene = test::MakeTownScene(2);
+  Pipeline a, b;
+  for (int frame = 0; frame < 12; ++frame) {
+    const core::PointCloud cloud = test::ScanScene(scene, EgoPose(frame), frame * kDt,
+                                                   test::LidarSpec{}, static_cast<uint64_t>(frame));
+    const core::Obstacles oa = a.Process(cloud, kEgoSpeed, 0.02, kDt);
+    const core::Obstacles ob = b.Process(cloud, kEgoSpeed, 0.02, kDt);
+    ASSERT_EQ(oa.size(), ob.size());
+    for (size_t i = 0; i < oa.size(); ++i) {
+      EXPECT_EQ(oa[i].id, ob[i].id);
+      EXPECT_EQ(0,
+                std::memcmp(oa[i].box.centre.data(), ob[i].box.centre.data(), 2 * sizeof(double)));
+      EXPECT_EQ(oa[i].box.yaw_rad, ob[i].box.yaw_rad);
+      EXPECT_EQ(oa[i].velocity_mps, ob[i].velocity_mps);
+    }
+    EXPECT_EQ(a.ground_plane().normal, b.ground_plane().normal);
+  }
+}
+
+TEST(Pipeline, StageNamesAndTimes) {
+  Pipeline pipeline;
+  pipeline.Process(test::ScanScene(test::MakeTownScene(1), EgoPose(0), 0.0, test::LidarSpec{}, 0),
+                   0.0, 0.0, kDt);
+  const PerceptionTimes& times = pipeline.last_times();
+  double sum = 0.0;
+  for (int s = 0; s < kStageTotal; ++s) {
+    EXPECT_GE(times.ms[static_cast<size_t>(s)], 0.0)
+        << kPerceptionStageNames[static_cast<size_t>(s)];
+    sum += times.ms[static_cast<size_t>(s)];
+  }
+  EXPECT_LE(sum, times.ms[kStageTotal] + 1e-6);
+  EXPECT_EQ(kPerceptionStageNames[kStageTotal], "total");
+}
+
+}  // namespace
+}  // namespace jointsim::perception

@@ -1,0 +1,77 @@
+// Region of interest and voxel down-sampling (perception/preprocess.h).
+
+#include "perception/preprocess.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace jointsim::perception {
+namespace {
+
+core::CloudPoint P(float x, float y, float z) { return {x, y, z, 0.5f}; }
+
+TEST(Roi, KeepsTheRectangleAndCutsTheEgoBody) {
+  const core::PointCloud cloud = {P(10, 0, 0.5f),
+                                  P(50, 0, 0.5f),
+                                  P(-31, 0, 0.5f),
+                                  P(0, 31, 0.5f),
+                                  P(1.0f, 0.5f, 1),
+                                  P(10, 0, 3.5f),
+                                  P(std::numeric_limits<float>::quiet_NaN(), 0, 0),
+                                  P(-29, -29, 0)};
+  Points3f out;
+  CropRegionOfInterest(cloud, RoiConfig{}, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0], Eigen::Vector3f(10, 0, 0.5f));
+  EXPECT_EQ(out[1], Eigen::Vector3f(-29, -29, 0));
+}
+
+TEST(Roi, Circular) {
+  RoiConfig config;
+  config.circular = true;
+  config.radius_m = 20.0;
+  const core::PointCloud cloud = {P(14, 14, 0), P(15, 14, 0), P(0, -19.9f, 0)};
+  Points3f out;
+  CropRegionOfInterest(cloud, config, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1].y(), -19.9f);
+}
+
+TEST(Voxel, AveragesEachVoxelInFirstArrivalOrder) {
+  VoxelConfig config;
+  config.voxel_size_m = 1.0;
+  const Points3f in = {{0.1f, 0.1f, 0.1f},
+                       {5.5f, 0.5f, 0.5f},
+                       {0.9f, 0.9f, 0.9f},
+                       {-0.5f, 0.5f, 0.5f},
+                       {5.7f, 0.7f, 0.1f}};
+  VoxelWorkspace ws;
+  Points3f out;
+  VoxelDownsample(in, config, ws, out);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_NEAR(out[0].x(), 0.5f, 1e-6f);
+  EXPECT_NEAR(out[1].x(), 5.6f, 1e-6f);
+  EXPECT_NEAR(out[1].z(), 0.3f, 1e-6f);
+  EXPECT_NEAR(out[2].x(), -0.5f, 1e-6f);  // negative coordinates get their own voxel
+}
+
+TEST(Voxel, DenseCloudKeepsOnePointPerOccupiedVoxel) {
+  // A 3 m x 3 m x 0.1 m slab sampled every 1 cm, voxels of 0.15 m: 20 x 20 voxels (one layer).
+  Points3f in;
+  for (int i = 0; i < 300; ++i) {
+    for (int j = 0; j < 300; ++j) in.emplace_back(0.005f + 0.01f * i, 0.005f + 0.01f * j, 0.05f);
+  }
+  VoxelWorkspace ws;
+  Points3f out;
+  VoxelDownsample(in, VoxelConfig{}, ws, out);
+  EXPECT_EQ(out.size(), 400u);
+  // Reuse: the same result from warmed-up buffers.
+  Points3f again;
+  VoxelDownsample(in, VoxelConfig{}, ws, again);
+  EXPECT_EQ(out, again);
+}
+
+}  // namespace
+}  // namespace jointsim::perception

@@ -1,0 +1,239 @@
+// Tracking (perception/tracker.h): ego-motion compensation, CTRV estimates through the tracker,
+// association through a crossing, track management and heading rules.
+
+#include "perception/tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/pose2.h"
+#include "core/random.h"
+#include "perception/ego_motion.h"
+
+namespace jointsim::perception {
+namespace {
+
+constexpr double kDt = 0.05;
+
+// A detection as the L-shape stage would report a fully seen box (yaw modulo pi).
+BoxFit Detect(core::OrientedBox box) {
+  double yaw = core::WrapAngle(box.yaw_rad);
+  if (yaw > 0.5 * core::kPi) yaw -= core::kPi;
+  if (yaw <= -0.5 * core::kPi) yaw += core::kPi;
+  box.yaw_rad = yaw;
+  BoxFit fit;
+  fit.observed = box;
+  fit.box = box;
+  fit.num_points = 200;
+  fit.seen_corner = box.Corners()[0];
+  for (const Eigen::Vector2d& c : box.Corners()) {
+    if (c.squaredNorm() < fit.seen_corner.squaredNorm()) fit.seen_corner = c;
+  }
+  return fit;
+}
+
+// A world-frame car seen from the ego pose, with position and yaw noise.
+BoxFit See(const core::Pose2& T_world_ego, const Eigen::Vector2d& p_world, double yaw_world,
+           const core::CounterRng& rng, uint64_t& k, double noise_m = 0.05) {
+  core::OrientedBox box;
+  box.centre =
+      T_world_ego.inverse() * p_world + noise_m * Eigen::Vector2d(rng.Normal(k), rng.Normal(k + 1));
+  box.yaw_rad = yaw_world - T_world_ego.yaw_rad + core::kPi / 180.0 * rng.Normal(k + 2);
+  k += 3;
+  box.length_m = 4.6;
+  box.width_m = 1.9;
+  return Detect(box);
+}
+
+TEST(Tracker, ParkedCarSeenFromAMovingTurningEgoHasNoSpeed) {
+  // The ego drives at 8 m/s, turning at 0.3 rad/s, then accelerating; the parked car's speed
+  // over the ground must stay below 0.1 m/s after 2 s.
+  for (const double accel : {0.0, 1.5}) {
+    const core::CounterRng rng(21, core::RandomPurpose::kPerception, 3);
+    uint64_t k = 0;
+    Tracker tracker;
+    core::Pose2 T_world_ego{0.0, 0.0, 0.0};
+    const Eigen::Vector2d car(18.0, 9.0);
+    double worst = 0.0, v = 8.0;
+    int id = -1;
+    for (int step = 0; step <= 120; ++step) {
+      const double w = 0.3;
+      if (step > 0) {
+        const double v_next = v + accel * kDt;
+        T_world_ego = T_world_ego * EgoIncrement(0.5 * (v + v_next), w, kDt);
+        v = v_next;
+      }
+      const core::Obstacles out = tracker.Update({See(T_world_ego, car, 0.4, rng, k)}, v, w, kDt);
+      if (step * kDt >= 2.0) {
+        ASSERT_EQ(out.size(), 1u);
+        if (id < 0) id = out[0].id;
+        EXPECT_EQ(out[0].id, id);
+        worst = std::max(worst, out[0].speed_mps());
+        const Eigen::Vector2d truth = T_world_ego.inverse() * car;
+        EXPECT_LT((out[0].box.centre - truth).norm(), 0.1);
+      }
+    }
+    std::printf("parked car, ego 8 m/s + %.1f m/s^2 at 0.3 rad/s: worst speed %.3f m/s\n", accel,
+                worst);
+    EXPECT_LT(worst, 0.1);
+  }
+}
+
+TEST(Tracker, WithoutEgoMotionTheParkedCarWouldMove) {
+  // The control: the same drive, but the tracker is told the ego stands still.
+  const core::CounterRng rng(21, core::RandomPurpose::kPerception, 3);
+  uint64_t k = 0;
+  Tracker tracker;
+  core::Pose2 T_world_ego;
+  core::Obstacles out;
+  for (int step = 0; step <= 60; ++step) {
+    if (step > 0) T_world_ego = T_world_ego * EgoIncrement(8.0, 0.3, kDt);
+    out = tracker.Update({See(T_world_ego, {18.0, 9.0}, 0.4, rng, k)}, 0.0, 0.0, kDt);
+  }
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_GT(out[0].speed_mps(), 5.0);
+}
+
+TEST(Tracker, CarOnACircleThroughTheTracker) {
+  // Default tracker settings; 5 cm noise; static ego. Bounds after 2 s, every step to 6 s.
+  const double v = 8.0, w = 0.4, r = v / w;
+  double worst_speed = 0.0, worst_rate = 0.0;
+  for (uint64_t seed = 0; seed < 5; ++seed) {
+    const core::CounterRng rng(seed, core::RandomPurpose::kPerception, 4);
+    uint64_t k = 0;
+    Tracker tracker;
+    for (int step = 0; step <= 120; ++step) {
+      const double a = w * step * kDt;
+      const Eigen::Vector2d p(5.0 + r * std::sin(a), -8.0 + r * (1.0 - std::cos(a)));
+      const core::Obstacles out = tracker.Update({See(core::Pose2{}, p, a, rng, k)}, 0.0, 0.0, kDt);
+      if (step * kDt < 2.0) continue;
+      ASSERT_EQ(out.size(), 1u);
+      worst_speed = std::max(worst_speed, std::abs(out[0].speed_mps() - v));
+      worst_rate = std::max(worst_rate, std::abs(tracker.tracks()[0].filter.x(kYawRate) - w));
+      EXPECT_LT(std::abs(core::WrapAngle(out[0].box.yaw_rad - a)), 0.05);  // heading, not mod pi
+    }
+  }
+  std::printf(
+      "circle via tracker, 5 seeds: worst speed error %.3f m/s, yaw rate error %.4f rad/s\n",
+      worst_speed, worst_rate);
+  EXPECT_LT(worst_speed, 0.2);
+  EXPECT_LT(worst_rate, 0.05);
+}
+
+TEST(Tracker, TwoCrossingTargetsKeepTheirIds) {
+  // A drives along +x, B crosses it at 40 deg; both pass (15, 0) at t = 3 s, 7 m/s. Around the
+  // crossing the two clusters merge: B's detection is missing for 4 frames.
+  const double v = 7.0, t_cross = 3.0, yaw_b = 40.0 * core::kPi / 180.0;
+  const core::CounterRng rng(5, core::RandomPurpose::kPerception, 6);
+  uint64_t k = 0;
+  Tracker tracker;
+  int id_a = -1, id_b = -1;
+  for (int step = 0; step <= 120; ++step) {
+    const double t = step * kDt;
+    const Eigen::Vector2d cross(15.0, 0.0);
+    const Eigen::Vector2d a = cross + v * (t - t_cross) * Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d b =
+        cross + v * (t - t_cross) * Eigen::Vector2d(std::cos(yaw_b), std::sin(yaw_b));
+    std::vector<BoxFit> detections = {See(core::Pose2{}, a, 0.0, rng, k)};
+    if (std::abs(t - t_cross) > 0.1) detections.push_back(See(core::Pose2{}, b, yaw_b, rng, k));
+    const core::Obstacles out = tracker.Update(detections, 0.0, 0.0, kDt);
+    if (t < 1.0) continue;
+    // Each obstacle is matched to the nearer truth; ids must never change hands. (Where the
+    // two cars overlap, "nearer" means nothing: the ids are checked before and after.)
+    if ((a - b).norm() < 2.0) continue;
+    for (const core::Obstacle& o : out) {
+      const bool is_a = (o.box.centre - a).norm() < (o.box.centre - b).norm();
+      int& id = is_a ? id_a : id_b;
+      if (id < 0) id = o.id;
+      EXPECT_EQ(o.id, id) << "t " << t << (is_a ? " A" : " B");
+    }
+    EXPECT_EQ(out.size(), 2u) << "t " << t;
+  }
+  EXPECT_GE(id_a, 0);
+  EXPECT_GE(id_b, 0);
+  EXPECT_NE(id_a, id_b);
+}
+
+TEST(Tracker, ConfirmationAfterKHitsAndDeletionAfterMisses) {
+  const TrackerConfig config;
+  Tracker tracker(config);
+  core::OrientedBox box;
+  box.centre = {12.0, 3.0};
+  for (int hit = 1; hit <= config.confirm_hits; ++hit) {
+    const core::Obstacles out = tracker.Update({Detect(box)}, 0.0, 0.0, kDt);
+    EXPECT_EQ(out.size(), hit < config.confirm_hits ? 0u : 1u) << "hit " << hit;
+  }
+  const int id = tracker.tracks()[0].id;
+  for (int miss = 1; miss <= config.max_misses_confirmed; ++miss) {
+    const core::Obstacles out = tracker.Update({}, 0.0, 0.0, kDt);
+    ASSERT_EQ(out.size(), 1u) << "coasting, miss " << miss;
+    EXPECT_EQ(out[0].id, id);
+  }
+  EXPECT_TRUE(tracker.Update({}, 0.0, 0.0, kDt).empty());
+  EXPECT_TRUE(tracker.tracks().empty());
+  // A tentative track dies at its second miss; the next track gets a new id.
+  tracker.Update({Detect(box)}, 0.0, 0.0, kDt);
+  tracker.Update({}, 0.0, 0.0, kDt);
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  tracker.Update({}, 0.0, 0.0, kDt);
+  EXPECT_TRUE(tracker.tracks().empty());
+  tracker.Update({Detect(box)}, 0.0, 0.0, kDt);
+  EXPECT_EQ(tracker.tracks()[0].id, id + 2);
+}
+
+TEST(Tracker, OncomingCarHeadingFollowsItsVelocity) {
+  // Driving towards the ego at 10 m/s: the box says yaw 0 (mod pi), the motion says pi.
+  const core::CounterRng rng(8, core::RandomPurpose::kPerception, 7);
+  uint64_t k = 0;
+  Tracker tracker;
+  core::Obstacles out;
+  for (int step = 0; step <= 30; ++step) {
+    const Eigen::Vector2d p(40.0 - 10.0 * step * kDt, 3.5);
+    out = tracker.Update({See(core::Pose2{}, p, core::kPi, rng, k)}, 0.0, 0.0, kDt);
+  }
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_LT(std::abs(core::WrapAngle(out[0].box.yaw_rad - core::kPi)), 0.05);
+  EXPECT_NEAR(out[0].velocity_mps.x(), -10.0, 0.3);
+  EXPECT_NEAR(out[0].velocity_mps.y(), 0.0, 0.3);
+}
+
+TEST(Tracker, StaticCarKeepsTheBoxHeading) {
+  const core::CounterRng rng(9, core::RandomPurpose::kPerception, 8);
+  uint64_t k = 0;
+  Tracker tracker;
+  core::Obstacles out;
+  for (int step = 0; step <= 40; ++step) {
+    out = tracker.Update({See(core::Pose2{}, {10.0, -6.0}, 1.2, rng, k)}, 0.0, 0.0, kDt);
+  }
+  ASSERT_EQ(out.size(), 1u);
+  double d = std::fmod(std::abs(out[0].box.yaw_rad - 1.2), core::kPi);
+  d = std::min(d, core::kPi - d);
+  EXPECT_LT(d, 1.0 * core::kPi / 180.0);
+  EXPECT_LT(out[0].speed_mps(), 0.1);
+}
+
+TEST(Tracker, PartlySeenCarGrowsToItsSizeWithTheSeenCornerFixed) {
+  // First only the rear face of a 4.8 m car (completed to the 4.0 m minimum), then the whole car:
+  // the track keeps the largest extent, and the centre follows the seen rear corner.
+  Tracker tracker;
+  core::OrientedBox truth;
+  truth.centre = {14.4, 0.0};
+  truth.length_m = 4.8;
+  truth.width_m = 1.9;
+  core::OrientedBox partial = truth;
+  partial.length_m = 4.0;
+  partial.centre.x() = 12.0 + 2.0;  // rear at x = 12 stays right
+  for (int step = 0; step < 5; ++step) tracker.Update({Detect(truth)}, 0.0, 0.0, kDt);
+  core::Obstacles out;
+  for (int step = 0; step < 10; ++step) out = tracker.Update({Detect(partial)}, 0.0, 0.0, kDt);
+  ASSERT_EQ(out.size(), 1u);
+  // Ten partial views shrink the length by 1 - 0.98^10 = 18 % of the 0.8 m difference only.
+  EXPECT_NEAR(out[0].box.length_m, 4.8, 0.16);
+  EXPECT_NEAR(out[0].box.centre.x(), 12.0 + 0.5 * out[0].box.length_m, 0.02);  // rear stays
+  EXPECT_NEAR(out[0].box.centre.x(), 14.4, 0.1);
+}
+
+}  // namespace
+}  // namespace jointsim::perception
