@@ -96,6 +96,7 @@ std::vector<VehicleMesh> LoadVehicleMeshes(const std::vector<VehicleModel>& mode
 
 LidarScene::LidarScene(const Town& town, const std::vector<VehicleMesh>& prototypes)
     : impl_(std::make_unique<Impl>()) {
+  const lidar_detail::ScopedFlushToZero ftz;
   Impl& d = *impl_;
   // Static town: medium quality (Embree's builds are deterministic below RTC_BUILD_QUALITY_HIGH).
   d.static_scene = d.device.NewScene(RTC_BUILD_QUALITY_MEDIUM, RTC_SCENE_FLAG_NONE);

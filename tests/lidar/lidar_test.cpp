@@ -144,7 +144,8 @@ TEST(Lidar, VehicleMeshRangesMatchAReferenceIntersection) {
     EXPECT_NEAR(Range(p), nearest, kRangeTolM);
     // Intensity from the incidence on the world-frame face (Embree's normal is turned by the
     // instance's yaw) and the distance.
-    const double expected = std::abs(normal.dot(dir)) * std::exp(-config.attenuation_per_m * nearest);
+    const double expected =
+        std::abs(normal.dot(dir)) * std::exp(-config.attenuation_per_m * nearest);
     EXPECT_NEAR(p.intensity, expected, 1e-4);
   }
 }
