@@ -1,6 +1,7 @@
 #include "core/oriented_box.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace jointsim::core {
 namespace {
@@ -19,6 +20,35 @@ bool BoxesOverlap(const OrientedBox& a, const OrientedBox& b) {
     if (std::abs(d.dot(n)) > HalfExtentOn(a, n) + HalfExtentOn(b, n)) return false;
   }
   return true;
+}
+
+namespace {
+double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                            const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return (a + t * d - p).norm();
+}
+}  // namespace
+
+double BoxDistance(const OrientedBox& a, const OrientedBox& b) {
+  if (BoxesOverlap(a, b)) return 0.0;
+  // Two disjoint convex polygons: the least distance is between a vertex of one and an edge
+  // of the other.
+  const auto ca = a.Corners();
+  const auto cb = b.Corners();
+  double best = INFINITY;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      best = std::min(best,
+                      PointSegmentDistance(ca[static_cast<size_t>(i)], cb[static_cast<size_t>(j)],
+                                           cb[static_cast<size_t>((j + 1) % 4)]));
+      best = std::min(best,
+                      PointSegmentDistance(cb[static_cast<size_t>(i)], ca[static_cast<size_t>(j)],
+                                           ca[static_cast<size_t>((j + 1) % 4)]));
+    }
+  }
+  return best;
 }
 
 }  // namespace jointsim::core

@@ -31,4 +31,7 @@ struct OrientedBox {
 /// counts as overlapping.
 bool BoxesOverlap(const OrientedBox& a, const OrientedBox& b);
 
+/// The least distance between two boxes' outlines; 0 when they overlap.
+double BoxDistance(const OrientedBox& a, const OrientedBox& b);
+
 }  // namespace jointsim::core

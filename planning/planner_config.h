@@ -38,7 +38,9 @@ struct PlannerConfig {
   double spline_eval_step_m = 0.1;
 
   // --- Collision check (eqs. 14-15, Algorithms 1-2) ---
-  double t_est_s = 1.0;           ///< t_est: how far ahead an obstacle's motion is swept
+  /// t_est: how far ahead an obstacle's motion is swept. 2 s: a car crossing at 8 m/s is seen
+  /// 16 m before it reaches the path, enough for the ego to stop from 11 m/s.
+  double t_est_s = 2.0;
   double ego_length_m = 4.69;     ///< Tesla Model 3
   double ego_width_m = 1.85;      ///< Tesla Model 3
   double lateral_margin_m = 0.3;  ///< added to half the ego width for the side lines
@@ -59,8 +61,9 @@ struct PlannerConfig {
   double a_max_mps2 = 2.5;  ///< a_max of eq. 22 (paper)
   double v_init_mps = 6.0;  ///< v_init of eq. 22, the launch speed (paper)
   /// Largest comfortable braking: the final target never exceeds sqrt(2 b (d - d_buffer)).
-  /// 3.5 m/s^2 is close to mu g = 3.43, the deceleration the braking distance assumes.
-  double comfort_decel_mps2 = 3.5;
+  /// 2.0 m/s^2 stays within what CARLA's PID delivers with its normal brake limit (0.3 of full
+  /// braking, about 2.4 m/s^2), so the ego really stops d_buffer short of what blocks it.
+  double comfort_decel_mps2 = 2.0;
   /// Deceleration of the stop profile toward a stop line or the route's end.
   double stop_decel_mps2 = 2.0;
   /// A stop is made with the ego origin this far before the stop line: half the ego length

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
 
   std::string file;
   std::vector<std::string> overrides;
+  std::string save_clouds;
   RunOptions options;
 
   CLI::App* run = app.add_subcommand("run", "Run a scenario and write its outputs");
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
   run->add_option("--threads", options.threads, "Worker threads (results never depend on it)")
       ->check(CLI::Range(1, 256));
   run->add_flag("--quiet", options.quiet, "No progress line and no summary");
+  run->add_option("--save-clouds", save_clouds,
+                  "Write the lidar cloud of these ticks to <out>/clouds/frame_NNNNNN.{pcd,bin}: "
+                  "'all' or a comma list of ticks and ranges, e.g. 0,100,200-210");
 
   CLI::App* validate = app.add_subcommand("validate", "Check a scenario without running it");
   validate->add_option("FILE", file, "Scenario YAML file")->required();
@@ -53,6 +57,8 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (run->parsed() && !save_clouds.empty())
+      options.save_clouds = ParseTickSelection(save_clouds);
     const Scenario scenario = LoadScenario(file, overrides);
     if (validate->parsed()) {
       ValidateScenario(scenario);

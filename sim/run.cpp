@@ -9,11 +9,13 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "sim/lidar/cloud_io.h"
 #include "sim/metrics/expect.h"
 #include "sim/metrics/run_metrics.h"
 #include "sim/output/atomic_file.h"
 #include "sim/output/report.h"
 #include "sim/output/trace.h"
+#include "sim/sensing/sensing.h"
 #include "sim/world.h"
 
 #ifndef JOINTSIM_BUILD_INFO
@@ -78,9 +80,19 @@ void ValidateScenario(const Scenario& scenario) {
 
 int RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto setup_start = Clock::now();
-  World world(scenario);
+  World world(scenario, options.threads);
   RunMetrics metrics(world);
   CheckExpectKeys(scenario, metrics.ToJson(world));
+  const std::filesystem::path dir = OutputDir(scenario, options);
+  const LidarSensing* sensing = world.sensing();
+  if (!options.save_clouds.empty()) {
+    if (!sensing) {
+      throw std::invalid_argument(
+          "--save-clouds needs the lidar: add a `lidar:` block (or --set 'lidar={}') or set "
+          "perception.source to lidar");
+    }
+    std::filesystem::create_directories(dir / "clouds");
+  }
   TraceWriter trace(world.total_ticks());
   const bool progress = ShowProgress(options);
   const auto loop_start = Clock::now();
@@ -89,6 +101,9 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   while (!world.done()) {
     world.Step();
     CheckFinite(world);
+    if (sensing && options.save_clouds.Contains(sensing->cloud_tick())) {
+      SaveCloud(CloudFrameStem(dir, sensing->cloud_tick()), sensing->cloud());
+    }
     metrics.Record(world);
     if (scenario.output.trace) trace.Append(world);
     if (progress && Clock::now() - last_progress > std::chrono::milliseconds(250)) {
@@ -106,7 +121,6 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
                                    Seconds(loop_end - loop_start), options.threads);
   const auto verdicts = EvaluateExpect(scenario, metrics_json);
 
-  const std::filesystem::path dir = OutputDir(scenario, options);
   std::filesystem::create_directories(dir);
   WriteFileAtomically(dir / "metrics.json", metrics_json.dump(2) + "\n");
   if (scenario.output.trace) WriteFileAtomically(dir / "trace.csv", trace.csv());

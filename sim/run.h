@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sim/scenario/scenario.h"
+#include "sim/sensing/save_clouds.h"
 
 namespace jointsim::sim {
 
@@ -11,6 +12,9 @@ struct RunOptions {
   std::string out_dir;  ///< empty: scenario.output.dir, else out/<name>
   int threads = 1;      ///< worker threads for parallel stages; never changes results
   bool quiet = false;   ///< no progress line and no summary
+  /// Ticks whose lidar cloud is written to <out>/clouds/frame_NNNNNN.{pcd,bin} as the run goes
+  /// (needs the lidar: a `lidar:` block or perception.source lidar).
+  TickSelection save_clouds;
 };
 
 /// Checks everything a run would check before it writes anything: the town, the spawn places

@@ -7,16 +7,12 @@
 
 #include "core/random.h"
 #include "sim/ego/ground_truth.h"
+#include "sim/sensing/sensing.h"
 
 namespace jointsim::sim {
 namespace {
 
 constexpr double kSpawnEndMarginM = 10.0;  // keep spawns away from junctions and lane ends
-
-struct SpawnSlot {
-  int lane_id;
-  double s_m;
-};
 
 // Places along every road lane, spawn_gap apart, away from the lane's ends.
 std::vector<SpawnSlot> SpawnSlots(const Town& town, double spawn_gap_m) {
@@ -37,15 +33,15 @@ size_t World::SpawnCapacity(const Town& town, double spawn_gap_m) {
   return SpawnSlots(town, spawn_gap_m).size();
 }
 
-World::World(const Scenario& scenario)
+World::World(const Scenario& scenario, int threads)
     : scenario_(scenario),
       town_(BuildTown(scenario.town)),
       traffic_(town_, scenario.traffic.idm, scenario.seed),
       physics_(town_) {
   total_ticks_ = static_cast<int64_t>(std::llround(scenario_.duration_s / scenario_.dt_s));
   SpawnActors();
+  SetUpSensing(threads);
   if (planner_ego_) {
-    stage_perception_ = profiler_.AddStage("perception");
     stage_path_ = profiler_.AddStage("path_generation");
     stage_speed_ = profiler_.AddStage("speed_planning");
     stage_local_planner_ = profiler_.AddStage("local_planner");
@@ -93,41 +89,108 @@ void World::SpawnActors() {
     }
     ego_slot = {ego.spawn_lane, s};
   }
-  // NPC slots: the shuffled slots not too close to the ego.
-  std::vector<SpawnSlot> npc_slots;
-  for (const SpawnSlot& slot : slots) {
-    if (npc_slots.size() == static_cast<size_t>(traffic.vehicles)) break;
-    if (slot.lane_id == ego_slot.lane_id && std::abs(slot.s_m - ego_slot.s_m) < traffic.spawn_gap_m)
-      continue;
-    npc_slots.push_back(slot);
-  }
-  if (npc_slots.size() < static_cast<size_t>(traffic.vehicles)) {
-    throw MakeScenarioError(scenario_, "traffic.vehicles",
-                            "no room for " + std::to_string(traffic.vehicles) +
-                                " vehicles beside the ego's spawn place");
-  }
-
-  const core::CounterRng style_rng(scenario_.seed, core::RandomPurpose::kDriverStyle);
-  auto add = [&](ActorRole role, const VehicleModel* model, SpawnSlot slot, double speed,
-                 double factor, bool external) {
-    const int id = static_cast<int>(actors_.size());
-    actors_.push_back({id, role, model});
-    traffic_.AddDriver({id, model, slot.lane_id, slot.s_m, speed, factor, external});
-    physics_.AddVehicle(id, *model, traffic_.drivers().back().T_world_vehicle);
-  };
+  // The ego first (id 0), then the scripted actors, then the NPCs on the shuffled slots that
+  // keep spawn_gap_m from all of them.
   const bool planner = ego.driver == "planner";
   const VehicleModel* ego_model = FindVehicleModel(ego.model);
-  add(ActorRole::kEgo, ego_model, ego_slot, ego.initial_speed_mps, ego.speed_factor, planner);
+  AddVehicle(ActorRole::kEgo, ego_model, ego_slot.lane_id, ego_slot.s_m, ego.initial_speed_mps,
+             ego.speed_factor, planner, false);
   if (planner) {
     planner_ego_ = std::make_unique<PlannerEgo>(scenario_, town_, *ego_model, ego_slot.lane_id,
                                                 ego_slot.s_m, traffic_.lane_speed_caps());
   }
+  std::vector<SpawnSlot> taken = SpawnScriptedActors();
+  taken.push_back(ego_slot);
+  const auto too_close = [&](const SpawnSlot& slot) {
+    return std::any_of(taken.begin(), taken.end(), [&](const SpawnSlot& t) {
+      return slot.lane_id == t.lane_id && std::abs(slot.s_m - t.s_m) < traffic.spawn_gap_m;
+    });
+  };
+  std::vector<SpawnSlot> npc_slots;
+  for (const SpawnSlot& slot : slots) {
+    if (npc_slots.size() == static_cast<size_t>(traffic.vehicles)) break;
+    if (!too_close(slot)) npc_slots.push_back(slot);
+  }
+  if (npc_slots.size() < static_cast<size_t>(traffic.vehicles)) {
+    throw MakeScenarioError(scenario_, "traffic.vehicles",
+                            "no room for " + std::to_string(traffic.vehicles) +
+                                " vehicles beside the ego's and the actors' places");
+  }
+  const core::CounterRng style_rng(scenario_.seed, core::RandomPurpose::kDriverStyle);
   for (size_t k = 0; k < npc_slots.size(); ++k) {
     const auto n_models = static_cast<uint32_t>(traffic.models.size());
     const VehicleModel* model = FindVehicleModel(traffic.models[style_rng.Below(2 * k, n_models)]);
     const double factor =
         style_rng.Uniform(2 * k + 1, traffic.speed_factor_min, traffic.speed_factor_max);
-    add(ActorRole::kNpc, model, npc_slots[k], 0.0, factor, false);
+    AddVehicle(ActorRole::kNpc, model, npc_slots[k].lane_id, npc_slots[k].s_m, 0.0, factor, false,
+               false);
+  }
+}
+
+int World::AddVehicle(ActorRole role, const VehicleModel* model, int lane, double s_m,
+                      double speed_mps, double speed_factor, bool external, bool ignore_junctions) {
+  const int id = static_cast<int>(actors_.size());
+  actors_.push_back({id, role, model});
+  traffic_.AddDriver({id, model, lane, s_m, speed_mps, speed_factor, external, ignore_junctions});
+  physics_.AddVehicle(id, *model, traffic_.drivers().back().T_world_vehicle);
+  return id;
+}
+
+std::vector<SpawnSlot> World::SpawnScriptedActors() {
+  std::vector<SpawnSlot> places;
+  for (size_t i = 0; i < scenario_.actors.size(); ++i) {
+    const ActorConfig& a = scenario_.actors[i];
+    const std::string key = "actors." + std::to_string(i);
+    int lane = a.lane;
+    double s = a.s_m;
+    if (a.ahead_of_ego_m >= 0.0) {
+      if (!planner_ego_) {
+        throw MakeScenarioError(scenario_, key + ".ahead_of_ego_m",
+                                "placing an actor along the ego's route needs ego.driver planner");
+      }
+      std::tie(lane, s) = planner_ego_->RoutePointAhead(a.ahead_of_ego_m);
+      if (lane < 0 || town_.lanes[static_cast<size_t>(lane)].kind != LaneKind::kRoad) {
+        throw MakeScenarioError(scenario_, key + ".ahead_of_ego_m",
+                                "the ego's route is not on a road lane " +
+                                    std::to_string(a.ahead_of_ego_m) + " m ahead");
+      }
+      if (a.side != "none") {
+        const int beside = traffic_.NeighbourLane(lane, a.side == "left" ? 1 : -1);
+        if (beside < 0) {
+          throw MakeScenarioError(scenario_, key + ".side",
+                                  "lane " + std::to_string(lane) + " has no lane to its " + a.side);
+        }
+        const auto& line = town_.lanes[static_cast<size_t>(lane)].centre;
+        s = town_.lanes[static_cast<size_t>(beside)].centre.Project(line.PointAt(s)).s_m;
+        lane = beside;
+      }
+    } else if (lane >= static_cast<int>(town_.lanes.size()) ||
+               s > town_.lanes[static_cast<size_t>(lane)].centre.length()) {
+      throw MakeScenarioError(scenario_, key + ".lane",
+                              "no place at s = " + std::to_string(s) + " on lane " +
+                                  std::to_string(lane) + " in town '" + town_.name + "'");
+    }
+    const int id = AddVehicle(ActorRole::kNpc, FindVehicleModel(a.model), lane, s, a.speed_mps, 1.0,
+                              false, a.ignore_junctions);
+    traffic_.SetSpeedScript(id, {a.speed_mps, 1.5, 3.0});
+    actor_ids_[a.name] = id;
+    places.push_back({lane, s});
+  }
+  return places;
+}
+
+void World::ApplyEvents(double t_s) {
+  const auto& events = scenario_.events;
+  for (; next_event_ < events.size() && events[next_event_].at_s <= t_s + 1e-9; ++next_event_) {
+    const EventConfig& e = events[next_event_];
+    const int id = actor_ids_.at(e.actor);
+    if (e.action == "set_speed") {
+      traffic_.SetSpeedScript(id, {e.speed_mps, e.accel_mps2, e.decel_mps2});
+    } else if (e.action == "brake") {
+      traffic_.SetSpeedScript(id, {0.0, e.accel_mps2, e.decel_mps2});
+    } else if (!traffic_.StartLaneChange(id, e.side == "left" ? 1 : -1, e.duration_s)) {
+      ++events_failed_;  // no lane beside the actor at that moment
+    }
   }
 }
 
@@ -142,10 +205,14 @@ void World::ReadPhysics() {
 
 const char* EgoCaseName(EgoCase c) {
   switch (c) {
-    case EgoCase::kFree: return "free";
-    case EgoCase::kObstacle: return "obstacle";
-    case EgoCase::kFollowing: return "following";
-    case EgoCase::kStop: return "stop";
+    case EgoCase::kFree:
+      return "free";
+    case EgoCase::kObstacle:
+      return "obstacle";
+    case EgoCase::kFollowing:
+      return "following";
+    case EgoCase::kStop:
+      return "stop";
   }
   return "?";
 }
@@ -183,10 +250,7 @@ void World::PlanEgo(double dt_s) {
   PlannerEgo& ego = *planner_ego_;
   traffic_.SetExternalState(0, ego.lanes_ahead(), ego.lane_s_m(), ego.state().speed_mps,
                             ego.state().T_world_vehicle);
-  {
-    core::ScopedStageTimer timer(profiler_, stage_perception_);
-    GroundTruthObstacles(vehicles_, actors_, 0, scenario_.perception.sensing_range_m, obstacles_);
-  }
+  Sense(dt_s);
   {
     core::ScopedStageTimer total(profiler_, stage_local_planner_);
     {
@@ -201,11 +265,15 @@ void World::PlanEgo(double dt_s) {
   ego_status_.target_speed_mps = speed.target_speed_mps;
   ego_status_.speed_case = static_cast<EgoCase>(speed.speed_case);
   const auto& blocking = ego.path().collision.blocking;
-  if (speed.speed_case == planning::SpeedCase::kFollowing && blocking.id >= 0) {
-    // Ground-truth ids are actor ids.
-    ego_status_.lead_actor = blocking.id;
-    ego_status_.lead_speed_mps = vehicles_[static_cast<size_t>(blocking.id)].speed_mps;
-    ego_status_.gap_m = GroundTruthGap(blocking.id);
+  const int lead = LeadActorOf(blocking);
+  if (speed.speed_case == planning::SpeedCase::kFollowing && lead >= 0) {
+    ego_status_.lead_actor = lead;
+    ego_status_.lead_speed_mps = vehicles_[static_cast<size_t>(lead)].speed_mps;
+    ego_status_.gap_m = GroundTruthGap(lead);
+  }
+  if (lead >= 0) {
+    ego_status_.blocking_actor = lead;
+    ego_status_.blocking_gap_m = GroundTruthGap(lead);
   }
   {
     core::ScopedStageTimer timer(profiler_, stage_control_);
@@ -217,9 +285,9 @@ void World::IdmEgoStatus() {
   const DriverStatus& d = traffic_.drivers().front();
   ego_status_ = {};
   ego_status_.target_speed_mps = d.desired_speed_mps;
-  ego_status_.speed_case = d.drive_case == DriveCase::kFollowing ? EgoCase::kFollowing
+  ego_status_.speed_case = d.drive_case == DriveCase::kFollowing  ? EgoCase::kFollowing
                            : d.drive_case == DriveCase::kStopLine ? EgoCase::kStop
-                                                                   : EgoCase::kFree;
+                                                                  : EgoCase::kFree;
   if (d.drive_case == DriveCase::kFollowing && d.leader_actor >= 0) {
     ego_status_.lead_actor = d.leader_actor;
     ego_status_.lead_speed_mps = vehicles_[static_cast<size_t>(d.leader_actor)].speed_mps;
@@ -235,8 +303,8 @@ void World::CheckRedLight(int lane_before, double t_s) {
   if (before.kind != LaneKind::kRoad || before.junction_id < 0) return;
   const int light = town_.junctions[static_cast<size_t>(before.junction_id)].traffic_light;
   if (light < 0) return;
-  ego_status_.entered_on_red =
-      town_.traffic_lights[static_cast<size_t>(light)].StateFor(before.id, t_s) == SignalState::kRed;
+  ego_status_.entered_on_red = town_.traffic_lights[static_cast<size_t>(light)].StateFor(
+                                   before.id, t_s) == SignalState::kRed;
 }
 
 void World::Step() {
@@ -244,7 +312,11 @@ void World::Step() {
   const double t = time_s();
   const double dt = scenario_.dt_s;
   const int ego_lane_before = ego_lane();
-  if (planner_ego_) PlanEgo(dt);
+  ApplyEvents(t);
+  if (planner_ego_)
+    PlanEgo(dt);
+  else if (sensing_)
+    Sense(dt);  // the lidar runs for evaluation and clouds
   {
     core::ScopedStageTimer timer(profiler_, stage_traffic_);
     traffic_.Step(t, dt);
@@ -255,7 +327,8 @@ void World::Step() {
     const auto& drivers = traffic_.drivers();
     for (size_t i = 0; i < drivers.size(); ++i) {
       const bool planned = i == 0 && planner_ego_;
-      physics_.CommandPose(static_cast<int>(i), planned ? ego_target_ : drivers[i].T_world_vehicle, dt);
+      physics_.CommandPose(static_cast<int>(i), planned ? ego_target_ : drivers[i].T_world_vehicle,
+                           dt);
     }
     physics_.Step(t + dt, dt);
     ReadPhysics();

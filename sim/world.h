@@ -4,12 +4,15 @@
 // each stage into a profile. Set-up validates everything that depends on the town (capacity,
 // spawn positions) and throws ScenarioError, so a bad scenario fails before any output exists.
 
+#include <array>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "core/profiler.h"
 #include "core/obstacle.h"
+#include "core/profiler.h"
+#include "perception/pipeline.h"
 #include "sim/ego/planner_ego.h"
 #include "sim/scenario/scenario.h"
 #include "sim/town/town.h"
@@ -19,6 +22,14 @@
 
 namespace jointsim::sim {
 
+class LidarSensing;  // sim/sensing/sensing.h
+
+/// A place on a lane: where a vehicle spawns.
+struct SpawnSlot {
+  int lane_id = -1;
+  double s_m = 0.0;
+};
+
 /// The ego's decision in a tick, whatever drives it (METRICS.md "Planning and safety").
 enum class EgoCase : uint8_t { kFree, kObstacle, kFollowing, kStop };
 const char* EgoCaseName(EgoCase c);
@@ -27,20 +38,26 @@ constexpr int kEgoCaseCount = 4;
 struct EgoStatus {
   double target_speed_mps = 0.0;
   EgoCase speed_case = EgoCase::kFree;
-  int lead_actor = -1;             ///< the vehicle followed (ground truth), -1 when not following
-  double lead_speed_mps = 0.0;     ///< its true speed
+  int lead_actor = -1;          ///< the vehicle followed (ground truth), -1 when not following
+  double lead_speed_mps = 0.0;  ///< its true speed
   /// Following distance from ground truth: along the ego's path from its front bumper to the
   /// lead's rear bumper. Only meaningful when lead_actor >= 0.
   double gap_m = 0.0;
-  bool held_by_red = false;        ///< waiting at (or for) a red light
-  bool entered_on_red = false;     ///< crossed a stop line into a junction on red this tick
+  /// The vehicle that blocks the planned path (any speed case), and the ground-truth gap to it
+  /// along the path, bumper to bumper; -1 when nothing blocks (or for the idm ego).
+  int blocking_actor = -1;
+  double blocking_gap_m = 0.0;
+  bool held_by_red = false;     ///< waiting at (or for) a red light
+  bool entered_on_red = false;  ///< crossed a stop line into a junction on red this tick
 };
 
 class World {
  public:
   /// Builds the town, places the ego and the traffic. Throws ScenarioError on a scenario the
   /// town cannot hold (too many vehicles, a bad spawn lane).
-  explicit World(const Scenario& scenario);
+  /// threads: worker threads of the lidar (never changes results).
+  explicit World(const Scenario& scenario, int threads = 1);
+  ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
@@ -64,6 +81,10 @@ class World {
   const PlannerEgo* planner_ego() const { return planner_ego_.get(); }
   /// The obstacles the planner received this tick (ego frame).
   const core::Obstacles& obstacles() const { return obstacles_; }
+  /// The lidar and its perception, or nullptr when the scenario has no lidar.
+  const LidarSensing* sensing() const { return sensing_.get(); }
+  /// Events that could not be carried out (a lane change with no lane beside).
+  int events_failed() const { return events_failed_; }
   /// The lane the ego is on.
   int ego_lane() const;
   const Traffic& traffic() const { return traffic_; }
@@ -78,8 +99,18 @@ class World {
 
  private:
   void SpawnActors();
+  /// Scripted actors of the scenario, added right after the ego; returns their places.
+  std::vector<SpawnSlot> SpawnScriptedActors();
+  int AddVehicle(ActorRole role, const VehicleModel* model, int lane, double s_m, double speed_mps,
+                 double speed_factor, bool external, bool ignore_junctions);
+  void ApplyEvents(double t_s);
   void ReadPhysics();
   void PlanEgo(double dt_s);
+  // Sensing (sim/sensing/world_sensing.cpp).
+  void SetUpSensing(int threads);
+  void Sense(double dt_s);
+  bool PerceivesWithLidar() const;
+  int LeadActorOf(const planning::Blocking& blocking) const;
   void IdmEgoStatus();
   double GroundTruthGap(int lead_actor) const;
   void CheckRedLight(int lane_before, double t_s);
@@ -92,7 +123,15 @@ class World {
   std::vector<VehicleState> vehicles_;
   core::StageProfiler profiler_;
   std::unique_ptr<PlannerEgo> planner_ego_;
+  size_t next_event_ = 0;
+  int events_failed_ = 0;
+  std::map<std::string, int> actor_ids_;  ///< scripted actors by name
   core::Obstacles obstacles_;
+  std::unique_ptr<LidarSensing> sensing_;
+  double sensed_ego_yaw_rad_ = 0.0;  ///< the ego's heading at the last scan
+  int stage_lidar_scene_ = -1;
+  int stage_lidar_ = -1;
+  std::array<int, perception::kStageCount> stage_perception_parts_{};
   EgoStatus ego_status_;
   core::Pose2 ego_target_;
   int stage_perception_ = -1;

@@ -7,12 +7,12 @@
 namespace jointsim::sim {
 namespace {
 
-constexpr double kRouteKeepAheadM = 300.0;     // random goals are chained to keep this much route
-constexpr double kWaypointsBehindM = 4.0;      // waypoints handed to the planner behind the ego
-constexpr double kWaypointsAheadM = 120.0;     // ... and ahead of it
-constexpr double kLimitLookAheadM = 80.0;      // lower limits this far ahead slow the ego early
-constexpr double kLimitDecelMps2 = 2.0;        // ... with this deceleration
-constexpr double kEmergencyDecelMps2 = 2.0;    // needing more than this to stop: full brake
+constexpr double kRouteKeepAheadM = 300.0;   // random goals are chained to keep this much route
+constexpr double kWaypointsBehindM = 4.0;    // waypoints handed to the planner behind the ego
+constexpr double kWaypointsAheadM = 120.0;   // ... and ahead of it
+constexpr double kLimitLookAheadM = 80.0;    // lower limits this far ahead slow the ego early
+constexpr double kLimitDecelMps2 = 2.0;      // ... with this deceleration
+constexpr double kEmergencyDecelMps2 = 2.0;  // needing more than this to stop: full brake
 constexpr size_t kLanesAheadForTraffic = 6;
 constexpr int kGoalTries = 32;
 
@@ -69,9 +69,9 @@ PlannerEgo::PlannerEgo(const Scenario& scenario, const Town& town, const Vehicle
   } else {
     if (ego.goal_lane >= static_cast<int>(town.lanes.size()) ||
         town.lanes[static_cast<size_t>(ego.goal_lane)].kind != LaneKind::kRoad) {
-      throw MakeScenarioError(scenario, "ego.goal_lane",
-                              "no road lane " + std::to_string(ego.goal_lane) + " in town '" +
-                                  town.name + "'");
+      throw MakeScenarioError(
+          scenario, "ego.goal_lane",
+          "no road lane " + std::to_string(ego.goal_lane) + " in town '" + town.name + "'");
     }
     const double length = town.lanes[static_cast<size_t>(ego.goal_lane)].centre.length();
     const double goal_s = ego.goal_s_m >= 0.0 ? std::min(ego.goal_s_m, length) : 0.5 * length;
@@ -97,7 +97,8 @@ void PlannerEgo::ChainRandomGoal() {
     if (l.kind == LaneKind::kRoad) candidates.push_back(l.id);  // its own lane too: a loop
   }
   for (int attempt = 0; attempt < kGoalTries; ++attempt) {
-    const int goal = candidates[goal_rng_.Below(goals_drawn_++, static_cast<uint32_t>(candidates.size()))];
+    const int goal =
+        candidates[goal_rng_.Below(goals_drawn_++, static_cast<uint32_t>(candidates.size()))];
     const double goal_s = 0.5 * town_.lanes[static_cast<size_t>(goal)].centre.length();
     const auto path = LanePath(town_, from, from_s, goal, goal_s);
     if (!path) continue;
@@ -111,7 +112,8 @@ void PlannerEgo::ChainRandomGoal() {
 
 void PlannerEgo::UpdateLanesAhead() {
   lanes_ahead_.clear();
-  for (size_t k = lane_index_; k < route_.lanes.size() && k < lane_index_ + kLanesAheadForTraffic; ++k) {
+  for (size_t k = lane_index_; k < route_.lanes.size() && k < lane_index_ + kLanesAheadForTraffic;
+       ++k) {
     lanes_ahead_.push_back(route_.lanes[k]);
   }
 }
@@ -150,7 +152,9 @@ void PlannerEgo::GeneratePath(const core::Obstacles& obstacles_ego, double stop_
   plan_.path = planning::GeneratePath(input_, planner_config_);
 }
 
-void PlannerEgo::PlanSpeed() { plan_.speed = planning::PlanSpeed(plan_.path, input_, planner_config_); }
+void PlannerEgo::PlanSpeed() {
+  plan_.speed = planning::PlanSpeed(plan_.path, input_, planner_config_);
+}
 
 const core::Pose2& PlannerEgo::Drive(double dt_s) {
   const planning::SpeedResult& speed = plan_.speed;
@@ -159,19 +163,29 @@ const core::Pose2& PlannerEgo::Drive(double dt_s) {
   double stop_gap = INFINITY;
   if (speed.speed_case != planning::SpeedCase::kFree) {
     const auto& blocking = plan_.path.collision.blocking;
-    if (plan_.path.collision.blocked()) stop_gap = blocking.distance_along_path_m - 0.5 * model_.length_m - 1.0;
+    // Room left before the ego's front bumper is d_buffer from what blocks it.
+    if (plan_.path.collision.blocked()) {
+      stop_gap =
+          blocking.distance_along_path_m - 0.5 * model_.length_m - planner_config_.d_buffer_m;
+    }
     if (input_.stop_distance_m) {
       stop_gap = std::min(stop_gap, *input_.stop_distance_m - planner_config_.stop_offset_m);
     }
   }
   const double v = state_.speed_mps;
-  const bool emergency =
-      speed.target_speed_mps < v && v > 0.5 &&
-      v * v / (2.0 * std::max(stop_gap, 0.1)) > kEmergencyDecelMps2 &&
-      speed.speed_case != planning::SpeedCase::kFree;
+  const bool emergency = speed.target_speed_mps < v && v > 0.5 &&
+                         v * v / (2.0 * std::max(stop_gap, 0.1)) > kEmergencyDecelMps2 &&
+                         speed.speed_case != planning::SpeedCase::kFree;
   command_ = controller_.Step(plan_.path.target_pose_ego, speed.target_speed_mps, v, emergency);
   state_ = StepBicycle(state_, model_, command_, bicycle_config_, dt_s);
   return state_.T_world_vehicle;
+}
+
+std::pair<int, double> PlannerEgo::RoutePointAhead(double ahead_m) const {
+  const double s = route_s_m_ + ahead_m;
+  if (s > route_.goal_s_m) return {-1, 0.0};
+  const size_t k = route_.LaneIndexAt(s);
+  return {route_.lanes[k], s - route_.lane_start_m[k]};
 }
 
 void PlannerEgo::SyncPose(const core::Pose2& T_world_ego) {
@@ -182,10 +196,12 @@ void PlannerEgo::SyncPose(const core::Pose2& T_world_ego) {
   const double window_max = route_s_m_ + state_.speed_mps * 0.1 + 3.0;
   double best_s = route_s_m_;
   double best_distance = INFINITY;
-  for (size_t k = lane_index_; k < route_.lanes.size() && route_.lane_start_m[k] <= window_max; ++k) {
+  for (size_t k = lane_index_; k < route_.lanes.size() && route_.lane_start_m[k] <= window_max;
+       ++k) {
     const core::Polyline& line = town_.lanes[static_cast<size_t>(route_.lanes[k])].centre;
     const double start = route_.lane_start_m[k];
-    const auto p = line.ProjectWithin(T_world_ego.translation(), window_min - start, window_max - start);
+    const auto p =
+        line.ProjectWithin(T_world_ego.translation(), window_min - start, window_max - start);
     if (p.distance_m < best_distance) {
       best_distance = p.distance_m;
       best_s = start + p.s_m;

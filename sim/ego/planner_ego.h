@@ -43,6 +43,10 @@ class PlannerEgo {
   int lane() const { return route_.lanes[lane_index_]; }
   double lane_s_m() const { return route_s_m_ - route_.lane_start_m[lane_index_]; }
 
+  /// The lane and arc length on it of the route point `ahead_m` beyond the ego's position, or
+  /// lane -1 when the route is shorter.
+  std::pair<int, double> RoutePointAhead(double ahead_m) const;
+
   /// Route figures (METRICS.md "Route").
   double route_driven_m() const { return route_s_m_ - route_.start_s_m; }
   double route_length_m() const { return route_.length_m(); }

@@ -73,6 +73,26 @@ void RunMetrics::Record(const World& world) {
   if (ego.speed_mps < kStoppedSpeedMps) ego_time_stopped_s_ += dt;
   ++ego_ticks_by_case_[static_cast<int>(status.speed_case)];
   red_light_violations_ += status.entered_on_red ? 1 : 0;
+  if (status.held_by_red) ego_time_held_by_red_s_ += dt;
+  if (status.blocking_actor >= 0)
+    min_blocking_gap_m_ = std::min(min_blocking_gap_m_, status.blocking_gap_m);
+  // Clearance: the least distance between the ego's footprint and any other vehicle's.
+  const core::OrientedBox ego_box{ego.T_world_vehicle.translation(), ego.T_world_vehicle.yaw_rad,
+                                  world.actors()[0].model->length_m,
+                                  world.actors()[0].model->width_m};
+  for (size_t i = 1; i < vehicles.size(); ++i) {
+    const double centre_distance =
+        (vehicles[i].T_world_vehicle.translation() - ego_box.centre).norm();
+    if (centre_distance - 10.0 > min_clearance_m_) continue;  // no vehicle is longer than 2 x 5 m
+    const VehicleModel& m = *world.actors()[i].model;
+    const core::OrientedBox box{vehicles[i].T_world_vehicle.translation(),
+                                vehicles[i].T_world_vehicle.yaw_rad, m.length_m, m.width_m};
+    const double clearance = core::BoxDistance(ego_box, box);
+    if (clearance < min_clearance_m_) {
+      min_clearance_m_ = clearance;
+      min_clearance_actor_ = static_cast<int>(i);
+    }
+  }
   if (status.lead_actor >= 0) {
     const double gap = status.gap_m;
     following_m_.push_back(gap);
@@ -149,9 +169,10 @@ nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
     route["kind"] = planner->random_goals() ? "random goals" : "fixed goal";
     route["driven_m"] = planner->route_driven_m();
     route["goals_reached"] = planner->goals_reached();
-    route["completion_pct"] = planner->random_goals()
-                                  ? Json(nullptr)
-                                  : Json(100.0 * planner->route_driven_m() / planner->route_length_m());
+    route["completion_pct"] =
+        planner->random_goals()
+            ? Json(nullptr)
+            : Json(100.0 * planner->route_driven_m() / planner->route_length_m());
   } else {
     route["kind"] = "lane following (idm)";
     route["driven_m"] = ego_distance_m_;
@@ -159,6 +180,16 @@ nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
     route["completion_pct"] = nullptr;
   }
   ego["route"] = route;
+  ego["time_held_by_red_s"] = ego_time_held_by_red_s_;
+  Json safety;
+  safety["min_gap_m"] =
+      std::isfinite(min_blocking_gap_m_) ? Json(min_blocking_gap_m_) : Json(nullptr);
+  safety["min_clearance_m"] =
+      std::isfinite(min_clearance_m_) ? Json(min_clearance_m_) : Json(nullptr);
+  safety["min_clearance_actor"] = min_clearance_actor_;
+  safety["d_buffer_m"] = sc.planner.d_buffer_m;
+  safety["events_failed"] = world.events_failed();
+  j["safety"] = safety;
   j["ego"] = ego;
 
   Json following = Summary(following_m_, "m");

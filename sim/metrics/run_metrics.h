@@ -2,6 +2,7 @@
 // The run's deterministic figures (METRICS.md "Planning and safety" and the traffic figures),
 // accumulated after every tick and written as metrics.json. Wall-clock times never enter here.
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -42,6 +43,10 @@ class RunMetrics {
   double ego_time_stopped_s_ = 0.0;
   int64_t ego_ticks_by_case_[kEgoCaseCount] = {};
   int red_light_violations_ = 0;
+  double ego_time_held_by_red_s_ = 0.0;
+  double min_blocking_gap_m_ = INFINITY;
+  double min_clearance_m_ = INFINITY;
+  int min_clearance_actor_ = -1;
   Eigen::Vector2d ego_last_position_ = Eigen::Vector2d::Zero();
   double ego_last_speed_ = 0.0;
   double ego_last_accel_ = 0.0;

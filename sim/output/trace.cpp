@@ -22,13 +22,14 @@ void TraceWriter::Append(const World& world) {
 
   char row[320];
   const auto rest = [&](int n) { return sizeof row - static_cast<size_t>(n); };
-  int n = std::snprintf(row, sizeof row, "%.2f,%.4f,%.4f,%.5f,%.4f,%.4f,%s,", world.time_s(),
-                        ego.T_world_vehicle.x_m, ego.T_world_vehicle.y_m,
-                        ego.T_world_vehicle.yaw_rad, ego.speed_mps, st.target_speed_mps,
-                        EgoCaseName(st.speed_case));
+  int n =
+      std::snprintf(row, sizeof row, "%.2f,%.4f,%.4f,%.5f,%.4f,%.4f,%s,", world.time_s(),
+                    ego.T_world_vehicle.x_m, ego.T_world_vehicle.y_m, ego.T_world_vehicle.yaw_rad,
+                    ego.speed_mps, st.target_speed_mps, EgoCaseName(st.speed_case));
   if (st.lead_actor >= 0) {
     const double closing = ego.speed_mps - st.lead_speed_mps;
-    n += std::snprintf(row + n, rest(n), "%d,%.4f,%.4f,", st.lead_actor, st.lead_speed_mps, st.gap_m);
+    n += std::snprintf(row + n, rest(n), "%d,%.4f,%.4f,", st.lead_actor, st.lead_speed_mps,
+                       st.gap_m);
     n += ego.speed_mps > 1.0 ? std::snprintf(row + n, rest(n), "%.4f,", st.gap_m / ego.speed_mps)
                              : std::snprintf(row + n, rest(n), ",");
     n += closing > 0.1 ? std::snprintf(row + n, rest(n), "%.4f,", st.gap_m / closing)

@@ -10,18 +10,20 @@
 #include <vector>
 
 #include "control/vehicle_controller.h"
+#include "perception/pipeline.h"
 #include "planning/planner_config.h"
+#include "sim/lidar/lidar_config.h"
 #include "sim/town/town.h"
 
 namespace jointsim::sim {
 
 /// Intelligent Driver Model parameters (Treiber et al. 2000).
 struct IdmConfig {
-  double time_headway_s = 1.5;     ///< T
-  double min_gap_m = 2.0;          ///< s0, bumper to bumper at standstill
-  double max_accel_mps2 = 1.5;     ///< a
-  double comfort_decel_mps2 = 2.5; ///< b
-  double exponent = 4.0;           ///< delta
+  double time_headway_s = 1.5;      ///< T
+  double min_gap_m = 2.0;           ///< s0, bumper to bumper at standstill
+  double max_accel_mps2 = 1.5;      ///< a
+  double comfort_decel_mps2 = 2.5;  ///< b
+  double exponent = 4.0;            ///< delta
 };
 
 struct TrafficConfig {
@@ -30,31 +32,65 @@ struct TrafficConfig {
   std::vector<std::string> models = {"sedan", "hatchback", "suv", "van", "truck"};
   double speed_factor_min = 0.85;  ///< desired speed = factor × posted limit, factor uniform
   double speed_factor_max = 1.0;
-  double spawn_gap_m = 15.0;       ///< minimum centre distance between spawned vehicles on a lane
+  double spawn_gap_m = 15.0;  ///< minimum centre distance between spawned vehicles on a lane
   IdmConfig idm;
 };
 
 struct EgoConfig {
   std::string model = "sedan";
   std::string driver = "planner";  ///< planner (the paper's local planner + PID) or idm
-  int spawn_lane = -1;         ///< road lane id; -1: chosen from the seed
-  double spawn_s_m = -1.0;     ///< arc length on that lane; -1: chosen (middle of the lane)
+  int spawn_lane = -1;             ///< road lane id; -1: chosen from the seed
+  double spawn_s_m = -1.0;         ///< arc length on that lane; -1: chosen (middle of the lane)
   double initial_speed_mps = 0.0;
-  double speed_factor = 1.0;   ///< idm driver: desired speed = factor × posted limit
+  double speed_factor = 1.0;  ///< idm driver: desired speed = factor × posted limit
   /// planner driver: the route's goal. -1: random goals chained for as long as the run lasts.
   int goal_lane = -1;
   double goal_s_m = -1.0;  ///< on goal_lane; -1: its middle
 };
 
-/// Where the planner's obstacles come from.
+/// Where the planner's obstacles come from, and the lidar perception pipeline's parameters.
 struct PerceptionConfig {
-  std::string source = "ground_truth";  ///< ground_truth (lidar arrives with the lidar issue)
-  double sensing_range_m = 60.0;        ///< ground truth: vehicles whose centre is this close
+  /// ground_truth: every vehicle within sensing_range_m; lidar: the confirmed tracks of the
+  /// perception pipeline on the lidar cloud (the lidar's parameters are Scenario::lidar).
+  std::string source = "ground_truth";
+  double sensing_range_m = 60.0;  ///< ground truth: vehicles whose centre is this close
+  /// lidar: the planner receives the perception output of this many ticks earlier (0: the
+  /// current tick's), a deterministic model of the paper's asynchronous nodes.
+  int latency_ticks = 0;
+  perception::PipelineConfig pipeline;  ///< lidar: the perception stages (perception/pipeline.h)
+};
+
+/// A scripted vehicle (DESIGN.md "actors"): a lead car, a stopped car, a cut-in or crossing car.
+struct ActorConfig {
+  std::string name;
+  std::string model = "sedan";
+  /// Placed ahead_of_ego_m along the ego's route (centre to centre), on the lane beside the
+  /// route's when side is "left"/"right"; or, with lane >= 0, at s_m on that lane.
+  double ahead_of_ego_m = -1.0;
+  std::string side = "none";  ///< none, left, right
+  int lane = -1;
+  double s_m = 0.0;
+  double speed_mps = 0.0;         ///< initial and held speed until an event changes it
+  bool ignore_junctions = false;  ///< drives through junctions without yielding
+  int line = 0;
+};
+
+/// A change of an actor's behaviour at a time (DESIGN.md "events").
+struct EventConfig {
+  double at_s = 0.0;
+  std::string actor;
+  std::string action;         ///< set_speed, brake, change_lane
+  double speed_mps = 0.0;     ///< set_speed: the new target
+  double accel_mps2 = 1.5;    ///< set_speed: toward a higher speed
+  double decel_mps2 = 3.0;    ///< set_speed / brake: toward a lower speed (brake: to a stop)
+  std::string side = "left";  ///< change_lane
+  double duration_s = 3.0;    ///< change_lane
+  int line = 0;
 };
 
 struct OutputConfig {
-  std::string dir;            ///< empty: out/<name>
-  bool trace = true;          ///< write trace.csv
+  std::string dir;    ///< empty: out/<name>
+  bool trace = true;  ///< write trace.csv
 };
 
 /// One `expect:` entry: a metrics.json key (dotted path) and its bounds.
@@ -80,7 +116,15 @@ struct Scenario {
   TownConfig town;
   TrafficConfig traffic;
   EgoConfig ego;
+  std::vector<ActorConfig> actors;
+  std::vector<EventConfig> events;
   PerceptionConfig perception;
+  /// The lidar. It runs when perception.source is lidar or when a `lidar:` block is written
+  /// (with ground truth driving the planner, the cloud is still there for evaluation and
+  /// --save-clouds); otherwise no lidar scene is built at all.
+  LidarConfig lidar;
+  bool lidar_block = false;  ///< the file (or an override) has a `lidar:` key
+  bool UsesLidar() const { return lidar_block || perception.source == "lidar"; }
   /// The local planner's parameters (the ego's size and dt are taken from the ego model and
   /// the scenario's dt_s, not from here).
   planning::PlannerConfig planner;

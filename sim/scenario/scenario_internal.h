@@ -36,8 +36,14 @@ std::vector<OverrideOrigin> OverrideOrigins(const std::vector<Override>& overrid
 /// ranges checked, marks recorded in context.marks.
 void ReadScenario(const ReadContext& context, const YAML::Node& root, Scenario& scenario);
 
+/// Scripted actors and their events (scenario_actors.cpp); events need the actors read first.
+void ReadActors(const ReadContext& context, const Field& field, std::vector<ActorConfig>& actors);
+void ReadEvents(const ReadContext& context, const Field& field, const std::vector<ActorConfig>& actors,
+                std::vector<EventConfig>& events);
+
 /// The module sections (scenario_modules.cpp).
 void ReadPerception(const ReadContext& context, const Field& field, PerceptionConfig& perception);
+void ReadLidar(const ReadContext& context, const Field& field, LidarConfig& lidar);
 void ReadPlanner(const ReadContext& context, const Field& field, planning::PlannerConfig& planner);
 void ReadControl(const ReadContext& context, const Field& field, control::ControllerConfig& control);
 

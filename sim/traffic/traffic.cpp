@@ -130,6 +130,7 @@ void Traffic::AddDriver(const DriverSpec& spec) {
   d.speed_factor = spec.speed_factor;
   d.path = {spec.lane_id};
   d.external = spec.external;
+  d.ignore_junctions = spec.ignore_junctions;
   drivers_.push_back(d);
   DriverStatus st;
   st.actor_id = spec.actor_id;
@@ -155,7 +156,14 @@ void Traffic::ExtendPath(size_t i) {
     if (last.successors.empty()) break;  // the town tests forbid dead ends
     const uint64_t counter = (static_cast<uint64_t>(status_[i].actor_id) << 32) | d.choices++;
     const auto n = static_cast<uint32_t>(last.successors.size());
-    const int next = last.successors[route_rng_.Below(counter, n)];
+    int next = last.successors[route_rng_.Below(counter, n)];
+    if (d.scripted) {
+      // Scripted actors go straight through junctions where they can: a scenario places them
+      // to meet the ego, so their way must not depend on the seed.
+      for (int succ : last.successors) {
+        if (town_.lanes[static_cast<size_t>(succ)].turn == TurnKind::kStraight) next = succ;
+      }
+    }
     d.path.push_back(next);
     remaining += town_.lanes[static_cast<size_t>(next)].centre.length();
   }
@@ -236,7 +244,7 @@ void Traffic::GrantJunctions(double t_s) {
     Driver& d = drivers_[i];
     const Lane& lane = town_.lanes[static_cast<size_t>(d.path[0])];
     if (lane.kind != LaneKind::kRoad || lane.junction_id < 0 || d.path.size() < 2) continue;
-    if (d.granted_connector >= 0) continue;
+    if (d.granted_connector >= 0 || d.ignore_junctions) continue;
     const auto& occ = occupancy_[static_cast<size_t>(d.path[0])];
     // First in lane: no driver of this lane ahead of it.
     bool first = true;
@@ -302,6 +310,7 @@ bool Traffic::SignalAllows(size_t i, double t_s) const {
 
 bool Traffic::MustStopAtLine(size_t i) const {
   const Driver& d = drivers_[i];
+  if (d.ignore_junctions) return false;
   const Lane& lane = town_.lanes[static_cast<size_t>(d.path[0])];
   return lane.kind == LaneKind::kRoad && lane.junction_id >= 0 && d.path.size() > 1 &&
          d.granted_connector != d.path[1];
@@ -350,6 +359,22 @@ void Traffic::ComputeAcceleration(size_t i, double t_s) {
       a = a_follow;
       if (leader.gap_m < std::max(kFollowingRangeM, 3.0 * v)) st.drive_case = DriveCase::kFollowing;
     }
+  }
+
+  if (d.scripted) {
+    // The script replaces the free-road term; following and stop lines still bind.
+    const double dv = d.script.target_speed_mps - v;
+    const double a_script = dv >= 0.0 ? std::min(d.script.accel_mps2, dv / dt_s_)
+                                      : std::max(-d.script.decel_mps2, dv / dt_s_);
+    a = leader.driver >= 0
+            ? std::min(a_script, IdmAcceleration(idm_, v, std::max(d.script.target_speed_mps, 0.1),
+                                                 leader.gap_m, st.leader_speed_mps))
+            : a_script;
+    st.desired_speed_mps = d.script.target_speed_mps;
+    st.accel_mps2 = std::clamp(a, -std::max(d.model->max_decel_mps2, d.script.decel_mps2),
+                               d.model->max_accel_mps2);
+    st.held_by_red = false;
+    return;
   }
 
   // Slow down ahead of lanes with a lower cap (curves, lower limits): constant deceleration
@@ -409,6 +434,72 @@ void Traffic::Integrate(size_t i, double dt_s) {
   const Lane& lane = town_.lanes[static_cast<size_t>(d.path[0])];
   const Eigen::Vector2d p = lane.centre.PointAt(st.s_m);
   st.T_world_vehicle = {p.x(), p.y(), lane.centre.HeadingAt(st.s_m)};
+  if (d.change_to >= 0) AdvanceLaneChange(i, dt_s);
+}
+
+void Traffic::AdvanceLaneChange(size_t i, double dt_s) {
+  Driver& d = drivers_[i];
+  DriverStatus& st = status_[i];
+  d.change_progress = std::min(1.0, d.change_progress + dt_s / d.change_duration_s);
+  const core::Polyline& target = town_.lanes[static_cast<size_t>(d.change_to)].centre;
+  const Eigen::Vector2d here = st.T_world_vehicle.translation();
+  const auto on_target = target.Project(here);
+  // Smoothstep blend from the current lane to the target: zero lateral speed at both ends.
+  const double w = d.change_progress * d.change_progress * (3.0 - 2.0 * d.change_progress);
+  const Eigen::Vector2d there = target.PointAt(on_target.s_m);
+  const Eigen::Vector2d p = (1.0 - w) * here + w * there;
+  const double dw = 6.0 * d.change_progress * (1.0 - d.change_progress) / d.change_duration_s;
+  const double lateral_speed = -on_target.lateral_m * dw;  // toward the target lane
+  const double heading =
+      st.T_world_vehicle.yaw_rad + std::atan2(lateral_speed, std::max(st.speed_mps, 0.5));
+  st.T_world_vehicle = {p.x(), p.y(), core::WrapAngle(heading)};
+  if (d.change_progress >= 1.0) {
+    d.previous_lane = d.path[0];
+    d.path.assign(1, d.change_to);
+    st.s_m = on_target.s_m;
+    st.lane_id = d.change_to;
+    d.change_to = -1;
+    ExtendPath(i);
+  }
+}
+
+void Traffic::SetSpeedScript(int driver, const SpeedScript& script) {
+  Driver& d = drivers_[static_cast<size_t>(driver)];
+  const bool replan = !d.scripted;
+  d.scripted = true;
+  d.script = script;
+  if (replan) {
+    d.path.resize(1);  // plan again with the straight-through preference
+    ExtendPath(static_cast<size_t>(driver));
+  }
+}
+
+int Traffic::NeighbourLane(int lane_id, int side) const {
+  const Lane& lane = town_.lanes[static_cast<size_t>(lane_id)];
+  if (lane.kind != LaneKind::kRoad) return -1;
+  const Eigen::Vector2d start = lane.centre.points().front();
+  const double heading = lane.centre.HeadingAt(0.0);
+  for (const Lane& other : town_.lanes) {
+    if (other.kind != LaneKind::kRoad || other.road_id != lane.road_id || other.id == lane.id)
+      continue;
+    if (std::abs(core::WrapAngle(other.centre.HeadingAt(0.0) - heading)) > 0.2) continue;
+    const auto p = lane.centre.Project(other.centre.points().front());
+    if (std::abs(p.lateral_m - side * lane.width_m) < 0.5 &&
+        (other.centre.points().front() - start).norm() < 2.0 * lane.width_m) {
+      return other.id;
+    }
+  }
+  return -1;
+}
+
+bool Traffic::StartLaneChange(int driver, int side, double duration_s) {
+  Driver& d = drivers_[static_cast<size_t>(driver)];
+  const int to = NeighbourLane(d.path[0], side);
+  if (to < 0) return false;
+  d.change_to = to;
+  d.change_progress = 0.0;
+  d.change_duration_s = duration_s;
+  return true;
 }
 
 void Traffic::SetExternalState(int driver, const std::vector<int>& lanes_ahead, double s_m,
@@ -433,6 +524,7 @@ double Traffic::StopLineDistance(int driver) const {
 }
 
 void Traffic::Step(double t_s, double dt_s) {
+  dt_s_ = dt_s;
   BuildOccupancy();
   ReleaseGrants(t_s);
   GrantJunctions(t_s);

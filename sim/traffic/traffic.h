@@ -26,6 +26,17 @@ struct DriverSpec {
   /// Driven from outside (the planner-driven ego): traffic neither accelerates nor moves it,
   /// but keeps it in the lanes' occupancy (so others follow it) and in junction reservations.
   bool external = false;
+  /// Scripted actors: drives through junctions without asking (a red-light runner or a car
+  /// that does not yield), so the ego must cope on its own.
+  bool ignore_junctions = false;
+};
+
+/// A scripted speed: reach target_speed with the given acceleration or deceleration, then hold
+/// it (car following still applies, so a scripted car does not drive into its own leader).
+struct SpeedScript {
+  double target_speed_mps = 0.0;
+  double accel_mps2 = 1.5;
+  double decel_mps2 = 3.0;
 };
 
 /// What binds a driver's acceleration this tick.
@@ -65,6 +76,14 @@ class Traffic {
   void SetExternalState(int driver, const std::vector<int>& lanes_ahead, double s_m,
                         double speed_mps, const core::Pose2& T_world_vehicle);
 
+  /// Scripted actors (events): a speed to reach, or a lane change to the neighbouring lane of
+  /// the same direction over duration_s (side: +1 left, -1 right). Returns false when there
+  /// is no such neighbour lane.
+  void SetSpeedScript(int driver, const SpeedScript& script);
+  bool StartLaneChange(int driver, int side, double duration_s);
+  /// The road lane beside `lane` in the same direction (side +1 left, -1 right), or -1.
+  int NeighbourLane(int lane, int side) const;
+
   /// Distance from the driver's front bumper to the stop line it may not pass (a red light or
   /// a junction not granted to it yet), or a negative value when there is none.
   double StopLineDistance(int driver) const;
@@ -91,6 +110,13 @@ class Traffic {
     int granted_connector = -1;  ///< connector reserved at the next/current junction
     int64_t request_tick = -1;   ///< tick of the first request at the next junction
     bool external = false;
+    bool ignore_junctions = false;
+    bool scripted = false;
+    SpeedScript script;
+    // A lane change in progress: from path[0] toward change_to, progress in [0, 1].
+    int change_to = -1;
+    double change_progress = 0.0;
+    double change_duration_s = 3.0;
   };
   struct Occupant {
     double s_m;
@@ -115,6 +141,7 @@ class Traffic {
   double DistanceToStopLine(size_t driver) const;
   void ComputeAcceleration(size_t driver, double t_s);
   void Integrate(size_t driver, double dt_s);
+  void AdvanceLaneChange(size_t driver, double dt_s);
 
   const Town& town_;
   IdmConfig idm_;
@@ -128,6 +155,7 @@ class Traffic {
   std::vector<size_t> requesters_;                ///< scratch
   std::vector<int> blocked_;                      ///< scratch: connectors waited for, per junction
   int64_t tick_ = 0;
+  double dt_s_ = 0.05;
 };
 
 }  // namespace jointsim::sim

@@ -31,3 +31,17 @@ TEST(BoxesOverlap, SeparatedTouchingAndRotated) {
 
 }  // namespace
 }  // namespace jointsim::core
+
+namespace jointsim::core {
+namespace {
+
+TEST(BoxDistance, GapsAndOverlap) {
+  const OrientedBox a{{0.0, 0.0}, 0.0, 4.0, 2.0};
+  EXPECT_DOUBLE_EQ(BoxDistance(a, {{7.0, 0.0}, 0.0, 4.0, 2.0}), 3.0);  // bumper to bumper
+  EXPECT_DOUBLE_EQ(BoxDistance(a, {{0.0, 3.5}, 0.0, 4.0, 2.0}), 1.5);  // side by side
+  EXPECT_NEAR(BoxDistance(a, {{5.0, 4.0}, 0.0, 2.0, 2.0}), std::hypot(2.0, 2.0), 1e-12);  // corners
+  EXPECT_DOUBLE_EQ(BoxDistance(a, {{1.0, 0.5}, 0.3, 4.0, 2.0}), 0.0);  // overlapping
+}
+
+}  // namespace
+}  // namespace jointsim::core

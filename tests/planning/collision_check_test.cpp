@@ -90,16 +90,16 @@ TEST(CollisionCheck, BoxBeyondTheHorizonDoesNotCut) {
 
 TEST(CollisionCheck, BoxBehindDoesNotCutEvenWhenItsExtensionReachesAhead) {
   // Entirely behind the ego's rear (x < -4.69 / 2): ignored, although it drives at us at
-  // 10 m/s and its extension reaches x = 4.25.
+  // 10 m/s and its extension (t_est 2 s) reaches x = 14.25.
   const CollisionResult behind = Check({Car(5, -8.0, 0.0, 0.0, {10.0, 0.0})});
   EXPECT_FALSE(behind.blocked());
   EXPECT_TRUE(behind.bounds.empty());
   // Not entirely behind (its front at -0.75): checked. Its extended box holds the path's
-  // start, so, as in Algorithm 2, the first crossing is its extended leading edge at x = 9.25,
+  // start, so, as in Algorithm 2, the first crossing is its extended leading edge at x = 19.25,
   // and it is a lead vehicle driving our way.
   const CollisionResult close = Check({Car(5, -3.0, 0.0, 0.0, {10.0, 0.0})});
   ASSERT_TRUE(close.blocked());
-  EXPECT_NEAR(close.blocking.distance_along_path_m, 9.25, 1e-9);
+  EXPECT_NEAR(close.blocking.distance_along_path_m, 19.25, 1e-9);
   EXPECT_TRUE(close.blocking.is_lead);
 }
 
@@ -144,7 +144,7 @@ TEST(CollisionCheck, OncomingCarIsAnObstacleAndSlowLeadIsNot) {
   const CollisionResult oncoming = Check({Car(3, 25.0, 0.0, core::kPi, {-6.0, 0.0})});
   ASSERT_TRUE(oncoming.blocked());
   EXPECT_FALSE(oncoming.blocking.is_lead);
-  EXPECT_NEAR(oncoming.blocking.distance_along_path_m, 25.0 - 2.25 - 6.0, 1e-9);
+  EXPECT_NEAR(oncoming.blocking.distance_along_path_m, 25.0 - 2.25 - 6.0 * 2.0, 1e-9);  // t_est 2 s
   const CollisionResult crawling = Check({Car(4, 20.0, 0.0, 0.0, {0.3, 0.0})});
   ASSERT_TRUE(crawling.blocked());
   EXPECT_FALSE(crawling.blocking.is_lead);  // 0.3 m/s < lead_min_speed_mps

@@ -52,8 +52,14 @@ TEST(SpeedPlanner, FreeRoadCappedByTheLimit) {
   EXPECT_NEAR(r.target_speed_mps, 8.125, kTol);
 }
 
+PlannerConfig Comfort35() {
+  PlannerConfig config;
+  config.comfort_decel_mps2 = 3.5;  // the arithmetic below was worked with 3.5 m/s^2
+  return config;
+}
+
 TEST(SpeedPlanner, ObstacleCase) {
-  const PlannerConfig config;
+  const PlannerConfig config = Comfort35();
   // v = 8: d_brake = 64 / 6.86, d_safe = d_brake + 5; v_obs = 3 + (30 - d_safe) / d_safe * 3.
   const double d_safe = 64.0 / kTwoMuG + 5.0;
   const double v_obs = 3.0 + (30.0 - d_safe) / d_safe * 3.0;  // 6.2808
@@ -70,7 +76,7 @@ TEST(SpeedPlanner, ObstacleCase) {
 }
 
 TEST(SpeedPlanner, FollowingCase) {
-  const PlannerConfig config;  // w 6, dt 0.05
+  const PlannerConfig config = Comfort35();  // w 6, dt 0.05
   // v = 8, lead at 7 m/s, 15 m ahead: v_platoon = 7 + 6 (15 - d_safe) 0.05 = 7.2012.
   const double d_safe = 64.0 / kTwoMuG + 5.0;
   const double v_platoon = 7.0 + 6.0 * (15.0 - d_safe) * 0.05;
@@ -101,7 +107,7 @@ TEST(SpeedPlanner, StopCase) {
   EXPECT_EQ(r.speed_case, SpeedCase::kStop);
   EXPECT_NEAR(*r.v_stop_mps, std::sqrt(4.0 * 8.65), kTol);
   EXPECT_NEAR(r.target_speed_mps, std::sqrt(4.0 * 8.65), kTol);
-  EXPECT_NEAR(r.v_safe_mps, std::sqrt(7.0 * 8.65), kTol);
+  EXPECT_NEAR(r.v_safe_mps, std::sqrt(4.0 * 8.65), kTol);  // comfort 2.0 to the same point
   // At and past the stop point the target is zero.
   EXPECT_NEAR(StopSpeed(3.35, config), 0.0, kTol);
   EXPECT_NEAR(StopSpeed(1.0, config), 0.0, kTol);
@@ -158,7 +164,9 @@ TEST(SpeedPlanner, ReachableSpeedClampedIntoInitAndMax) {
 }
 
 TEST(SpeedPlanner, SafeStoppingCap) {
-  const PlannerConfig config;  // comfort 3.5, buffer 5
+  // The default comfort deceleration, 2.0 m/s^2: sqrt(2 x 2 x (10 - 5)).
+  EXPECT_NEAR(SafeStoppingSpeed(10.0 - 5.0, PlannerConfig{}), std::sqrt(20.0), kTol);
+  const PlannerConfig config = Comfort35();  // comfort 3.5, buffer 5
   // v = 9, lead at 9 m/s only 10 m ahead: v_platoon = 9 + 0.3 (10 - 16.81) = 6.957, but the
   // ego could not stop within 10 - 5 m from that: the cap sqrt(2 * 3.5 * 5) = 5.916 binds.
   const double d_safe = 81.0 / kTwoMuG + 5.0;

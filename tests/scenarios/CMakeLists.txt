@@ -27,7 +27,7 @@ endforeach()
 
 # Determinism: the same scenario run twice (1 and 2 threads) writes identical metrics.json and
 # trace.csv, state_hash included.
-foreach(stem town01_traffic_short town10_traffic_short)
+foreach(stem town01_traffic_short town10_traffic_short lidar_town01_short)
   add_test(NAME scenario_determinism_${stem}
     COMMAND ${CMAKE_COMMAND}
       -DJOINTSIM=$<TARGET_FILE:jointsim>

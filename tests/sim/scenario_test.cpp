@@ -229,6 +229,75 @@ TEST_F(ScenarioTest, MissingFile) {
   EXPECT_THROW(LoadScenario(dir_.string()), ScenarioError);  // a directory
 }
 
+TEST_F(ScenarioTest, LidarAndPerceptionKeys) {
+  const Scenario plain = Load("name: x\n");
+  EXPECT_FALSE(plain.UsesLidar());  // no lidar block, ground truth: no lidar scene at all
+  EXPECT_EQ(plain.perception.source, "ground_truth");
+
+  const Scenario defaults = Load("name: x\nlidar:\n");
+  EXPECT_TRUE(defaults.lidar_block);
+  EXPECT_TRUE(defaults.UsesLidar());  // runs for evaluation and clouds
+  EXPECT_EQ(defaults.lidar.pattern, BeamPatternKind::kHdl64e);
+  EXPECT_EQ(defaults.lidar.columns, 1042);
+
+  const Scenario s = Load(R"yaml(name: x
+perception:
+  source: lidar
+  latency_ticks: 2
+  voxel: {voxel_size_m: 0.2}
+  dbscan: {eps_m: 0.7, min_points: 4, use_z: false}
+  tracker: {confirm_hits: 2, gate_m: 3}
+lidar:
+  pattern: uniform
+  channels: 32
+  upper_fov_deg: 10
+  lower_fov_deg: -30
+  columns: 900
+  max_range_m: 80
+  min_range_m: 1.5
+  mount_x_m: 0.5
+  mount_y_m: -0.1
+  mount_z_m: 2.2
+  mount_yaw_rad: 0.01
+  range_stddev_m: 0.03
+  dropout_rate: 0.1
+  intensity_dropoff: {enabled: true, limit: 0.7, zero_intensity_drop: 0.5}
+  attenuation_per_m: 0.006
+)yaml");
+  EXPECT_FALSE(s.lidar_block && s.perception.source != "lidar");
+  EXPECT_TRUE(s.UsesLidar());
+  EXPECT_EQ(s.perception.latency_ticks, 2);
+  EXPECT_EQ(s.perception.pipeline.voxel.voxel_size_m, 0.2);
+  EXPECT_EQ(s.perception.pipeline.dbscan.eps_m, 0.7);
+  EXPECT_EQ(s.perception.pipeline.dbscan.min_points, 4);
+  EXPECT_FALSE(s.perception.pipeline.dbscan.use_z);
+  EXPECT_EQ(s.perception.pipeline.tracker.confirm_hits, 2);
+  EXPECT_EQ(s.perception.pipeline.tracker.gate_m, 3.0);
+  const LidarConfig& l = s.lidar;
+  EXPECT_EQ(l.pattern, BeamPatternKind::kUniform);
+  EXPECT_EQ(l.channels, 32);
+  EXPECT_EQ(l.upper_fov_deg, 10.0);
+  EXPECT_EQ(l.lower_fov_deg, -30.0);
+  EXPECT_EQ(l.columns, 900);
+  EXPECT_EQ(l.max_range_m, 80.0);
+  EXPECT_EQ(l.min_range_m, 1.5);
+  EXPECT_EQ(l.mount_x_m, 0.5);
+  EXPECT_EQ(l.mount_y_m, -0.1);
+  EXPECT_EQ(l.mount_z_m, 2.2);
+  EXPECT_EQ(l.mount_yaw_rad, 0.01);
+  EXPECT_EQ(l.range_stddev_m, 0.03);
+  EXPECT_EQ(l.dropout_rate, 0.1);
+  EXPECT_TRUE(l.intensity_dropoff.enabled);
+  EXPECT_EQ(l.intensity_dropoff.limit, 0.7);
+  EXPECT_EQ(l.intensity_dropoff.zero_intensity_drop, 0.5);
+  EXPECT_EQ(l.attenuation_per_m, 0.006);
+  EXPECT_EQ(s.MarkOf("lidar.columns").line, 13);
+  // An override switches the lidar on with defaults.
+  EXPECT_TRUE(Load("name: x\n", {"lidar={}"}).lidar_block);
+  EXPECT_EQ(LoadError("name: x\n", {"lidar.columns=0"}),
+            "--set lidar.columns=0: key 'lidar.columns': columns must be in [1, 36000], got 0");
+}
+
 struct ErrorCase {
   const char* yaml;
   const char* expected;  ///< substring of the message, after the temporary folder
@@ -243,9 +312,36 @@ const ErrorCase kErrorCases[] = {
     {"name: x\nspeed: 3\n", "bad.yaml:2:1: key 'speed': unknown key (allowed keys: name, seed, "},
     {"name: x\ntraffic:\n  idm:\n    delta: 4\n",
      "bad.yaml:4:5: key 'traffic.idm.delta': unknown key (allowed keys: time_headway_s, "},
-    {"name: x\nlidar:\n  pattern: hdl64e\n",
-     "bad.yaml:2:1: key 'lidar': is not supported by this build yet"},
-    {"name: x\nevents: []\n", "bad.yaml:2:1: key 'events': is not supported by this build yet"},
+    {"name: x\nlidar:\n  pattern: vlp16\n",
+     "bad.yaml:3:3: key 'lidar.pattern': unknown pattern 'vlp16' (allowed: hdl64e, uniform)"},
+    {"name: x\nlidar:\n  range_m: 80\n",
+     "bad.yaml:3:3: key 'lidar.range_m': unknown key (allowed keys: pattern, channels, "},
+    {"name: x\nlidar:\n  columns: 0\n",
+     "bad.yaml:3:3: key 'lidar.columns': columns must be in [1, 36000], got 0"},
+    {"name: x\nlidar:\n  max_range_m: 50\n  min_range_m: 60\n",
+     "bad.yaml:4:3: key 'lidar.min_range_m': min_range_m = 60: must be in [0, max_range_m)"},
+    {"name: x\nlidar:\n  pattern: uniform\n  upper_fov_deg: -30\n",
+     "bad.yaml:4:3: key 'lidar.upper_fov_deg': upper_fov_deg = -30: must be above lower_fov_deg"},
+    {"name: x\nlidar:\n  intensity_dropoff: {enabled: yes, limit: 2}\n",
+     "bad.yaml:3:37: key 'lidar.intensity_dropoff.limit': limit must be in [0, 1], got 2"},
+    {"name: x\nperception:\n  source: camera\n",
+     "bad.yaml:3:3: key 'perception.source': unknown source 'camera' (allowed: ground_truth, "
+     "lidar)"},
+    {"name: x\nperception:\n  latency_ticks: -1\n",
+     "bad.yaml:3:3: key 'perception.latency_ticks': latency_ticks must be in [0, 1000], got -1"},
+    {"name: x\nperception:\n  dbscan: {eps_m: 0}\n",
+     "bad.yaml:3:12: key 'perception.dbscan.eps_m': eps_m must be in [0.01, 10], got 0"},
+    {"name: x\nperception:\n  tracker: {confirm_hits: 0}\n",
+     "bad.yaml:3:13: key 'perception.tracker.confirm_hits': confirm_hits must be in [1, 1000]"},
+    {"name: x\nrender: {}\n", "bad.yaml:2:1: key 'render': is not supported by this build yet"},
+    {"name: x\nactors:\n  - {name: a, ahead_of_ego_m: 10, speed: 3}\n",
+     "bad.yaml:3:35: key 'actors.0.speed': unknown key (allowed keys: name, model"},
+    {"name: x\nactors:\n  - {name: a}\n",
+     "bad.yaml:3:5: key 'actors.0': an actor needs exactly one of ahead_of_ego_m and lane"},
+    {"name: x\nactors:\n  - {name: a, lane: 3}\nevents:\n  - {at_s: 1, actor: b, action: brake}\n",
+     "bad.yaml:5:15: key 'events.0.actor': no actor named 'b'"},
+    {"name: x\nactors:\n  - {name: a, lane: 3}\nevents:\n  - {at_s: 1, actor: a, action: fly}\n",
+     "bad.yaml:5:25: key 'events.0.action': unknown value 'fly' (allowed: set_speed, brake, "},
     {"name: x\nplanner:\n  f_safe: 0\n", "bad.yaml:3:3: key 'planner.f_safe': f_safe must be > 0, got 0"},
     {"name: x\nplanner:\n  same_direction_deg: 120\n",
      "bad.yaml:3:3: key 'planner.same_direction_deg': same_direction_deg must be in [0, 90], got 120"},

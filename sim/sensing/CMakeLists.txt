@@ -1,0 +1,5 @@
+target_sources(jointsim_sim PRIVATE
+  sensing.cpp
+  save_clouds.cpp
+  world_sensing.cpp
+)

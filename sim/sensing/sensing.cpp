@@ -1,0 +1,93 @@
+#include "sim/sensing/sensing.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace jointsim::sim {
+namespace {
+
+constexpr int kMaxLatencyTicks = 1000;
+
+perception::PipelineConfig PipelineConfigOf(const Scenario& scenario) {
+  perception::PipelineConfig config = scenario.perception.pipeline;
+  config.ground.seed = scenario.seed;  // RANSAC draws are keyed by the scenario's seed
+  return config;
+}
+
+}  // namespace
+
+void ToPerceptionCloud(const std::vector<LidarPoint>& cloud, core::PointCloud& out) {
+  out.resize(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const LidarPoint& p = cloud[i];
+    out[i] = {p.x_ego, p.y_ego, p.z_ego, p.intensity};
+  }
+}
+
+int NearestGroundTruthVehicle(const Eigen::Vector2d& centre_ego,
+                              const std::vector<VehicleState>& vehicles, int ego,
+                              double max_distance_m) {
+  const core::Pose2 T_ego_world = vehicles[static_cast<size_t>(ego)].T_world_vehicle.inverse();
+  int best = -1;
+  double best_distance = max_distance_m;
+  for (size_t i = 0; i < vehicles.size(); ++i) {
+    if (static_cast<int>(i) == ego) continue;
+    const Eigen::Vector2d c_ego = T_ego_world * vehicles[i].T_world_vehicle.translation();
+    const double distance = (c_ego - centre_ego).norm();
+    if (distance < best_distance) {  // strict: ties keep the lower actor id
+      best_distance = distance;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+double YawRateFromHeadings(double yaw_before_rad, double yaw_now_rad, double dt_s) {
+  return core::WrapAngle(yaw_now_rad - yaw_before_rad) / dt_s;
+}
+
+LidarSensing::LidarSensing(const Scenario& scenario, const Town& town, int threads)
+    : seed_(scenario.seed),
+      latency_ticks_(scenario.perception.latency_ticks),
+      scene_(town, LoadVehicleMeshes(VehicleModels())),
+      lidar_(scenario.lidar, threads),
+      pipeline_(PipelineConfigOf(scenario)) {
+  if (latency_ticks_ < 0 || latency_ticks_ > kMaxLatencyTicks) {
+    throw std::invalid_argument("perception.latency_ticks must be in [0, 1000], got " +
+                                std::to_string(latency_ticks_));
+  }
+  outputs_.resize(static_cast<size_t>(latency_ticks_) + 1);
+}
+
+LidarSensing::~LidarSensing() = default;
+
+void LidarSensing::UpdateScene(const std::vector<VehicleState>& vehicles,
+                               const std::vector<Actor>& actors) {
+  for (size_t i = 0; i < actors.size(); ++i) {
+    if (actors[i].id == 0) continue;  // the lidar sits on the ego: it never sees its own body
+    scene_.SetVehiclePose(actors[i].id, vehicles[i].T_world_vehicle, *actors[i].model);
+  }
+  scene_.Commit();
+}
+
+const LidarScanStats& LidarSensing::Scan(const core::Pose2& T_world_ego, int64_t tick) {
+  stats_ = lidar_.Scan(scene_, T_world_ego, tick, seed_, &cloud_);
+  cloud_tick_ = tick;
+  return stats_;
+}
+
+const core::Obstacles& LidarSensing::Perceive(double ego_speed_mps, double ego_yaw_rate_radps,
+                                              double dt_s) {
+  ToPerceptionCloud(cloud_, cloud_ego_);
+  const size_t slots = outputs_.size();
+  outputs_[static_cast<size_t>(frames_) % slots] =
+      pipeline_.Process(cloud_ego_, ego_speed_mps, ego_yaw_rate_radps, dt_s);
+  ++frames_;
+  // DESIGN.md: latency_ticks hands the planner the output of an earlier tick (deterministically
+  // modelling the paper's asynchronous perception node).
+  if (frames_ <= latency_ticks_) return none_;
+  return outputs_[static_cast<size_t>(frames_ - 1 - latency_ticks_) % slots];
+}
+
+}  // namespace jointsim::sim

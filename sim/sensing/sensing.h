@@ -1,0 +1,81 @@
+#pragma once
+// Lidar sensing in the closed loop (DESIGN.md "Data flow of one tick"): the world state at t is
+// placed into the lidar scene, scanned, and the labelled cloud's ego-frame positions and
+// intensities (never the labels) go through the perception pipeline, whose confirmed tracks
+// are the planner's obstacles when `perception.source` is lidar.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/obstacle.h"
+#include "core/point_cloud.h"
+#include "core/pose2.h"
+#include "perception/pipeline.h"
+#include "sim/lidar/lidar.h"
+#include "sim/lidar/lidar_scene.h"
+#include "sim/scenario/scenario.h"
+#include "sim/town/town.h"
+#include "sim/vehicle/vehicle_state.h"
+
+namespace jointsim::sim {
+
+/// The perception input of a labelled cloud: ego-frame x, y, z and intensity of every point, in
+/// the cloud's order. `out` is overwritten and its capacity reused. The labels (actor id,
+/// semantic class) are ground truth for evaluation and are deliberately not copied.
+void ToPerceptionCloud(const std::vector<LidarPoint>& cloud, core::PointCloud& out);
+
+/// The ground-truth vehicle (other than `ego`) whose centre, in the ego frame, is nearest to
+/// `centre_ego` and closer than max_distance_m; -1 when there is none. Maps a perceived lead
+/// to the actor it most likely is, for the following-distance metrics.
+int NearestGroundTruthVehicle(const Eigen::Vector2d& centre_ego,
+                              const std::vector<VehicleState>& vehicles, int ego,
+                              double max_distance_m = 3.0);
+
+/// The ego's yaw rate from its heading change over one tick (for an ego without a bicycle
+/// state), the difference wrapped to (-pi, pi].
+double YawRateFromHeadings(double yaw_before_rad, double yaw_now_rad, double dt_s);
+
+/// Owns the lidar scene (the town's static BVH built once), the lidar, the perception pipeline
+/// and the per-tick buffers, which are reused: nothing is allocated per tick after the first.
+class LidarSensing {
+ public:
+  /// Builds the Embree scene of the town and every vehicle model. Throws std::runtime_error for
+  /// a missing or broken vehicle mesh, std::invalid_argument for a bad lidar config or threads.
+  LidarSensing(const Scenario& scenario, const Town& town, int threads = 1);
+  ~LidarSensing();
+  LidarSensing(const LidarSensing&) = delete;
+  LidarSensing& operator=(const LidarSensing&) = delete;
+
+  /// Places every actor but the ego (id 0) at its current pose and commits the scene.
+  void UpdateScene(const std::vector<VehicleState>& vehicles, const std::vector<Actor>& actors);
+  /// One revolution from the ego's pose at `tick`; the cloud is cloud().
+  const LidarScanStats& Scan(const core::Pose2& T_world_ego, int64_t tick);
+  /// Perception on the last scan. Returns the confirmed tracks (ego frame) of the frame
+  /// `latency_ticks` scans ago (none yet for the first ones).
+  const core::Obstacles& Perceive(double ego_speed_mps, double ego_yaw_rate_radps, double dt_s);
+
+  const std::vector<LidarPoint>& cloud() const { return cloud_; }
+  int64_t cloud_tick() const { return cloud_tick_; }  ///< -1 before the first scan
+  const LidarScanStats& scan_stats() const { return stats_; }
+  const perception::Pipeline& pipeline() const { return pipeline_; }
+  const perception::PerceptionTimes& perception_times() const { return pipeline_.last_times(); }
+  const Lidar& lidar() const { return lidar_; }
+
+ private:
+  uint64_t seed_;
+  int latency_ticks_;
+  LidarScene scene_;
+  Lidar lidar_;
+  perception::Pipeline pipeline_;
+  std::vector<LidarPoint> cloud_;
+  core::PointCloud cloud_ego_;
+  LidarScanStats stats_;
+  int64_t cloud_tick_ = -1;
+  int64_t frames_ = 0;
+  /// Ring of latency_ticks + 1 outputs; frame f is written to slot f mod size.
+  std::vector<core::Obstacles> outputs_;
+  core::Obstacles none_;
+};
+
+}  // namespace jointsim::sim

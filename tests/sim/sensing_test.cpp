@@ -1,0 +1,236 @@
+// Tests for sim/sensing: the lidar and perception in the loop see the vehicle ahead, no label
+// reaches perception, the cloud does not depend on the thread count, and the helpers.
+
+#include "sim/sensing/sensing.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "sim/ego/ground_truth.h"
+#include "sim/lidar/cloud_io.h"
+
+namespace jointsim::sim {
+namespace {
+
+constexpr double kDt = 0.05;
+constexpr double kLaneY = -1.75;  // the eastbound lane of the straight preset
+
+Scenario StraightLidarScenario() {
+  Scenario sc;
+  sc.name = "sensing_test";
+  sc.seed = 5;
+  sc.town.preset = "straight";
+  sc.perception.source = "lidar";
+  return sc;
+}
+
+/// The ego and one sedan ahead on the straight's eastbound lane, both driving east.
+struct TwoCars {
+  std::vector<Actor> actors;
+  std::vector<VehicleState> vehicles;
+
+  TwoCars() {
+    const VehicleModel* sedan = FindVehicleModel("sedan");
+    actors = {{0, ActorRole::kEgo, sedan}, {1, ActorRole::kNpc, sedan}};
+    vehicles.resize(2);
+  }
+  /// Ego at x_ego with speed v_ego, lead at x_lead (dy_lead to the left) with speed v_lead.
+  void Place(double x_ego, double v_ego, double x_lead, double v_lead, double dy_lead = 0.0) {
+    vehicles[0] = {{x_ego, kLaneY, 0.0}, {v_ego, 0.0}, v_ego};
+    vehicles[1] = {{x_lead, kLaneY + dy_lead, 0.0}, {v_lead, 0.0}, v_lead};
+  }
+};
+
+/// How well the track of the lead matched the truth in one tick.
+struct LeadTrackError {
+  size_t obstacles = 0;
+  bool confirmed = false;
+  int matched_actor = -1;         ///< NearestGroundTruthVehicle of the track
+  double centre_m = INFINITY;     ///< box centre distance
+  double rear_face_m = INFINITY;  ///< distance between the centres of the rear faces
+  double width_error_m = INFINITY;
+  double speed_error_mps = INFINITY;
+};
+
+/// 30 ticks of the ego at 5 m/s behind a sedan at 4 m/s, 15 m ahead and dy_lead to the side.
+std::vector<LeadTrackError> FollowSedan(double dy_lead) {
+  const Scenario sc = StraightLidarScenario();
+  const Town town = BuildTown(sc.town);
+  LidarSensing sensing(sc, town, 2);
+  TwoCars cars;
+  const double v_ego = 5.0, v_lead = 4.0;
+  std::vector<LeadTrackError> errors;
+  for (int64_t tick = 0; tick < 30; ++tick) {
+    const double t = static_cast<double>(tick) * kDt;
+    cars.Place(100.0 + v_ego * t, v_ego, 115.0 + v_lead * t, v_lead, dy_lead);
+    sensing.UpdateScene(cars.vehicles, cars.actors);
+    const LidarScanStats& stats = sensing.Scan(cars.vehicles[0].T_world_vehicle, tick);
+    EXPECT_GT(stats.points, 10000) << "tick " << tick;
+    EXPECT_EQ(sensing.cloud_tick(), tick);
+    const core::Obstacles& obstacles = sensing.Perceive(v_ego, 0.0, kDt);
+    LeadTrackError e;
+    e.obstacles = obstacles.size();
+    if (!obstacles.empty()) {
+      const core::OrientedBox truth =
+          BoxInEgoFrame(cars.vehicles[0].T_world_vehicle, cars.vehicles[1], *cars.actors[1].model);
+      const core::Obstacle& o = obstacles.front();
+      const auto rear = [](const core::OrientedBox& b) -> Eigen::Vector2d {
+        return b.centre - 0.5 * b.length_m * b.axis();
+      };
+      e.confirmed = o.confirmed;
+      e.matched_actor = NearestGroundTruthVehicle(o.box.centre, cars.vehicles, 0);
+      e.centre_m = (o.box.centre - truth.centre).norm();
+      e.rear_face_m = (rear(o.box) - rear(truth)).norm();
+      e.width_error_m = std::abs(o.box.width_m - truth.width_m);
+      e.speed_error_mps = (o.velocity_mps - Eigen::Vector2d(v_lead, 0.0)).norm();
+    }
+    errors.push_back(e);
+  }
+  return errors;
+}
+
+TEST(LidarSensing, SeesTheVehicleAheadAsAConfirmedObstacle) {
+  // In the ego's lane, seen from straight behind: only the rear face has returns, so the box is
+  // completed to LShapeConfig::min_length_m (4.0 m) while the sedan is 4.69 m long. Its centre
+  // is then ~0.35 m short of the true centre by construction (measured 0.5-0.75 m with the
+  // tracker's lag), so the test holds the face the planner meets to 0.5 m and the centre to
+  // 0.8 m, from 0.5 s on (the face is up to 0.6 m off while the heading settles).
+  const std::vector<LeadTrackError> errors = FollowSedan(0.0);
+  for (size_t tick = 5; tick < errors.size(); ++tick) {  // confirmed after confirm_hits frames
+    SCOPED_TRACE("tick " + std::to_string(tick));
+    const LeadTrackError& e = errors[tick];
+    ASSERT_EQ(e.obstacles, 1u);
+    EXPECT_TRUE(e.confirmed);
+    EXPECT_EQ(e.matched_actor, 1);
+    if (tick < 10) continue;  // the heading settles as the filter learns the motion
+    EXPECT_LT(e.rear_face_m, 0.5);
+    EXPECT_LT(e.centre_m, 0.8);
+    EXPECT_LT(e.width_error_m, 0.5);
+    if (tick >= 20) {
+      EXPECT_LT(e.speed_error_mps, 1.0);
+    }
+  }
+}
+
+TEST(LidarSensing, SeesTheVehicleAheadInTheNextLaneWithinHalfAMetre) {
+  // One lane to the left, its side is in view too and the L-shape measures the whole box.
+  const std::vector<LeadTrackError> errors = FollowSedan(3.5);
+  for (size_t tick = 5; tick < errors.size(); ++tick) {
+    SCOPED_TRACE("tick " + std::to_string(tick));
+    const LeadTrackError& e = errors[tick];
+    ASSERT_EQ(e.obstacles, 1u);
+    EXPECT_TRUE(e.confirmed);
+    EXPECT_EQ(e.matched_actor, 1);
+    EXPECT_LT(e.centre_m, 0.5);
+    EXPECT_LT(e.width_error_m, 0.5);
+  }
+}
+
+TEST(LidarSensing, NoLabelReachesPerception) {
+  std::vector<LidarPoint> cloud(3);
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    LidarPoint& p = cloud[i];
+    p.x = 100.0f + static_cast<float>(i);  // lidar frame: not what perception gets
+    p.y = 200.0f;
+    p.z = 300.0f;
+    p.x_ego = 1.5f + static_cast<float>(i);
+    p.y_ego = -2.25f;
+    p.z_ego = 0.75f;
+    p.intensity = 0.5f;
+    p.azimuth_rad = 1.0f;
+    p.actor_id = 7;
+    p.ring = 12;
+    p.semantic = SemanticClass::kVehicle;
+  }
+  core::PointCloud out(10);  // stale contents are overwritten, size follows the cloud
+  ToPerceptionCloud(cloud, out);
+  ASSERT_EQ(out.size(), 3u);
+  // CloudPoint has room for nothing but the ego-frame position and the intensity.
+  static_assert(sizeof(core::CloudPoint) == 4 * sizeof(float));
+  for (size_t i = 0; i < out.size(); ++i) {
+    EXPECT_EQ(out[i].x_m, 1.5f + static_cast<float>(i));
+    EXPECT_EQ(out[i].y_m, -2.25f);
+    EXPECT_EQ(out[i].z_m, 0.75f);
+    EXPECT_EQ(out[i].intensity, 0.5f);
+  }
+}
+
+TEST(LidarSensing, CloudBytesIdenticalForOneAndTwoThreads) {
+  Scenario sc = StraightLidarScenario();
+  sc.lidar.range_stddev_m = 0.05;  // noise and drop-off on, so the generator is exercised
+  sc.lidar.dropout_rate = 0.1;
+  sc.lidar.intensity_dropoff.enabled = true;
+  const Town town = BuildTown(sc.town);
+  LidarSensing one(sc, town, 1), two(sc, town, 2);
+  TwoCars cars;
+  for (int64_t tick = 0; tick < 3; ++tick) {
+    cars.Place(100.0 + 0.25 * static_cast<double>(tick), 5.0, 112.0, 0.0);
+    one.UpdateScene(cars.vehicles, cars.actors);
+    two.UpdateScene(cars.vehicles, cars.actors);
+    one.Scan(cars.vehicles[0].T_world_vehicle, tick);
+    two.Scan(cars.vehicles[0].T_world_vehicle, tick);
+    ASSERT_GT(one.cloud().size(), 0u);
+    ASSERT_EQ(one.cloud().size(), two.cloud().size());
+    EXPECT_EQ(std::memcmp(one.cloud().data(), two.cloud().data(),
+                          one.cloud().size() * sizeof(LidarPoint)),
+              0)
+        << "tick " << tick;
+    EXPECT_EQ(EncodePcd(one.cloud()), EncodePcd(two.cloud()));
+  }
+}
+
+TEST(LidarSensing, LatencyHandsOverAnEarlierFrame) {
+  Scenario sc = StraightLidarScenario();
+  sc.perception.latency_ticks = 3;
+  const Town town = BuildTown(sc.town);
+  LidarSensing delayed(sc, town);
+  sc.perception.latency_ticks = 0;
+  LidarSensing direct(sc, town);
+  TwoCars cars;
+  std::vector<core::Obstacles> direct_outputs;
+  for (int64_t tick = 0; tick < 12; ++tick) {
+    cars.Place(100.0, 0.0, 110.0 + 0.2 * static_cast<double>(tick), 4.0);
+    for (LidarSensing* s : {&delayed, &direct}) {
+      s->UpdateScene(cars.vehicles, cars.actors);
+      s->Scan(cars.vehicles[0].T_world_vehicle, tick);
+    }
+    direct_outputs.push_back(direct.Perceive(0.0, 0.0, kDt));
+    const core::Obstacles& late = delayed.Perceive(0.0, 0.0, kDt);
+    if (tick < 3) {
+      EXPECT_TRUE(late.empty());
+      continue;
+    }
+    const core::Obstacles& expected = direct_outputs[static_cast<size_t>(tick - 3)];
+    ASSERT_EQ(late.size(), expected.size()) << "tick " << tick;
+    for (size_t i = 0; i < late.size(); ++i) {
+      EXPECT_EQ(late[i].box.centre, expected[i].box.centre);
+    }
+  }
+}
+
+TEST(NearestGroundTruthVehicle, NearestWithinThreeMetresElseNone) {
+  // Ego at (10, 5) facing +y: ego-frame x is world +y, ego-frame y is world -x.
+  std::vector<VehicleState> v(4);
+  v[0].T_world_vehicle = {10.0, 5.0, 0.5 * M_PI};
+  v[1].T_world_vehicle = {10.0, 25.0, 0.0};  // 20 m ahead
+  v[2].T_world_vehicle = {8.0, 26.0, 0.0};   // 21 m ahead, 2 m to the left
+  v[3].T_world_vehicle = {10.0, 5.5, 0.0};   // on top of the ego (never the answer)
+  EXPECT_EQ(NearestGroundTruthVehicle({20.4, 0.3}, v, 0), 1);
+  EXPECT_EQ(NearestGroundTruthVehicle({21.0, 1.6}, v, 0), 2);
+  EXPECT_EQ(NearestGroundTruthVehicle({20.0, 5.0}, v, 0), -1);  // 3.6 m from vehicle 2
+  EXPECT_EQ(NearestGroundTruthVehicle({0.0, 0.0}, v, 0), 3);
+  EXPECT_EQ(NearestGroundTruthVehicle({0.9, 0.0}, v, 0, 0.2), -1);  // 0.4 m from vehicle 3
+}
+
+TEST(YawRateFromHeadings, WrapsAcrossPi) {
+  EXPECT_NEAR(YawRateFromHeadings(0.1, 0.2, 0.05), 2.0, 1e-12);
+  EXPECT_NEAR(YawRateFromHeadings(M_PI - 0.01, -M_PI + 0.01, 0.05), 0.4, 1e-9);
+  EXPECT_NEAR(YawRateFromHeadings(-M_PI + 0.01, M_PI - 0.01, 0.05), -0.4, 1e-9);
+}
+
+}  // namespace
+}  // namespace jointsim::sim
