@@ -12,6 +12,10 @@ constexpr double kStoppedSpeedMps = 0.1;
 constexpr double kDeadlockLimitS = 90.0;  // the foundation issue's "no deadlock" bound
 constexpr int kHistogramBins = 60;        // 1 m bins, the last one open
 
+nlohmann::ordered_json FiniteOrNull(double x) {
+  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
+}
+
 std::string HexHash(uint64_t h) {
   char buf[19];
   std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(h));
@@ -143,8 +147,7 @@ nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
 
   Json traffic;
   traffic["npc_mean_speed_mps"] =
-      npc_speed_samples_ > 0 ? Json(npc_speed_sum_ / static_cast<double>(npc_speed_samples_))
-                             : Json(nullptr);
+      FiniteOrNull(npc_speed_sum_ / static_cast<double>(npc_speed_samples_));  // 0/0: null
   traffic["max_stopped_outside_red_s"] = max_stopped_s_;
   traffic["max_stopped_outside_red_actor"] = max_stopped_actor_;
   traffic["max_stopped_any_s"] = max_stopped_any_s_;
@@ -182,10 +185,8 @@ nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
   ego["route"] = route;
   ego["time_held_by_red_s"] = ego_time_held_by_red_s_;
   Json safety;
-  safety["min_gap_m"] =
-      std::isfinite(min_blocking_gap_m_) ? Json(min_blocking_gap_m_) : Json(nullptr);
-  safety["min_clearance_m"] =
-      std::isfinite(min_clearance_m_) ? Json(min_clearance_m_) : Json(nullptr);
+  safety["min_gap_m"] = FiniteOrNull(min_blocking_gap_m_);
+  safety["min_clearance_m"] = FiniteOrNull(min_clearance_m_);
   safety["min_clearance_actor"] = min_clearance_actor_;
   safety["d_buffer_m"] = sc.planner.d_buffer_m;
   safety["events_failed"] = world.events_failed();
