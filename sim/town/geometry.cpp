@@ -151,15 +151,21 @@ void AddBoxObstacle(SemanticClass semantic, const Vector2d& centre, double yaw_r
   town->footprints.push_back(f);
 }
 
+// A round static obstacle (pole, trunk) for Box2D.
+void AddCircleFootprint(const Vector2d& centre, double radius_m, SemanticClass semantic,
+                        Town* town) {
+  Footprint f;
+  f.shape = Footprint::Shape::kCircle;
+  f.semantic = semantic;
+  f.centre = centre;
+  f.radius_m = radius_m;
+  town->footprints.push_back(f);
+}
+
 void AddPole(const Vector2d& centre, double height_m, MeshSet* meshes, Town* town) {
   constexpr double kRadiusM = 0.12;
   AddPrism(centre, kRadiusM, 8, 0.0, height_m, &(*meshes)[SemanticClass::kPole]);
-  Footprint f;
-  f.shape = Footprint::Shape::kCircle;
-  f.semantic = SemanticClass::kPole;
-  f.centre = centre;
-  f.radius_m = kRadiusM;
-  town->footprints.push_back(f);
+  AddCircleFootprint(centre, kRadiusM, SemanticClass::kPole, town);
 }
 
 void AddTree(const Vector2d& centre, DecorRng* rng, MeshSet* meshes, Town* town) {
@@ -170,12 +176,7 @@ void AddTree(const Vector2d& centre, DecorRng* rng, MeshSet* meshes, Town* town)
   TriangleMesh* mesh = &(*meshes)[SemanticClass::kVegetation];
   AddPrism(centre, kTrunkRadiusM, 6, 0.0, trunk_top + 0.5, mesh);  // reaches into the crown
   AddCrown(centre, crown_radius, trunk_top, crown_top, mesh);
-  Footprint f;
-  f.shape = Footprint::Shape::kCircle;
-  f.semantic = SemanticClass::kVegetation;
-  f.centre = centre;
-  f.radius_m = kTrunkRadiusM;
-  town->footprints.push_back(f);
+  AddCircleFootprint(centre, kTrunkRadiusM, SemanticClass::kVegetation, town);
 }
 
 void AddRoadGeometry(const NetworkSpec& spec, DecorRng* rng, MeshSet* meshes, Town* town) {
