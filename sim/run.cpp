@@ -7,9 +7,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
+#include "sim/ego/ground_truth.h"
 #include "sim/lidar/cloud_io.h"
+#include "sim/metrics/detection_eval.h"
 #include "sim/metrics/expect.h"
 #include "sim/metrics/run_metrics.h"
 #include "sim/output/atomic_file.h"
@@ -70,19 +73,61 @@ nlohmann::ordered_json TimingsJson(const World& world, double setup_s, double lo
   return j;
 }
 
+// The lidar's mount in the ego frame: detection ranges are measured from it.
+Eigen::Vector2d LidarXy(const Scenario& scenario) {
+  return {scenario.lidar.mount_x_m, scenario.lidar.mount_y_m};
+}
+
+// Every key metrics.json will have (the figures of a run with no ticks), for the expect check.
+nlohmann::ordered_json MetricsSkeleton(const World& world) {
+  auto j = RunMetrics(world).ToJson(world);
+  if (world.sensing()) j["detection"] = DetectionEvaluator(LidarXy(world.scenario())).ToJson();
+  return j;
+}
+
+// The frame the lidar scanned this tick, against the vehicles' true state at the scan.
+void EvaluateFrame(const World& world, DetectionEvaluator& evaluator,
+                   std::vector<GroundTruthView>& truth, std::vector<int>& points_per_actor) {
+  const LidarSensing& sensing = *world.sensing();
+  const auto& vehicles = world.sensed_vehicles();
+  points_per_actor.assign(vehicles.size(), 0);
+  for (const LidarPoint& p : sensing.cloud()) {
+    if (p.actor_id > 0 && p.actor_id < static_cast<int>(vehicles.size()))
+      ++points_per_actor[static_cast<size_t>(p.actor_id)];
+  }
+  truth.clear();
+  const core::Pose2& T_world_ego = vehicles.front().T_world_vehicle;
+  const double c = std::cos(T_world_ego.yaw_rad), s = std::sin(T_world_ego.yaw_rad);
+  for (size_t i = 1; i < vehicles.size(); ++i) {
+    GroundTruthView g;
+    g.actor = static_cast<int>(i);
+    g.box = BoxInEgoFrame(T_world_ego, vehicles[i], *world.actors()[i].model);
+    const Eigen::Vector2d v = vehicles[i].velocity_world_mps;
+    g.speed_mps = Eigen::Vector2d(c * v.x() + s * v.y(), -s * v.x() + c * v.y()).norm();
+    g.points = points_per_actor[i];
+    truth.push_back(g);
+  }
+  const int64_t frame = sensing.cloud_tick();
+  evaluator.AddFrame(frame, static_cast<double>(frame) * world.scenario().dt_s, truth,
+                     world.perceived() ? *world.perceived() : core::Obstacles{});
+}
+
 }  // namespace
 
 void ValidateScenario(const Scenario& scenario) {
   const World world(scenario);
-  const RunMetrics empty(world);
-  CheckExpectKeys(scenario, empty.ToJson(world));
+  CheckExpectKeys(scenario, MetricsSkeleton(world));
 }
 
 int RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto setup_start = Clock::now();
   World world(scenario, options.threads);
   RunMetrics metrics(world);
-  CheckExpectKeys(scenario, metrics.ToJson(world));
+  CheckExpectKeys(scenario, MetricsSkeleton(world));
+  std::unique_ptr<DetectionEvaluator> evaluator;
+  if (world.sensing()) evaluator = std::make_unique<DetectionEvaluator>(LidarXy(scenario));
+  std::vector<GroundTruthView> truth;
+  std::vector<int> points_per_actor;
   const std::filesystem::path dir = OutputDir(scenario, options);
   const LidarSensing* sensing = world.sensing();
   if (!options.save_clouds.empty()) {
@@ -101,6 +146,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   while (!world.done()) {
     world.Step();
     CheckFinite(world);
+    if (evaluator) EvaluateFrame(world, *evaluator, truth, points_per_actor);
     if (sensing && options.save_clouds.Contains(sensing->cloud_tick())) {
       SaveCloud(CloudFrameStem(dir, sensing->cloud_tick()), sensing->cloud());
     }
@@ -116,7 +162,8 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto loop_end = Clock::now();
   if (progress) std::fprintf(stderr, "\r%*s\r", 70, "");
 
-  const auto metrics_json = metrics.ToJson(world);
+  auto metrics_json = metrics.ToJson(world);
+  if (evaluator) metrics_json["detection"] = evaluator->ToJson();
   const auto timings = TimingsJson(world, Seconds(loop_start - setup_start),
                                    Seconds(loop_end - loop_start), options.threads);
   const auto verdicts = EvaluateExpect(scenario, metrics_json);
@@ -124,6 +171,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   std::filesystem::create_directories(dir);
   WriteFileAtomically(dir / "metrics.json", metrics_json.dump(2) + "\n");
   if (scenario.output.trace) WriteFileAtomically(dir / "trace.csv", trace.csv());
+  if (evaluator) WriteFileAtomically(dir / "detections.csv", evaluator->csv());
   WriteFileAtomically(dir / "timings.json", timings.dump(2) + "\n");
   WriteFileAtomically(dir / "report.md", ReportMarkdown(metrics_json, timings, verdicts));
 

@@ -81,6 +81,10 @@ class World {
   const PlannerEgo* planner_ego() const { return planner_ego_.get(); }
   /// The obstacles the planner received this tick (ego frame).
   const core::Obstacles& obstacles() const { return obstacles_; }
+  /// With a lidar: the confirmed tracks perception produced this tick (what it hands the
+  /// planner when perception.source is lidar), and the vehicles' true state the lidar scanned.
+  const core::Obstacles* perceived() const { return perceived_; }
+  const std::vector<VehicleState>& sensed_vehicles() const { return sensed_vehicles_; }
   /// The lidar and its perception, or nullptr when the scenario has no lidar.
   const LidarSensing* sensing() const { return sensing_.get(); }
   /// Events that could not be carried out (a lane change with no lane beside).
@@ -127,6 +131,8 @@ class World {
   int events_failed_ = 0;
   std::map<std::string, int> actor_ids_;  ///< scripted actors by name
   core::Obstacles obstacles_;
+  const core::Obstacles* perceived_ = nullptr;
+  std::vector<VehicleState> sensed_vehicles_;
   std::unique_ptr<LidarSensing> sensing_;
   double sensed_ego_yaw_rad_ = 0.0;  ///< the ego's heading at the last scan
   int stage_lidar_scene_ = -1;

@@ -64,6 +64,22 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
   DistributionRow(md, "TTC (s)", m["ttc"], "s");
   md << "\n";
 
+  if (m.contains("detection")) {
+    md << "## Lidar perception against ground truth (the paper's Table II layout)\n\n"
+          "| range | GT | TP | FP | recall | precision | mIoU | E_θ deg (avg / std) | "
+          "E_v m/s (avg / std) |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& r : m["detection"]["rows"]) {
+      md << "| " << r["name"].get<std::string>() << " | " << r["gt"].get<int64_t>() << " | "
+         << r["tp"].get<int64_t>() << " | " << (r["fp"].is_null() ? "–" : r["fp"].dump()) << " | "
+         << Num(r["recall"], 3) << " | " << Num(r["precision"], 3) << " | " << Num(r["miou"], 3)
+         << " | " << Num(r["yaw_err_deg_mean"]) << " / " << Num(r["yaw_err_deg_std"]) << " | "
+         << Num(r["speed_err_mean"]) << " / " << Num(r["speed_err_std"]) << " |\n";
+    }
+    md << "\n"
+       << m["detection"]["frames"].get<int64_t>()
+       << " frames; one Hungarian matching per frame on BEV centre distance (gate 2 m).\n\n";
+  }
+
   md << "## Time per step (ms)\n\n| stage | mean | p50 | p99 | max |\n|---|---|---|---|---|\n";
   for (const auto& [name, s] : timings["stages"].items()) {
     md << "| " << name << " | " << Num(s["mean_ms"], 3) << " | " << Num(s["p50_ms"], 3) << " | "

@@ -44,3 +44,7 @@ foreach(scenario ${JOINTSIM_SHIPPED_SCENARIOS})
   add_test(NAME scenario_validate_${stem} COMMAND $<TARGET_FILE:jointsim> validate ${scenario})
   set_tests_properties(scenario_validate_${stem} PROPERTIES LABELS scenario TIMEOUT 60)
 endforeach()
+
+# scripts/report.py on small hand-made outputs (Debian's matplotlib is under /usr/bin/python3).
+add_test(NAME report_py COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/scripts/report_test.py)
+set_tests_properties(report_py PROPERTIES LABELS scripts TIMEOUT 300)

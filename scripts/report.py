@@ -1,0 +1,512 @@
+#!/usr/bin/env python3
+"""Build an HTML report with figures from one or more jointsim output folders.
+
+Usage: scripts/report.py OUT_DIR [OUT_DIR ...] [--out DIR]
+
+Reads metrics.json (required), trace.csv, timings.json and detections.csv
+(optional) from each OUT_DIR and writes into the first OUT_DIR (or --out)
+the PNG figures following_hist.png, timeseries.png, speed_cases.png,
+stage_times.png, detection_range.png and report.html embedding them.
+With several runs the tables get a difference column (second minus first).
+
+Needs matplotlib (Debian: python3-matplotlib, i.e. run with /usr/bin/python3
+when another python3 is first on PATH). Exit 2 on bad input.
+"""
+
+import argparse
+import csv
+import html
+import json
+import math
+import os
+import sys
+
+FIGURES = ("following_hist.png", "timeseries.png", "speed_cases.png",
+           "stage_times.png", "detection_range.png")
+TABLE1_STAGES = ("path_generation", "speed_planning", "local_planner",
+                 "perception", "lidar", "tick")
+CASE_COLOURS = {"free": "tab:green", "following": "tab:blue",
+                "obstacle": "tab:orange", "stop": "tab:red"}
+RANGE_BIN_M = 5.0
+RANGE_MAX_M = 50.0
+
+
+class InputError(Exception):
+    """Bad input; the message names the offending path."""
+
+
+# ---------------------------------------------------------------- loading
+
+def read_json(path, required):
+    if not os.path.isfile(path):
+        if required:
+            raise InputError(f"missing file: {path}")
+        return None
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        raise InputError(f"cannot read {path}: {e}") from e
+
+
+def read_csv(path):
+    if not os.path.isfile(path):
+        return None
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            return list(csv.DictReader(f))
+    except (OSError, csv.Error) as e:
+        raise InputError(f"cannot read {path}: {e}") from e
+
+
+def load_run(out_dir):
+    if not os.path.isdir(out_dir):
+        raise InputError(f"not a directory: {out_dir}")
+    run = {
+        "dir": out_dir,
+        "metrics": read_json(os.path.join(out_dir, "metrics.json"), True),
+        "timings": read_json(os.path.join(out_dir, "timings.json"), False),
+        "trace": read_csv(os.path.join(out_dir, "trace.csv")),
+        "detections": read_csv(os.path.join(out_dir, "detections.csv")),
+    }
+    if not isinstance(run["metrics"], dict):
+        raise InputError(f"not a JSON object: {out_dir}/metrics.json")
+    run["label"] = label_for(run)
+    return run
+
+
+def label_for(run):
+    name = run["metrics"].get("scenario") or os.path.basename(
+        os.path.normpath(run["dir"]))
+    return f"{name} ({os.path.basename(os.path.normpath(run['dir']))})"
+
+
+def num(text):
+    """Float from a CSV field, None when empty or not a number."""
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        return None
+    return value if math.isfinite(value) else None
+
+
+def dig(obj, *keys):
+    for key in keys:
+        if not isinstance(obj, dict):
+            return None
+        obj = obj.get(key)
+    return obj
+
+
+# ---------------------------------------------------------------- figures
+
+def fig_following_hist(plt, runs, path):
+    fig, ax = plt.subplots(figsize=(7, 4))
+    width = 0.8 / len(runs)
+    for i, run in enumerate(runs):
+        counts = dig(run["metrics"], "following_distance", "histogram_1m") or []
+        xs = [b + 0.1 + width * (i + 0.5) for b in range(len(counts))]
+        ax.bar(xs, counts, width=width, label=run["label"], color=f"C{i}")
+    ax.set_xlabel("following distance (m), 1 m bins")
+    ax.set_ylabel("ticks")
+    ax.set_title("Following-distance distribution")
+    ax.legend(fontsize="small")
+    save(fig, path)
+
+
+def trace_series(trace, column):
+    xs, ys = [], []
+    for row in trace or []:
+        t, v = num(row.get("time_s")), num(row.get(column))
+        if t is not None:
+            xs.append(t)
+            ys.append(v if v is not None else math.nan)
+    return xs, ys
+
+
+def fig_timeseries(plt, runs, path):
+    panels = (("ego_speed_mps", "ego speed (m/s)"),
+              ("lead_speed_mps", "lead speed (m/s)"),
+              ("following_distance_m", "following distance (m)"))
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 7), sharex=True)
+    for ax, (column, ylabel) in zip(axes, panels):
+        for i, run in enumerate(runs):
+            xs, ys = trace_series(run["trace"], column)
+            ax.plot(xs, ys, color=f"C{i}", linewidth=0.9, label=run["label"])
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize="small")
+    axes[-1].set_xlabel("time (s)")
+    save(fig, path)
+
+
+def case_spans(trace):
+    """[(case, start_s, duration_s)] for runs of equal speed_case."""
+    spans, prev_t = [], 0.0
+    for row in trace or []:
+        t, case = num(row.get("time_s")), row.get("speed_case") or "?"
+        if t is None:
+            continue
+        if spans and spans[-1][0] == case:
+            spans[-1][2] = t - spans[-1][1]
+        else:
+            spans.append([case, prev_t, t - prev_t])
+        prev_t = t
+    return spans
+
+
+def fig_speed_cases(plt, runs, path):
+    fig, ax = plt.subplots(figsize=(8, 1 + 0.6 * len(runs)))
+    seen = {}
+    for i, run in enumerate(runs):
+        for case, start, dur in case_spans(run["trace"]):
+            colour = CASE_COLOURS.get(case, "tab:gray")
+            bar = ax.broken_barh([(start, dur)], (i - 0.4, 0.8), color=colour)
+            seen.setdefault(case, bar)
+    ax.set_yticks(range(len(runs)), [r["label"] for r in runs],
+                  fontsize="small")
+    ax.set_xlabel("time (s)")
+    ax.set_title("Speed-planning case over time")
+    if seen:
+        ax.legend(list(seen.values()), list(seen.keys()), fontsize="small",
+                  loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    save(fig, path)
+
+
+def top_level_stages(runs):
+    names = []
+    for run in runs:
+        for name in dig(run["timings"], "stages") or {}:
+            if "." not in name and name != "tick" and name not in names:
+                names.append(name)
+    return names
+
+
+def fig_stage_times(plt, runs, path):
+    fig, ax = plt.subplots(figsize=(max(4, 2 + 1.5 * len(runs)), 5))
+    bottoms = [0.0] * len(runs)
+    for j, name in enumerate(top_level_stages(runs)):
+        means = [dig(r["timings"], "stages", name, "mean_ms") or 0.0
+                 for r in runs]
+        ax.bar(range(len(runs)), means, bottom=bottoms, label=name,
+               color=f"C{j % 10}", hatch="//" if j >= 10 else None)
+        bottoms = [b + m for b, m in zip(bottoms, means)]
+    ax.set_xticks(range(len(runs)), [r["label"] for r in runs],
+                  fontsize="small", rotation=10)
+    ax.set_ylabel("mean time per tick (ms)")
+    ax.set_title("Stage times (means, stacked)")
+    ax.legend(fontsize="x-small", loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    save(fig, path)
+
+
+def range_bins(detections):
+    """Per 5 m bin to 50 m: recall, mIoU, mean |E_theta|, mean |E_v|.
+
+    Ground-truth rows are those with a gt_id; rows with visible == 0 are
+    left out. A ground-truth row is a hit when it has a pred_id.
+    """
+    n = int(RANGE_MAX_M / RANGE_BIN_M)
+    acc = [{"gt": 0, "tp": 0, "iou": [], "yaw": [], "spd": []}
+           for _ in range(n)]
+    for row in detections:
+        rng = num(row.get("range_m"))
+        if not row.get("gt_id") or rng is None or not 0 <= rng < RANGE_MAX_M:
+            continue
+        if (row.get("visible") or "").strip() in ("0", "false", "False"):
+            continue
+        a = acc[int(rng // RANGE_BIN_M)]
+        a["gt"] += 1
+        if row.get("pred_id"):
+            a["tp"] += 1
+            for key, col in (("iou", "iou"), ("yaw", "yaw_err_deg"),
+                             ("spd", "speed_err_mps")):
+                v = num(row.get(col))
+                if v is not None:
+                    a[key].append(abs(v) if key != "iou" else v)
+    return [summarise_bin(i, a) for i, a in enumerate(acc)]
+
+
+def mean(values):
+    return sum(values) / len(values) if values else None
+
+
+def summarise_bin(i, a):
+    return {"lo": i * RANGE_BIN_M, "hi": (i + 1) * RANGE_BIN_M, "gt": a["gt"],
+            "recall": a["tp"] / a["gt"] if a["gt"] else None,
+            "miou": mean(a["iou"]), "yaw": mean(a["yaw"]),
+            "spd": mean(a["spd"])}
+
+
+def plot_bins(ax, bins, key, label, colour, style):
+    xs = [(b["lo"] + b["hi"]) / 2 for b in bins]
+    ys = [b[key] if b[key] is not None else math.nan for b in bins]
+    ax.plot(xs, ys, style, color=colour, label=label)
+
+
+def fig_detection_range(plt, det_runs, path):
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+    ax2b = ax2.twinx()
+    for i, (run, bins) in enumerate(det_runs):
+        c, lab = f"C{i}", run["label"]
+        plot_bins(ax1, bins, "recall", f"recall {lab}", c, "o-")
+        plot_bins(ax1, bins, "miou", f"mIoU {lab}", c, "s--")
+        plot_bins(ax2, bins, "yaw", f"E_θ {lab}", c, "o-")
+        plot_bins(ax2b, bins, "spd", f"E_v {lab}", c, "s--")
+    ax1.set_ylim(0, 1.05)
+    ax1.set_ylabel("recall (o-), mIoU (s--)")
+    ax2.set_ylabel("E_θ (deg, o-)")
+    ax2b.set_ylabel("E_v (m/s, s--)")
+    for ax in (ax1, ax2):
+        ax.set_xlabel(f"range (m), {RANGE_BIN_M:g} m bins")
+        ax.set_xlim(0, RANGE_MAX_M)
+        ax.grid(alpha=0.3)
+    ax1.legend(fontsize="x-small")
+    fig.suptitle("Detection quality against range")
+    save(fig, path)
+
+
+def save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=100, metadata={"Software": None})
+    fig.clf()
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+
+
+def make_figures(plt, runs, dest):
+    """Write the figures; return {file name: note} for skipped ones."""
+    skipped = {}
+    fig_following_hist(plt, runs, os.path.join(dest, FIGURES[0]))
+    fig_timeseries(plt, runs, os.path.join(dest, FIGURES[1]))
+    fig_speed_cases(plt, runs, os.path.join(dest, FIGURES[2]))
+    fig_stage_times(plt, runs, os.path.join(dest, FIGURES[3]))
+    det_runs = [(r, range_bins(r["detections"])) for r in runs
+                if r["detections"]]
+    target = os.path.join(dest, FIGURES[4])
+    if det_runs:
+        fig_detection_range(plt, det_runs, target)
+    else:
+        skipped[FIGURES[4]] = "no detections.csv in any run"
+        if os.path.exists(target):
+            os.remove(target)  # do not embed a stale figure
+    return skipped
+
+
+# ---------------------------------------------------------------- tables
+
+def fmt(value):
+    if value is None:
+        return "–"
+    if isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, float):
+        return f"{value:.3f}" if abs(value) < 1000 else f"{value:.1f}"
+    return html.escape(str(value))
+
+
+def diff(a, b):
+    numeric = (int, float)
+    if (isinstance(a, numeric) and isinstance(b, numeric)
+            and not isinstance(a, bool) and not isinstance(b, bool)):
+        return b - a
+    return None
+
+
+def table(title, rows, runs):
+    """rows: [(label, [value per run])]; adds Δ column for several runs."""
+    head = ["quantity"] + [r["label"] for r in runs]
+    if len(runs) > 1:
+        head.append("Δ (second − first)")
+    out = [f"<h2>{html.escape(title)}</h2>", "<table>",
+           "<tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in head)
+           + "</tr>"]
+    for label, values in rows:
+        cells = [html.escape(label)] + [fmt(v) for v in values]
+        if len(runs) > 1:
+            cells.append(fmt(diff(values[0], values[1])))
+        out.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
+    out.append("</table>")
+    return "\n".join(out)
+
+
+def per_run(runs, *keys):
+    return [dig(r["metrics"], *keys) for r in runs]
+
+
+def summary_rows(runs):
+    rows = [("scenario", per_run(runs, "scenario")),
+            ("town", per_run(runs, "town")),
+            ("seed", per_run(runs, "seed")),
+            ("simulated (s)", per_run(runs, "simulated_s")),
+            ("ego collisions (total)", per_run(runs, "collisions", "ego_total")),
+            ("ego–vehicle collisions", per_run(runs, "collisions", "ego_vehicle")),
+            ("ego–static collisions", per_run(runs, "collisions", "ego_static")),
+            ("NPC–NPC collisions", per_run(runs, "collisions", "npc_npc")),
+            ("ego distance (m)", per_run(runs, "ego", "distance_m")),
+            ("ego mean speed (m/s)", per_run(runs, "ego", "mean_speed_mps"))]
+    cases = []
+    for r in runs:
+        for case in dig(r["metrics"], "ego", "ticks_by_case") or {}:
+            if case not in cases:
+                cases.append(case)
+    rows += [(f"ticks in case {c}", per_run(runs, "ego", "ticks_by_case", c))
+             for c in cases]
+    return rows
+
+
+def safety_rows(runs):
+    rows = []
+    for key, name, unit in (("following_distance", "following distance", "m"),
+                            ("time_headway", "time headway", "s"),
+                            ("ttc", "TTC", "s")):
+        rows.append((f"{name} samples", per_run(runs, key, "samples")))
+        for stat in ("min", "p5", "mean", "p50", "p95"):
+            rows.append((f"{name} {stat} ({unit})",
+                         per_run(runs, key, f"{stat}_{unit}")))
+    return rows
+
+
+def stage_rows(runs):
+    rows = []
+    for stage in TABLE1_STAGES:
+        for stat in ("mean_ms", "max_ms"):
+            rows.append((f"{stage} {stat[:-3]} (ms)",
+                         [dig(r["timings"], "stages", stage, stat)
+                          for r in runs]))
+    rows.append(("real-time factor",
+                 [dig(r["timings"], "real_time_factor") for r in runs]))
+    rows.append(("setup (s)", [dig(r["timings"], "setup_s") for r in runs]))
+    return rows
+
+
+DETECTION_COLUMNS = ("gt", "tp", "fp", "recall", "precision", "miou",
+                     "yaw_err_deg_mean", "yaw_err_deg_std",
+                     "speed_err_mean", "speed_err_std")
+
+
+def detection_table(runs):
+    """Table II: one block per row name, per-run values side by side."""
+    names = []
+    for r in runs:
+        for row in dig(r["metrics"], "detection", "rows") or []:
+            if row.get("name") not in names:
+                names.append(row.get("name"))
+    if not names:
+        return ("<h2>Table II: detection</h2><p class='note'>No "
+                "<code>detection</code> section in metrics.json; skipped.</p>")
+    lookup = [{row.get("name"): row for row in
+               dig(r["metrics"], "detection", "rows") or []} for r in runs]
+    rows = []
+    for name in names:
+        for col in ("range_m", "dynamic") + DETECTION_COLUMNS:
+            rows.append((f"{name}: {col}",
+                         [lk.get(name, {}).get(col) for lk in lookup]))
+    return table("Table II: detection", rows, runs)
+
+
+def range_table(runs):
+    parts = []
+    for r in runs:
+        if not r["detections"]:
+            continue
+        bins = range_bins(r["detections"])
+        out = [f"<h3>{html.escape(r['label'])}</h3><table><tr>"
+               "<th>range (m)</th><th>GT</th><th>recall</th><th>mIoU</th>"
+               "<th>E_θ (deg)</th><th>E_v (m/s)</th></tr>"]
+        for b in bins:
+            out.append(f"<tr><td>{b['lo']:g}–{b['hi']:g}</td><td>{b['gt']}"
+                       f"</td><td>{fmt(b['recall'])}</td><td>{fmt(b['miou'])}"
+                       f"</td><td>{fmt(b['yaw'])}</td><td>{fmt(b['spd'])}"
+                       "</td></tr>")
+        out.append("</table>")
+        parts.append("\n".join(out))
+    return "\n".join(parts)
+
+
+# ---------------------------------------------------------------- html
+
+STYLE = """body{font-family:sans-serif;margin:2em;max-width:1100px}
+table{border-collapse:collapse;margin-bottom:1em}
+td,th{border:1px solid #bbb;padding:2px 8px;text-align:right}
+td:first-child,th:first-child{text-align:left}
+.note{color:#a33}img{max-width:100%;border:1px solid #ddd}"""
+
+
+def figure_html(name, title, skipped):
+    if name in skipped:
+        return (f"<h2>{html.escape(title)}</h2><p class='note'>Skipped: "
+                f"{html.escape(skipped[name])}.</p>")
+    return (f"<h2>{html.escape(title)}</h2>"
+            f"<img src='{name}' alt='{html.escape(title)}'>")
+
+
+def write_html(runs, dest, skipped):
+    titles = ("Following-distance histogram (Fig. 3)",
+              "Ego speed, lead speed and following distance (Figs. 4–5)",
+              "Speed-case timeline", "Stage times",
+              "Detection recall / mIoU / E_θ / E_v against range")
+    body = [f"<h1>jointsim report</h1><p>Runs: "
+            + ", ".join(html.escape(os.path.abspath(r["dir"])) for r in runs)
+            + "</p>",
+            table("Summary", summary_rows(runs), runs),
+            table("Following distance, time headway, TTC", safety_rows(runs),
+                  runs),
+            table("Table I: stage times", stage_rows(runs), runs),
+            detection_table(runs)]
+    body += [figure_html(n, t, skipped) for n, t in zip(FIGURES, titles)]
+    if FIGURES[4] not in skipped:
+        body.append("<h2>Detection against range (from detections.csv)</h2>"
+                    "<p>GT rows with visible=0 left out; errors are means of "
+                    "absolute values over matched GT.</p>" + range_table(runs))
+    text = ("<!DOCTYPE html>\n<html><head><meta charset='utf-8'>"
+            f"<title>jointsim report</title><style>{STYLE}</style></head>"
+            "<body>\n" + "\n".join(body) + "\n</body></html>\n")
+    with open(os.path.join(dest, "report.html"), "w", encoding="utf-8") as f:
+        f.write(text)
+
+
+# ---------------------------------------------------------------- main
+
+def import_pyplot():
+    try:
+        import matplotlib
+    except ImportError:
+        sys.stderr.write("report.py: matplotlib not importable by "
+                         f"{sys.executable}; install python3-matplotlib and "
+                         "run with /usr/bin/python3\n")
+        sys.exit(1)
+    matplotlib.use("Agg")
+    matplotlib.rcParams["svg.hashsalt"] = "jointsim"
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("out_dirs", nargs="+", metavar="OUT_DIR")
+    p.add_argument("--out", metavar="DIR",
+                   help="where to write (default: the first OUT_DIR)")
+    return p.parse_args(argv)
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    try:
+        runs = [load_run(d) for d in args.out_dirs]
+        dest = args.out or args.out_dirs[0]
+        os.makedirs(dest, exist_ok=True)
+    except InputError as e:
+        sys.stderr.write(f"report.py: {e}\n")
+        return 2
+    except OSError as e:
+        sys.stderr.write(f"report.py: cannot create {args.out}: {e}\n")
+        return 2
+    plt = import_pyplot()
+    skipped = make_figures(plt, runs, dest)
+    write_html(runs, dest, skipped)
+    print(os.path.join(dest, "report.html"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,62 @@
+#pragma once
+// Per-frame evaluation of lidar perception against ground truth (METRICS.md "Detection and
+// tracking"): the vehicles the lidar hit, the confirmed tracks perception handed on, one
+// Hungarian matching on BEV centre distance (gate 2 m) per frame, and per range row recall,
+// precision, mIoU, orientation and speed errors. detections.csv holds every (frame, ground
+// truth, prediction) row those figures are computed from.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/obstacle.h"
+#include "perception/hungarian.h"
+
+namespace jointsim::sim {
+
+/// A vehicle as the evaluation sees it in one frame (ego frame, at the time of the scan).
+struct GroundTruthView {
+  int actor = -1;
+  core::OrientedBox box;
+  double speed_mps = 0.0;
+  int points = 0;  ///< lidar returns on it this frame (0: not visible)
+};
+
+/// The rows of the paper's Table II plus 30 and 50 m.
+struct DetectionRowSpec {
+  std::string id;    ///< key in metrics.json's detection.by_row ("r20", "dyn_r15")
+  std::string name;  ///< as the paper's table writes it
+  double range_m = 20.0;
+  bool dynamic = false;  ///< only ground truth faster than 0.5 m/s
+};
+const std::vector<DetectionRowSpec>& DetectionRows();
+
+class DetectionEvaluator {
+ public:
+  /// lidar_xy_ego: the lidar's mount in the ego frame; ranges are measured from it.
+  explicit DetectionEvaluator(const Eigen::Vector2d& lidar_xy_ego);
+
+  void AddFrame(int64_t frame, double time_s, const std::vector<GroundTruthView>& truth,
+                const core::Obstacles& predictions);
+
+  nlohmann::ordered_json ToJson() const;
+  const std::string& csv() const { return csv_; }
+
+ private:
+  struct RowStats {
+    int64_t gt = 0, gt_all = 0, tp = 0, fp = 0;
+    double iou_sum = 0.0;
+    std::vector<double> yaw_err_deg, speed_err_mps;
+  };
+  Eigen::Vector2d lidar_xy_;
+  std::vector<RowStats> rows_;
+  std::string csv_;
+  int64_t frames_ = 0;
+  // Per-frame scratch, reused.
+  std::vector<size_t> gt_index_, pred_index_;
+  std::vector<double> cost_;
+  std::vector<int> match_;
+  perception::HungarianWorkspace workspace_;
+};
+
+}  // namespace jointsim::sim

@@ -1,0 +1,73 @@
+#include "sim/metrics/detection_eval.h"
+
+#include <gtest/gtest.h>
+
+namespace jointsim::sim {
+namespace {
+
+GroundTruthView Truth(int actor, double x, double y, double speed, int points) {
+  return {actor, {{x, y}, 0.0, 4.5, 1.8}, speed, points};
+}
+core::Obstacle Prediction(int id, double x, double y, double yaw, double speed) {
+  core::Obstacle o;
+  o.id = id;
+  o.box = {{x, y}, yaw, 4.5, 1.8};
+  o.velocity_mps = {speed, 0.0};
+  return o;
+}
+
+const nlohmann::ordered_json& Row(const nlohmann::ordered_json& j, const std::string& id) {
+  return j["by_row"][id];
+}
+
+TEST(DetectionEvaluator, MatchMissFalsePositiveAndInvisibleVehicle) {
+  DetectionEvaluator eval({0.0, 0.0});
+  // 1: seen and matched 0.5 m off with a 3 degree yaw error; 2: seen, missed; 3: no returns
+  // (not in G(R), only in recall_all); a prediction 6 m from anything: a false positive.
+  const std::vector<GroundTruthView> truth = {
+      Truth(1, 10.0, 0.0, 5.0, 120), Truth(2, -12.0, 3.0, 0.0, 40), Truth(3, 18.0, -4.0, 0.0, 0)};
+  const double yaw = 3.0 * 3.14159265358979323846 / 180.0;
+  const core::Obstacles predictions = {Prediction(7, 10.5, 0.0, yaw, 5.4),
+                                       Prediction(8, 0.0, 12.0, 0.0, 0.0)};
+  eval.AddFrame(0, 0.0, truth, predictions);
+  const auto j = eval.ToJson();
+  const auto& r20 = Row(j, "r20");
+  EXPECT_EQ(r20["gt"], 2);
+  EXPECT_EQ(r20["gt_all"], 3);
+  EXPECT_EQ(r20["tp"], 1);
+  EXPECT_EQ(r20["fp"], 1);
+  EXPECT_NEAR(r20["recall"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(r20["recall_all"].get<double>(), 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(r20["precision"].get<double>(), 0.5, 1e-12);
+  // IoU of a 4.5 x 1.8 box and the same box shifted 0.5 m and turned 3 degrees: about 0.78.
+  EXPECT_GT(r20["miou"].get<double>(), 0.7);
+  EXPECT_LT(r20["miou"].get<double>(), 0.9);
+  EXPECT_NEAR(r20["yaw_err_deg_mean"].get<double>(), 3.0, 1e-9);
+  EXPECT_NEAR(r20["speed_err_mean"].get<double>(), 0.4, 1e-9);
+  // Dyn. R=20 holds only the moving vehicle, which was found.
+  EXPECT_EQ(Row(j, "dyn_r20")["gt"], 1);
+  EXPECT_NEAR(Row(j, "dyn_r20")["recall"].get<double>(), 1.0, 1e-12);
+  // R=15 holds vehicles 1 and 2 (vehicle 3 is 18.4 m away), the false positive at 12 m.
+  EXPECT_EQ(Row(j, "r15")["gt_all"], 2);
+  EXPECT_EQ(Row(j, "r15")["fp"], 1);
+}
+
+TEST(DetectionEvaluator, GateAndOrientationPeriod) {
+  DetectionEvaluator eval({0.0, 0.0});
+  // A prediction 2.5 m off is outside the 2 m gate; a box turned by 180 degrees has no
+  // orientation error (period pi).
+  eval.AddFrame(
+      0, 0.0, {Truth(1, 10.0, 0.0, 0.0, 50), Truth(2, 0.0, 10.0, 0.0, 50)},
+      {Prediction(5, 12.5, 0.0, 0.0, 0.0), Prediction(6, 0.0, 10.2, 3.14159265358979323846, 0.0)});
+  const auto j = eval.ToJson();
+  const auto& r20 = Row(j, "r20");
+  EXPECT_EQ(r20["tp"], 1);
+  EXPECT_EQ(r20["fp"], 1);
+  EXPECT_NEAR(r20["yaw_err_deg_mean"].get<double>(), 0.0, 1e-9);
+  // detections.csv: a header, two ground-truth rows and the unmatched prediction.
+  const std::string& csv = eval.csv();
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+}
+
+}  // namespace
+}  // namespace jointsim::sim
