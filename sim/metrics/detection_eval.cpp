@@ -45,7 +45,7 @@ DetectionEvaluator::DetectionEvaluator(const Eigen::Vector2d& lidar_xy_ego)
   csv_ =
       "frame,time_s,gt_id,range_m,visible,gt_points,gt_speed_mps,gt_x_m,gt_y_m,gt_yaw_rad,"
       "gt_length_m,gt_width_m,pred_id,pred_x_m,pred_y_m,pred_yaw_rad,pred_length_m,pred_width_m,"
-      "pred_speed_mps,iou,yaw_err_deg,speed_err_mps\n";
+      "pred_speed_mps,iou,yaw_err_deg,speed_err_mps,pred_range_m\n";
 }
 
 void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
@@ -117,11 +117,11 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
                       g.box.length_m, g.box.width_m);
     if (p) {
       std::snprintf(line + n, sizeof line - static_cast<size_t>(n),
-                    "%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.4f,%.6f,%.6f,%.6f\n", p->id, p->box.centre.x(),
-                    p->box.centre.y(), p->box.yaw_rad, p->box.length_m, p->box.width_m,
-                    p->speed_mps(), iou, yaw_err, speed_err);
+                    "%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.4f,%.9f,%.9f,%.9f,%.9f\n", p->id,
+                    p->box.centre.x(), p->box.centre.y(), p->box.yaw_rad, p->box.length_m,
+                    p->box.width_m, p->speed_mps(), iou, yaw_err, speed_err, range(p->box));
     } else {
-      std::snprintf(line + n, sizeof line - static_cast<size_t>(n), ",,,,,,,,,\n");
+      std::snprintf(line + n, sizeof line - static_cast<size_t>(n), ",,,,,,,,,,\n");
     }
     csv_ += line;
   }
@@ -137,10 +137,10 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
       if (!matched_here) ++rows_[k].fp;
     }
     if (r >= 0) continue;
-    std::snprintf(line, sizeof line,
-                  "%lld,%.2f,,%.4f,,,,,,,,,%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.4f,,,\n",
-                  static_cast<long long>(frame), time_s, r_p, p.id, p.box.centre.x(),
-                  p.box.centre.y(), p.box.yaw_rad, p.box.length_m, p.box.width_m, p.speed_mps());
+    std::snprintf(
+        line, sizeof line, "%lld,%.2f,,%.9f,,,,,,,,,%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.4f,,,,%.9f\n",
+        static_cast<long long>(frame), time_s, r_p, p.id, p.box.centre.x(), p.box.centre.y(),
+        p.box.yaw_rad, p.box.length_m, p.box.width_m, p.speed_mps(), r_p);
     csv_ += line;
   }
 }

@@ -48,3 +48,8 @@ endforeach()
 # scripts/report.py on small hand-made outputs (Debian's matplotlib is under /usr/bin/python3).
 add_test(NAME report_py COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/scripts/report_test.py)
 set_tests_properties(report_py PROPERTIES LABELS scripts TIMEOUT 300)
+# The detection figures of metrics.json recomputed from detections.csv (standard library only).
+add_test(NAME detection_recompute
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/scripts/recompute_test.py $<TARGET_FILE:jointsim>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(detection_recompute PROPERTIES LABELS scripts TIMEOUT 300)
