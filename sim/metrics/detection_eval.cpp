@@ -125,6 +125,7 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
     }
     csv_ += line;
   }
+  UpdateTracking(truth, predictions);
   // Predictions no ground truth was matched to: false positives in every row that holds them.
   for (int c = 0; c < cols; ++c) {
     const core::Obstacle& p = predictions[pred_index_[static_cast<size_t>(c)]];
@@ -142,6 +143,29 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
         static_cast<long long>(frame), time_s, r_p, p.id, p.box.centre.x(), p.box.centre.y(),
         p.box.yaw_rad, p.box.length_m, p.box.width_m, p.speed_mps(), r_p);
     csv_ += line;
+  }
+}
+
+void DetectionEvaluator::UpdateTracking(const std::vector<GroundTruthView>& truth,
+                                        const core::Obstacles& predictions) {
+  for (size_t c = 0; c < pred_index_.size(); ++c)
+    ++frames_per_track_[predictions[pred_index_[c]].id];
+  for (size_t r = 0; r < gt_index_.size(); ++r) {
+    const auto actor = static_cast<size_t>(truth[gt_index_[r]].actor);
+    if (actor >= last_match_id_.size()) {
+      last_match_id_.resize(actor + 1, -1);
+      matched_last_frame_.resize(actor + 1, 0);
+    }
+    const int col = match_[r];
+    if (col < 0) {
+      matched_last_frame_[actor] = 0;
+      continue;
+    }
+    const int id = predictions[pred_index_[static_cast<size_t>(col)]].id;
+    if (last_match_id_[actor] >= 0 && id != last_match_id_[actor]) ++id_switches_;
+    if (last_match_id_[actor] >= 0 && !matched_last_frame_[actor]) ++fragmentations_;
+    last_match_id_[actor] = id;
+    matched_last_frame_[actor] = 1;
   }
 }
 
@@ -176,7 +200,19 @@ nlohmann::ordered_json DetectionEvaluator::ToJson() const {
     rows.push_back(row);
     by_row[spec.id] = row;
   }
-  return {{"frames", frames_}, {"gate_m", kGateM}, {"rows", rows}, {"by_row", by_row}};
+  double lifetime = 0.0;
+  for (const auto& [id, frames] : frames_per_track_) lifetime += static_cast<double>(frames);
+  Json tracking;
+  tracking["id_switches"] = id_switches_;
+  tracking["fragmentations"] = fragmentations_;
+  tracking["tracks"] = frames_per_track_.size();
+  tracking["mean_track_lifetime_frames"] =
+      frames_per_track_.empty() ? Json(nullptr) : Json(lifetime / double(frames_per_track_.size()));
+  return {{"frames", frames_},
+          {"gate_m", kGateM},
+          {"rows", rows},
+          {"by_row", by_row},
+          {"tracking", tracking}};
 }
 
 }  // namespace jointsim::sim

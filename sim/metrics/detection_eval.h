@@ -5,6 +5,7 @@
 // precision, mIoU, orientation and speed errors. detections.csv holds every (frame, ground
 // truth, prediction) row those figures are computed from.
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -48,8 +49,18 @@ class DetectionEvaluator {
     double iou_sum = 0.0;
     std::vector<double> yaw_err_deg, speed_err_mps;
   };
+  void UpdateTracking(const std::vector<GroundTruthView>& truth,
+                      const core::Obstacles& predictions);
+
   Eigen::Vector2d lidar_xy_;
   std::vector<RowStats> rows_;
+  // Tracking (METRICS.md): per actor, the prediction id it was last matched to and whether it
+  // was matched in the previous frame; frames each prediction id was handed on.
+  std::vector<int> last_match_id_;
+  std::vector<char> matched_last_frame_;
+  int64_t id_switches_ = 0;
+  int64_t fragmentations_ = 0;
+  std::map<int, int64_t> frames_per_track_;
   std::string csv_;
   int64_t frames_ = 0;
   // Per-frame scratch, reused.

@@ -75,9 +75,14 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
          << " | " << Num(r["yaw_err_deg_mean"]) << " / " << Num(r["yaw_err_deg_std"]) << " | "
          << Num(r["speed_err_mean"]) << " / " << Num(r["speed_err_std"]) << " |\n";
     }
+    const auto& tr = m["detection"]["tracking"];
     md << "\n"
        << m["detection"]["frames"].get<int64_t>()
-       << " frames; one Hungarian matching per frame on BEV centre distance (gate 2 m).\n\n";
+       << " frames; one Hungarian matching per frame on BEV centre distance (gate 2 m). "
+          "Tracking: "
+       << tr["id_switches"].get<int64_t>() << " ID switches, "
+       << tr["fragmentations"].get<int64_t>() << " fragmentations, " << tr["tracks"].get<size_t>()
+       << " tracks, mean lifetime " << Num(tr["mean_track_lifetime_frames"], 1) << " frames.\n\n";
   }
 
   md << "## Time per step (ms)\n\n| stage | mean | p50 | p99 | max |\n|---|---|---|---|---|\n";

@@ -69,5 +69,22 @@ TEST(DetectionEvaluator, GateAndOrientationPeriod) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
 }
 
+TEST(DetectionEvaluator, IdSwitchesAndFragmentations) {
+  DetectionEvaluator eval({0.0, 0.0});
+  const std::vector<GroundTruthView> truth = {Truth(1, 10.0, 0.0, 0.0, 80)};
+  // Frames: matched to track 4, to 4, missed, to 4 again (a fragmentation), then to 9 (a switch).
+  eval.AddFrame(0, 0.00, truth, {Prediction(4, 10.1, 0.0, 0.0, 0.0)});
+  eval.AddFrame(1, 0.05, truth, {Prediction(4, 10.1, 0.0, 0.0, 0.0)});
+  eval.AddFrame(2, 0.10, truth, {});
+  eval.AddFrame(3, 0.15, truth, {Prediction(4, 10.1, 0.0, 0.0, 0.0)});
+  eval.AddFrame(4, 0.20, truth, {Prediction(9, 10.1, 0.0, 0.0, 0.0)});
+  const auto j = eval.ToJson();
+  EXPECT_EQ(j["tracking"]["id_switches"], 1);
+  EXPECT_EQ(j["tracking"]["fragmentations"], 1);
+  EXPECT_EQ(j["tracking"]["tracks"], 2);
+  EXPECT_NEAR(j["tracking"]["mean_track_lifetime_frames"].get<double>(), 2.0,
+              1e-12);  // (3 + 1) / 2
+}
+
 }  // namespace
 }  // namespace jointsim::sim
