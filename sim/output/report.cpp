@@ -43,6 +43,14 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
   md << "| ego collisions with static geometry | " << c["ego_static"].get<int>() << " |\n";
   md << "| NPC–NPC collisions | " << c["npc_npc"].get<int>() << " |\n";
   md << "| NPC–static collisions | " << c["npc_static"].get<int>() << " |\n";
+  md << "| least gap to a blocking vehicle (m) | " << Num(m["safety"]["min_gap_m"]) << " |\n";
+  md << "| least clearance to any vehicle (m) | " << Num(m["safety"]["min_clearance_m"]) << " |\n";
+  md << "| red-light violations | " << m["ego"]["red_light_violations"].get<int>() << " |\n";
+  md << "| route | " << m["ego"]["route"]["kind"].get<std::string>() << ", "
+     << Num(m["ego"]["route"]["driven_m"], 0) << " m, goals reached "
+     << (m["ego"]["route"]["goals_reached"].is_null() ? "–"
+                                                      : m["ego"]["route"]["goals_reached"].dump())
+     << ", completion " << Num(m["ego"]["route"]["completion_pct"], 1) << " % |\n";
   md << "| min TTC (s) | " << Num(m["ttc"]["min_s"]) << " |\n";
   md << "| min time headway (s) | " << Num(m["time_headway"]["min_s"]) << " |\n\n";
 
