@@ -5,18 +5,13 @@
 #include <benchmark/benchmark.h>
 
 #include "sim/world.h"
+#include "tests/sim/traffic_scenario.h"
 
 namespace jointsim::sim {
 namespace {
 
 Scenario BenchScenario(const std::string& town) {
-  Scenario sc;
-  sc.name = "traffic_bench";
-  sc.seed = 1;
-  sc.duration_s = 1e6;
-  sc.town.preset = town;
-  sc.traffic.vehicles = 50;
-  return sc;
+  return testing::TrafficScenario("traffic_bench", town, 50, 1, 1e6);
 }
 
 void BM_TrafficAndPhysicsTick(benchmark::State& state, const std::string& town) {

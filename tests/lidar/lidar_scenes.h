@@ -7,6 +7,7 @@
 
 #include "sim/lidar/lidar_scene.h"
 #include "sim/world.h"
+#include "tests/sim/traffic_scenario.h"
 
 namespace jointsim::sim::lidar_scenes {
 
@@ -75,14 +76,9 @@ struct TrafficScene {
 
 inline TrafficScene MakeTrafficScene(const std::string& town = "town01", int vehicles = 50,
                                      int warmup_ticks = 200, uint64_t seed = 1) {
-  Scenario sc;
-  sc.name = "lidar_traffic";
-  sc.seed = seed;
-  sc.duration_s = 1e6;
-  sc.town.preset = town;
-  sc.traffic.vehicles = vehicles;
   TrafficScene t;
-  t.world = std::make_unique<World>(sc);
+  t.world =
+      std::make_unique<World>(testing::TrafficScenario("lidar_traffic", town, vehicles, seed, 1e6));
   for (int i = 0; i < warmup_ticks; ++i) t.world->Step();
   t.scene = std::make_unique<LidarScene>(t.world->town(), LoadVehicleMeshes(VehicleModels()));
   t.PlaceVehicles();

@@ -8,18 +8,13 @@
 #include <algorithm>
 
 #include "sim/world.h"
+#include "tests/sim/traffic_scenario.h"
 
 namespace jointsim::sim {
 namespace {
 
 Scenario TownScenario(const std::string& town, int vehicles, double duration_s) {
-  Scenario sc;
-  sc.name = "traffic_test";
-  sc.seed = 21;
-  sc.duration_s = duration_s;
-  sc.town.preset = town;
-  sc.traffic.vehicles = vehicles;
-  return sc;
+  return testing::TrafficScenario("traffic_test", town, vehicles, 21, duration_s);
 }
 
 TEST(Traffic, ConflictingConnectorsAreNeverOccupiedTogether) {

@@ -6,19 +6,13 @@
 #include <fstream>
 
 #include "sim/metrics/run_metrics.h"
+#include "tests/sim/traffic_scenario.h"
 
 namespace jointsim::sim {
 namespace {
 
 Scenario TrafficScenario(const std::string& town, int vehicles, uint64_t seed) {
-  Scenario sc;
-  sc.name = "world_test";
-  sc.source_path = "world_test.yaml";
-  sc.seed = seed;
-  sc.duration_s = 20.0;
-  sc.town.preset = town;
-  sc.traffic.vehicles = vehicles;
-  return sc;
+  return testing::TrafficScenario("world_test", town, vehicles, seed, 20.0);
 }
 
 uint64_t RunHash(const Scenario& sc) {
