@@ -27,6 +27,10 @@ class StageProfiler {
   void Reserve(size_t ticks);
   void Record(int stage, double ms) { series_[static_cast<size_t>(stage)].push_back(ms); }
   std::vector<StageStats> Stats() const;
+  int stage_count() const { return static_cast<int>(names_.size()); }
+  const std::string& name(int stage) const { return names_[static_cast<size_t>(stage)]; }
+  /// Every sample of a stage so far, in the order recorded (ms).
+  const std::vector<double>& series(int stage) const { return series_[static_cast<size_t>(stage)]; }
 
  private:
   std::vector<std::string> names_;

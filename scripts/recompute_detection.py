@@ -33,7 +33,7 @@ def recompute(path):
     table = {}
     for row_id, radius, dynamic in ROWS:
         gt = gt_all = tp = fp = 0
-        ious, yaw, speed = [], [], []
+        ious, yaw, speed, heading, velocity = [], [], [], [], []
         for r in records:
             has_gt = r["gt_id"] != ""
             has_pred = r["pred_id"] != ""
@@ -49,6 +49,10 @@ def recompute(path):
                             ious.append(float(r["iou"]))
                             yaw.append(float(r["yaw_err_deg"]))
                             speed.append(float(r["speed_err_mps"]))
+                            velocity.append(float(r["velocity_err_mps"]))
+                            # heading_err: period 2 pi, moving ground truth only.
+                            if float(r["gt_speed_mps"]) > DYNAMIC_SPEED:
+                                heading.append(float(r["heading_err_deg"]))
                 # A prediction matched to a vehicle outside this row is a false positive here.
                 if has_pred and not dynamic and rng > radius:
                     if float(r["pred_range_m"]) <= radius:
@@ -57,6 +61,8 @@ def recompute(path):
                 fp += 1
         ym, ys = mean_std(yaw)
         sm, ss = mean_std(speed)
+        hm, hs = mean_std(heading)
+        vm, vs = mean_std(velocity)
         table[row_id] = {
             "gt": gt, "gt_all": gt_all, "tp": tp, "fp": None if dynamic else fp,
             "recall": tp / gt if gt else None, "recall_all": tp / gt_all if gt_all else None,
@@ -64,6 +70,8 @@ def recompute(path):
             "miou": sum(ious) / len(ious) if ious else None,
             "yaw_err_deg_mean": ym, "yaw_err_deg_std": ys,
             "speed_err_mean": sm, "speed_err_std": ss,
+            "heading_err_deg_mean": hm, "heading_err_deg_std": hs, "heading_tp": len(heading),
+            "velocity_err_mean": vm, "velocity_err_std": vs,
         }
     return table
 

@@ -3,10 +3,11 @@
 
 Usage: scripts/report.py OUT_DIR [OUT_DIR ...] [--out DIR]
 
-Reads metrics.json (required), trace.csv, timings.json and detections.csv
-(optional) from each OUT_DIR and writes into the first OUT_DIR (or --out)
-the PNG figures following_hist.png, timeseries.png, speed_cases.png,
-stage_times.png, detection_range.png and report.html embedding them.
+Reads metrics.json (required), trace.csv, timings.json, timings.csv and
+detections.csv (optional) from each OUT_DIR and writes into the first OUT_DIR
+(or --out) the PNG figures following_hist.png, timeseries.png,
+speed_cases.png, stage_times.png, detection_range.png, stage_ticks.png and
+report.html embedding them.
 With several runs the tables get a difference column (second minus first).
 
 Needs matplotlib (Debian: python3-matplotlib, i.e. run with /usr/bin/python3
@@ -22,13 +23,14 @@ import os
 import sys
 
 FIGURES = ("following_hist.png", "timeseries.png", "speed_cases.png",
-           "stage_times.png", "detection_range.png")
+           "stage_times.png", "detection_range.png", "stage_ticks.png")
 TABLE1_STAGES = ("path_generation", "speed_planning", "local_planner",
                  "perception", "lidar", "tick")
 CASE_COLOURS = {"free": "tab:green", "following": "tab:blue",
                 "obstacle": "tab:orange", "stop": "tab:red"}
 RANGE_BIN_M = 5.0
 RANGE_MAX_M = 50.0
+SMOOTH_TICKS = 20  # stage_ticks.png: 1 s running mean at 20 Hz
 
 
 class InputError(Exception):
@@ -68,6 +70,7 @@ def load_run(out_dir):
         "timings": read_json(os.path.join(out_dir, "timings.json"), False),
         "trace": read_csv(os.path.join(out_dir, "trace.csv")),
         "detections": read_csv(os.path.join(out_dir, "detections.csv")),
+        "tick_timings": read_csv(os.path.join(out_dir, "timings.csv")),
     }
     if not isinstance(run["metrics"], dict):
         raise InputError(f"not a JSON object: {out_dir}/metrics.json")
@@ -199,6 +202,54 @@ def fig_stage_times(plt, runs, path):
     save(fig, path)
 
 
+def running_mean(values, window):
+    """Mean of the last `window` finite values at each point (None: none)."""
+    out, acc, kept = [], 0.0, []
+    for v in values:
+        kept.append(v)
+        if v is not None:
+            acc += v
+        if len(kept) > window:
+            old = kept.pop(0)
+            if old is not None:
+                acc -= old
+        n = sum(1 for k in kept if k is not None)
+        out.append(acc / n if n else None)
+    return out
+
+
+def fig_stage_ticks(plt, runs, path):
+    """Per-stage time per tick over the run, one panel per run, log scale:
+    every tick faint, the 1 s running mean solid."""
+    tick_runs = [r for r in runs if r["tick_timings"]]
+    stages = top_level_stages(runs) + ["tick"]
+    fig, axes = plt.subplots(len(tick_runs), 1, squeeze=False, sharex=True,
+                             figsize=(11, 3.2 * len(tick_runs) + 0.8))
+    for ax, run in zip(axes[:, 0], tick_runs):
+        rows = run["tick_timings"]
+        t = [num(r.get("time_s")) for r in rows]
+        for j, name in enumerate(stages):
+            if name not in rows[0]:
+                continue
+            ys = [num(r.get(name)) for r in rows]
+            colour = "black" if name == "tick" else f"C{j % 10}"
+            raw = [y if y is not None and y > 0 else math.nan for y in ys]
+            ax.plot(t, raw, lw=0.4, alpha=0.25, color=colour)
+            smooth = [y if y is not None and y > 0 else math.nan
+                      for y in running_mean(ys, SMOOTH_TICKS)]
+            ax.plot(t, smooth, lw=1.2, color=colour, label=name)
+        ax.set_yscale("log")
+        ax.set_ylabel("ms per tick")
+        ax.set_title(run["label"], fontsize="small")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize="x-small", loc="upper left",
+                  bbox_to_anchor=(1.0, 1.0))
+    axes[-1, 0].set_xlabel("simulated time (s)")
+    fig.suptitle("Time per tick of each stage (faint: every tick; "
+                 "solid: 1 s running mean)")
+    save(fig, path)
+
+
 def range_bins(detections):
     """Per 5 m bin to 50 m: recall, mIoU, mean |E_theta|, mean |E_v|.
 
@@ -282,13 +333,19 @@ def make_figures(plt, runs, dest):
     fig_stage_times(plt, runs, os.path.join(dest, FIGURES[3]))
     det_runs = [(r, range_bins(r["detections"])) for r in runs
                 if r["detections"]]
-    target = os.path.join(dest, FIGURES[4])
-    if det_runs:
-        fig_detection_range(plt, det_runs, target)
-    else:
-        skipped[FIGURES[4]] = "no detections.csv in any run"
-        if os.path.exists(target):
-            os.remove(target)  # do not embed a stale figure
+    optional = ((FIGURES[4], bool(det_runs), "no detections.csv in any run",
+                 lambda target: fig_detection_range(plt, det_runs, target)),
+                (FIGURES[5], any(r["tick_timings"] for r in runs),
+                 "no timings.csv in any run (written with output.trace)",
+                 lambda target: fig_stage_ticks(plt, runs, target)))
+    for name, present, note, draw in optional:
+        target = os.path.join(dest, name)
+        if present:
+            draw(target)
+        else:
+            skipped[name] = note
+            if os.path.exists(target):
+                os.remove(target)  # do not embed a stale figure
     return skipped
 
 
@@ -381,7 +438,9 @@ def stage_rows(runs):
 
 DETECTION_COLUMNS = ("gt", "tp", "fp", "recall", "precision", "miou",
                      "yaw_err_deg_mean", "yaw_err_deg_std",
-                     "speed_err_mean", "speed_err_std")
+                     "speed_err_mean", "speed_err_std",
+                     "heading_err_deg_mean", "heading_err_deg_std",
+                     "velocity_err_mean", "velocity_err_std")
 
 
 def detection_table(runs):
@@ -444,7 +503,8 @@ def write_html(runs, dest, skipped):
     titles = ("Following-distance histogram (Fig. 3)",
               "Ego speed, lead speed and following distance (Figs. 4–5)",
               "Speed-case timeline", "Stage times",
-              "Detection recall / mIoU / E_θ / E_v against range")
+              "Detection recall / mIoU / E_θ / E_v against range",
+              "Stage time per tick over the run")
     body = [f"<h1>jointsim report</h1><p>Runs: "
             + ", ".join(html.escape(os.path.abspath(r["dir"])) for r in runs)
             + "</p>",

@@ -17,6 +17,7 @@
 #include "sim/metrics/run_metrics.h"
 #include "sim/output/atomic_file.h"
 #include "sim/output/report.h"
+#include "sim/output/tick_timings.h"
 #include "sim/output/trace.h"
 #include "sim/sensing/sensing.h"
 #include "sim/world.h"
@@ -103,7 +104,7 @@ void EvaluateFrame(const World& world, DetectionEvaluator& evaluator,
     g.actor = static_cast<int>(i);
     g.box = BoxInEgoFrame(T_world_ego, vehicles[i], *world.actors()[i].model);
     const Eigen::Vector2d v = vehicles[i].velocity_world_mps;
-    g.speed_mps = Eigen::Vector2d(c * v.x() + s * v.y(), -s * v.x() + c * v.y()).norm();
+    g.velocity_mps = Eigen::Vector2d(c * v.x() + s * v.y(), -s * v.x() + c * v.y());
     g.points = points_per_actor[i];
     truth.push_back(g);
   }
@@ -139,6 +140,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
     std::filesystem::create_directories(dir / "clouds");
   }
   TraceWriter trace(world.total_ticks());
+  TickTimingsWriter tick_timings(world.total_ticks());
   const bool progress = ShowProgress(options);
   const auto loop_start = Clock::now();
 
@@ -151,7 +153,10 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
       SaveCloud(CloudFrameStem(dir, sensing->cloud_tick()), sensing->cloud());
     }
     metrics.Record(world);
-    if (scenario.output.trace) trace.Append(world);
+    if (scenario.output.trace) {
+      trace.Append(world);
+      tick_timings.Append(world.tick(), world.time_s(), world.profiler());
+    }
     if (progress && Clock::now() - last_progress > std::chrono::milliseconds(250)) {
       last_progress = Clock::now();
       const double wall = Seconds(last_progress - loop_start);
@@ -170,7 +175,10 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   std::filesystem::create_directories(dir);
   WriteFileAtomically(dir / "metrics.json", metrics_json.dump(2) + "\n");
-  if (scenario.output.trace) WriteFileAtomically(dir / "trace.csv", trace.csv());
+  if (scenario.output.trace) {
+    WriteFileAtomically(dir / "trace.csv", trace.csv());
+    WriteFileAtomically(dir / "timings.csv", tick_timings.Csv(world.profiler()));
+  }
   if (evaluator) WriteFileAtomically(dir / "detections.csv", evaluator->csv());
   WriteFileAtomically(dir / "timings.json", timings.dump(2) + "\n");
   WriteFileAtomically(dir / "report.md", ReportMarkdown(metrics_json, timings, verdicts));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numeric>
 
 #include "core/pose2.h"
@@ -19,6 +20,11 @@ constexpr double kMaxRangeM = 50.0;       // the widest row
 double OrientationErrorDeg(double yaw_pred, double yaw_gt) {
   const double e = std::abs(core::WrapAngle(yaw_pred - yaw_gt));
   return std::min(e, core::kPi - e) * 180.0 / core::kPi;
+}
+
+// |yaw_p - yaw_g| with period 2 pi (the direction of travel), in degrees.
+double HeadingErrorDeg(double yaw_pred, double yaw_gt) {
+  return std::abs(core::WrapAngle(yaw_pred - yaw_gt)) * 180.0 / core::kPi;
 }
 
 nlohmann::ordered_json MeanStd(const std::vector<double>& x) {
@@ -45,7 +51,8 @@ DetectionEvaluator::DetectionEvaluator(const Eigen::Vector2d& lidar_xy_ego)
   csv_ =
       "frame,time_s,gt_id,range_m,visible,gt_points,gt_speed_mps,gt_x_m,gt_y_m,gt_yaw_rad,"
       "gt_length_m,gt_width_m,pred_id,pred_x_m,pred_y_m,pred_yaw_rad,pred_length_m,pred_width_m,"
-      "pred_speed_mps,iou,yaw_err_deg,speed_err_mps,pred_range_m\n";
+      "pred_speed_mps,iou,yaw_err_deg,speed_err_mps,pred_range_m,gt_vx_mps,gt_vy_mps,pred_vx_mps,"
+      "pred_vy_mps,heading_err_deg,velocity_err_mps\n";
 }
 
 void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
@@ -83,7 +90,7 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
       pred_match[static_cast<size_t>(match_[static_cast<size_t>(r)])] = r;
   }
 
-  char line[512];
+  char line[768];
   const auto& specs = DetectionRows();
   for (size_t i = 0; i < truth.size(); ++i) {
     const GroundTruthView& g = truth[i];
@@ -96,10 +103,12 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
         col >= 0 ? &predictions[pred_index_[static_cast<size_t>(col)]] : nullptr;
     const double iou = p ? BevIoU(g.box, p->box) : 0.0;
     const double yaw_err = p ? OrientationErrorDeg(p->box.yaw_rad, g.box.yaw_rad) : 0.0;
-    const double speed_err = p ? std::abs(p->speed_mps() - g.speed_mps) : 0.0;
+    const double speed_err = p ? std::abs(p->speed_mps() - g.speed_mps()) : 0.0;
+    const bool moving = g.speed_mps() > kDynamicSpeedMps;
+    const double heading_err = p ? HeadingErrorDeg(p->box.yaw_rad, g.box.yaw_rad) : 0.0;
+    const double velocity_err = p ? (p->velocity_mps - g.velocity_mps).norm() : 0.0;
     for (size_t k = 0; k < specs.size(); ++k) {
-      if (r_gt > specs[k].range_m || (specs[k].dynamic && g.speed_mps <= kDynamicSpeedMps))
-        continue;
+      if (r_gt > specs[k].range_m || (specs[k].dynamic && !moving)) continue;
       RowStats& s = rows_[k];
       ++s.gt_all;
       if (g.points == 0) continue;
@@ -109,19 +118,31 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
       s.iou_sum += iou;
       s.yaw_err_deg.push_back(yaw_err);
       s.speed_err_mps.push_back(speed_err);
+      s.velocity_err_mps.push_back(velocity_err);
+      if (moving) s.heading_err_deg.push_back(heading_err);
     }
     int n =
         std::snprintf(line, sizeof line, "%lld,%.2f,%d,%.4f,%d,%d,%.4f,%.4f,%.4f,%.5f,%.3f,%.3f,",
                       static_cast<long long>(frame), time_s, g.actor, r_gt, g.points > 0 ? 1 : 0,
-                      g.points, g.speed_mps, g.box.centre.x(), g.box.centre.y(), g.box.yaw_rad,
+                      g.points, g.speed_mps(), g.box.centre.x(), g.box.centre.y(), g.box.yaw_rad,
                       g.box.length_m, g.box.width_m);
     if (p) {
       std::snprintf(line + n, sizeof line - static_cast<size_t>(n),
-                    "%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.4f,%.9f,%.9f,%.9f,%.9f\n", p->id,
-                    p->box.centre.x(), p->box.centre.y(), p->box.yaw_rad, p->box.length_m,
-                    p->box.width_m, p->speed_mps(), iou, yaw_err, speed_err, range(p->box));
+                    "%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.4f,%.9f,%.9f,%.9f,%.9f,%.6f,%.6f,%.6f,%.6f,",
+                    p->id, p->box.centre.x(), p->box.centre.y(), p->box.yaw_rad, p->box.length_m,
+                    p->box.width_m, p->speed_mps(), iou, yaw_err, speed_err, range(p->box),
+                    g.velocity_mps.x(), g.velocity_mps.y(), p->velocity_mps.x(),
+                    p->velocity_mps.y());
+      n = static_cast<int>(std::strlen(line));
+      if (moving) {
+        std::snprintf(line + n, sizeof line - static_cast<size_t>(n), "%.9f,%.9f\n", heading_err,
+                      velocity_err);
+      } else {
+        std::snprintf(line + n, sizeof line - static_cast<size_t>(n), ",%.9f\n", velocity_err);
+      }
     } else {
-      std::snprintf(line + n, sizeof line - static_cast<size_t>(n), ",,,,,,,,,,\n");
+      std::snprintf(line + n, sizeof line - static_cast<size_t>(n), ",,,,,,,,,,,%.6f,%.6f,,,,\n",
+                    g.velocity_mps.x(), g.velocity_mps.y());
     }
     csv_ += line;
   }
@@ -139,9 +160,11 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
     }
     if (r >= 0) continue;
     std::snprintf(
-        line, sizeof line, "%lld,%.2f,,%.9f,,,,,,,,,%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.4f,,,,%.9f\n",
+        line, sizeof line,
+        "%lld,%.2f,,%.9f,,,,,,,,,%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.4f,,,,%.9f,,,%.6f,%.6f,,\n",
         static_cast<long long>(frame), time_s, r_p, p.id, p.box.centre.x(), p.box.centre.y(),
-        p.box.yaw_rad, p.box.length_m, p.box.width_m, p.speed_mps(), r_p);
+        p.box.yaw_rad, p.box.length_m, p.box.width_m, p.speed_mps(), r_p, p.velocity_mps.x(),
+        p.velocity_mps.y());
     csv_ += line;
   }
 }
@@ -197,6 +220,13 @@ nlohmann::ordered_json DetectionEvaluator::ToJson() const {
     row["yaw_err_deg_std"] = yaw["std"];
     row["speed_err_mean"] = speed["mean"];
     row["speed_err_std"] = speed["std"];
+    const Json heading = MeanStd(s.heading_err_deg);
+    const Json velocity = MeanStd(s.velocity_err_mps);
+    row["heading_err_deg_mean"] = heading["mean"];
+    row["heading_err_deg_std"] = heading["std"];
+    row["heading_tp"] = s.heading_err_deg.size();
+    row["velocity_err_mean"] = velocity["mean"];
+    row["velocity_err_std"] = velocity["std"];
     rows.push_back(row);
     by_row[spec.id] = row;
   }

@@ -2,7 +2,8 @@
 // Per-frame evaluation of lidar perception against ground truth (METRICS.md "Detection and
 // tracking"): the vehicles the lidar hit, the confirmed tracks perception handed on, one
 // Hungarian matching on BEV centre distance (gate 2 m) per frame, and per range row recall,
-// precision, mIoU, orientation and speed errors. detections.csv holds every (frame, ground
+// precision, mIoU, orientation and speed errors, heading error of moving vehicles and the
+// velocity vector's error. detections.csv holds every (frame, ground
 // truth, prediction) row those figures are computed from.
 
 #include <map>
@@ -19,8 +20,10 @@ namespace jointsim::sim {
 struct GroundTruthView {
   int actor = -1;
   core::OrientedBox box;
-  double speed_mps = 0.0;
+  /// Velocity over the ground in the ego frame's axes (m/s), as core::Obstacle::velocity_mps.
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
   int points = 0;  ///< lidar returns on it this frame (0: not visible)
+  double speed_mps() const { return velocity_mps.norm(); }
 };
 
 /// The rows of the paper's Table II plus 30 and 50 m.
@@ -47,7 +50,8 @@ class DetectionEvaluator {
   struct RowStats {
     int64_t gt = 0, gt_all = 0, tp = 0, fp = 0;
     double iou_sum = 0.0;
-    std::vector<double> yaw_err_deg, speed_err_mps;
+    std::vector<double> yaw_err_deg, speed_err_mps, velocity_err_mps;
+    std::vector<double> heading_err_deg;  ///< moving ground truth only
   };
   void UpdateTracking(const std::vector<GroundTruthView>& truth,
                       const core::Obstacles& predictions);

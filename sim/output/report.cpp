@@ -83,6 +83,14 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
          << " | " << Num(r["yaw_err_deg_mean"]) << " / " << Num(r["yaw_err_deg_std"]) << " | "
          << Num(r["speed_err_mean"]) << " / " << Num(r["speed_err_std"]) << " |\n";
     }
+    md << "\nHeading (period 2π, moving vehicles only) and velocity-vector errors:\n\n"
+          "| range | moving TP | heading deg (avg / std) | velocity m/s (avg / std) |\n"
+          "|---|---|---|---|\n";
+    for (const auto& r : m["detection"]["rows"]) {
+      md << "| " << r["name"].get<std::string>() << " | " << r["heading_tp"].get<int64_t>() << " | "
+         << Num(r["heading_err_deg_mean"]) << " / " << Num(r["heading_err_deg_std"]) << " | "
+         << Num(r["velocity_err_mean"]) << " / " << Num(r["velocity_err_std"]) << " |\n";
+    }
     const auto& tr = m["detection"]["tracking"];
     md << "\n"
        << m["detection"]["frames"].get<int64_t>()

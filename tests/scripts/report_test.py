@@ -17,7 +17,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__))))
 REPORT = os.path.join(ROOT, "scripts", "report.py")
 FIGURES = ("following_hist.png", "timeseries.png", "speed_cases.png",
-           "stage_times.png", "detection_range.png")
+           "stage_times.png", "detection_range.png", "stage_ticks.png")
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 TRACE_HEAD = ("time_s,ego_x_m,ego_y_m,ego_yaw_rad,ego_speed_mps,"
               "target_speed_mps,speed_case,lead_id,lead_speed_mps,"
@@ -88,6 +88,16 @@ def trace():
     return "".join(rows)
 
 
+def tick_timings():
+    rows = ["tick,time_s,path_generation,speed_planning,local_planner,"
+            "perception,perception.total,lidar,tick\n"]
+    for i in range(6):
+        lidar = "" if i % 2 else "2.5"  # a stage that skips ticks
+        rows.append(f"{i + 1},{0.05 * (i + 1):.2f},0.01,0.001,0.011,4.0,4.0,"
+                    f"{lidar},{6.5 + i}\n")
+    return "".join(rows)
+
+
 def detections():
     return DET_HEAD + "".join((
         "0,0.05,7,3.0,1,120,4.5,1,0.8,1.5,0.2\n",
@@ -101,7 +111,8 @@ def write_run(path, seed, min_m, lidar):
     os.makedirs(path)
     files = {"metrics.json": json.dumps(metrics("fixture", seed, min_m,
                                                 lidar)),
-             "timings.json": json.dumps(timings()), "trace.csv": trace()}
+             "timings.json": json.dumps(timings()), "trace.csv": trace(),
+             "timings.csv": tick_timings()}
     if lidar:
         files["detections.csv"] = detections()
     for name, text in files.items():
@@ -165,6 +176,21 @@ class ReportTest(unittest.TestCase):
         self.assertIn("Skipped: no detections.csv", html)
         self.assertFalse(os.path.exists(
             os.path.join(self.a, "detection_range.png")))
+
+    def test_without_tick_timings_notes_skip(self):
+        os.remove(os.path.join(self.a, "timings.csv"))
+        r = run_report(self.a)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("Skipped: no timings.csv", self.read_html(self.a))
+        self.assertFalse(os.path.exists(
+            os.path.join(self.a, "stage_ticks.png")))
+
+    def test_running_mean_skips_missing_ticks(self):
+        sys.path.insert(0, os.path.dirname(REPORT))
+        import report  # noqa: E402 (stdlib only at import time)
+        self.assertEqual(report.running_mean([1.0, None, 3.0, 5.0], 2),
+                         [1.0, 1.0, 3.0, 4.0])
+        self.assertEqual(report.running_mean([None], 3), [None])
 
     def test_missing_dir_exits_2(self):
         missing = os.path.join(self.tmp.name, "nope")

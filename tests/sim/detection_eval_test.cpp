@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace jointsim::sim {
 namespace {
 
 GroundTruthView Truth(int actor, double x, double y, double speed, int points) {
-  return {actor, {{x, y}, 0.0, 4.5, 1.8}, speed, points};
+  return {actor, {{x, y}, 0.0, 4.5, 1.8}, {speed, 0.0}, points};
 }
 core::Obstacle Prediction(int id, double x, double y, double yaw, double speed) {
   core::Obstacle o;
@@ -67,6 +69,38 @@ TEST(DetectionEvaluator, GateAndOrientationPeriod) {
   // detections.csv: a header, two ground-truth rows and the unmatched prediction.
   const std::string& csv = eval.csv();
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+}
+
+TEST(DetectionEvaluator, HeadingAndVelocityErrors) {
+  DetectionEvaluator eval({0.0, 0.0});
+  constexpr double kPi = 3.14159265358979323846;
+  // 1 moves at 5 m/s along +x; its box is found turned 180 degrees and moving backwards: no
+  // orientation or speed error, but heading 180 degrees off and the velocity 10 m/s off.
+  // 2 moves at 5 m/s; found turned 10 degrees with its velocity turned as well: heading 10 deg,
+  // velocity error 2 * 5 * sin(5 deg). 3 is parked: in the velocity error, not the heading's.
+  const std::vector<GroundTruthView> truth = {
+      Truth(1, 10.0, 0.0, 5.0, 60), Truth(2, 0.0, 10.0, 5.0, 60), Truth(3, -10.0, 0.0, 0.0, 60)};
+  const double turn = 10.0 * kPi / 180.0;
+  core::Obstacle backwards = Prediction(4, 10.0, 0.0, kPi, 0.0);
+  backwards.velocity_mps = {-5.0, 0.0};
+  core::Obstacle turned = Prediction(5, 0.0, 10.0, turn, 0.0);
+  turned.velocity_mps = {5.0 * std::cos(turn), 5.0 * std::sin(turn)};
+  core::Obstacle parked = Prediction(6, -10.0, 0.0, 0.0, 0.0);
+  parked.velocity_mps = {0.3, 0.4};
+  eval.AddFrame(0, 0.0, truth, {backwards, turned, parked});
+  const auto j = eval.ToJson();
+  const auto& r20 = Row(j, "r20");
+  EXPECT_EQ(r20["tp"], 3);
+  EXPECT_EQ(r20["heading_tp"], 2);
+  EXPECT_NEAR(r20["yaw_err_deg_mean"].get<double>(), 10.0 / 3.0, 1e-9);
+  EXPECT_NEAR(r20["heading_err_deg_mean"].get<double>(), (180.0 + 10.0) / 2.0, 1e-9);
+  EXPECT_NEAR(r20["heading_err_deg_std"].get<double>(), 85.0, 1e-9);
+  const double v_turned = 10.0 * std::sin(turn / 2.0);
+  EXPECT_NEAR(r20["velocity_err_mean"].get<double>(), (10.0 + v_turned + 0.5) / 3.0, 1e-9);
+  EXPECT_NEAR(r20["speed_err_mean"].get<double>(), 0.5 / 3.0, 1e-9);
+  // The dynamic row holds only the two moving vehicles.
+  EXPECT_EQ(Row(j, "dyn_r20")["heading_tp"], 2);
+  EXPECT_NEAR(Row(j, "dyn_r20")["velocity_err_mean"].get<double>(), (10.0 + v_turned) / 2.0, 1e-9);
 }
 
 TEST(DetectionEvaluator, IdSwitchesAndFragmentations) {
