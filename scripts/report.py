@@ -400,7 +400,17 @@ def summary_rows(runs):
             ("ego–static collisions", per_run(runs, "collisions", "ego_static")),
             ("NPC–NPC collisions", per_run(runs, "collisions", "npc_npc")),
             ("ego distance (m)", per_run(runs, "ego", "distance_m")),
-            ("ego mean speed (m/s)", per_run(runs, "ego", "mean_speed_mps"))]
+            ("ego mean speed (m/s)", per_run(runs, "ego", "mean_speed_mps")),
+            ("red-light violations",
+             per_run(runs, "ego", "red_light_violations")),
+            ("least gap to a blocking vehicle (m)",
+             per_run(runs, "safety", "min_gap_m")),
+            ("least clearance to any vehicle (m)",
+             per_run(runs, "safety", "min_clearance_m")),
+            ("ticks blocked by a perceived obstacle only",
+             per_run(runs, "safety", "phantom_blocking_ticks")),
+            ("ticks truly blocked, perceived free",
+             per_run(runs, "safety", "missed_blocking_ticks"))]
     cases = []
     for r in runs:
         for case in dig(r["metrics"], "ego", "ticks_by_case") or {}:

@@ -264,8 +264,7 @@ void World::PlanEgo(double dt_s) {
   ego_status_ = {};
   ego_status_.target_speed_mps = speed.target_speed_mps;
   ego_status_.speed_case = static_cast<EgoCase>(speed.speed_case);
-  const auto& blocking = ego.path().collision.blocking;
-  const int lead = LeadActorOf(blocking);
+  const int lead = TrueBlockingActor();
   if (speed.speed_case == planning::SpeedCase::kFollowing && lead >= 0) {
     ego_status_.lead_actor = lead;
     ego_status_.lead_speed_mps = vehicles_[static_cast<size_t>(lead)].speed_mps;

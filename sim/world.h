@@ -47,6 +47,11 @@ struct EgoStatus {
   /// along the path, bumper to bumper; -1 when nothing blocks (or for the idm ego).
   int blocking_actor = -1;
   double blocking_gap_m = 0.0;
+  /// Lidar perception only: the planned path was blocked by a perceived obstacle although no
+  /// true vehicle blocks it (phantom), or a true vehicle blocks it and perception saw nothing
+  /// in the way (missed); both judged by the same collision check on ground truth.
+  bool phantom_blocking = false;
+  bool missed_blocking = false;
   bool held_by_red = false;     ///< waiting at (or for) a red light
   bool entered_on_red = false;  ///< crossed a stop line into a junction on red this tick
 };
@@ -114,7 +119,10 @@ class World {
   void SetUpSensing(int threads);
   void Sense(double dt_s);
   bool PerceivesWithLidar() const;
-  int LeadActorOf(const planning::Blocking& blocking) const;
+  /// The vehicle that truly blocks the planned path: the planner's own blocker with ground
+  /// truth, else the collision check of the same path on the true vehicles (-1: none). Sets
+  /// the phantom/missed flags of ego_status_.
+  int TrueBlockingActor();
   void IdmEgoStatus();
   double GroundTruthGap(int lead_actor) const;
   void CheckRedLight(int lane_before, double t_s);
@@ -131,6 +139,7 @@ class World {
   int events_failed_ = 0;
   std::map<std::string, int> actor_ids_;  ///< scripted actors by name
   core::Obstacles obstacles_;
+  core::Obstacles true_obstacles_;  ///< lidar perception: ground truth for TrueBlockingActor
   const core::Obstacles* perceived_ = nullptr;
   std::vector<VehicleState> sensed_vehicles_;
   std::unique_ptr<LidarSensing> sensing_;

@@ -37,6 +37,8 @@ class PlannerEgo {
   const planning::PathResult& path() const { return plan_.path; }
   const planning::SpeedResult& speed() const { return plan_.speed; }
   const control::ActuatorCommand& command() const { return command_; }
+  /// The scenario's planner parameters with the ego's dimensions and the tick filled in.
+  const planning::PlannerConfig& planner_config() const { return planner_config_; }
   double speed_limit_mps() const { return speed_limit_mps_; }
   /// For traffic: the lane the ego is on, then its next route lanes.
   const std::vector<int>& lanes_ahead() const { return lanes_ahead_; }

@@ -80,6 +80,8 @@ void RunMetrics::Record(const World& world) {
   if (status.held_by_red) ego_time_held_by_red_s_ += dt;
   if (status.blocking_actor >= 0)
     min_blocking_gap_m_ = std::min(min_blocking_gap_m_, status.blocking_gap_m);
+  phantom_blocking_ticks_ += status.phantom_blocking ? 1 : 0;
+  missed_blocking_ticks_ += status.missed_blocking ? 1 : 0;
   // Clearance: the least distance between the ego's footprint and any other vehicle's.
   const core::OrientedBox ego_box{ego.T_world_vehicle.translation(), ego.T_world_vehicle.yaw_rad,
                                   world.actors()[0].model->length_m,
@@ -188,6 +190,8 @@ nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
   safety["min_gap_m"] = FiniteOrNull(min_blocking_gap_m_);
   safety["min_clearance_m"] = FiniteOrNull(min_clearance_m_);
   safety["min_clearance_actor"] = min_clearance_actor_;
+  safety["phantom_blocking_ticks"] = phantom_blocking_ticks_;
+  safety["missed_blocking_ticks"] = missed_blocking_ticks_;
   safety["d_buffer_m"] = sc.planner.d_buffer_m;
   safety["events_failed"] = world.events_failed();
   j["safety"] = safety;

@@ -45,6 +45,8 @@ class RunMetrics {
   int red_light_violations_ = 0;
   double ego_time_held_by_red_s_ = 0.0;
   double min_blocking_gap_m_ = INFINITY;
+  int64_t phantom_blocking_ticks_ = 0;  ///< lidar: blocked by a perceived obstacle only
+  int64_t missed_blocking_ticks_ = 0;   ///< lidar: truly blocked, perceived free
   double min_clearance_m_ = INFINITY;
   int min_clearance_actor_ = -1;
   Eigen::Vector2d ego_last_position_ = Eigen::Vector2d::Zero();

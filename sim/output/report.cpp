@@ -45,6 +45,12 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
   md << "| NPC–static collisions | " << c["npc_static"].get<int>() << " |\n";
   md << "| least gap to a blocking vehicle (m) | " << Num(m["safety"]["min_gap_m"]) << " |\n";
   md << "| least clearance to any vehicle (m) | " << Num(m["safety"]["min_clearance_m"]) << " |\n";
+  if (m.contains("detection")) {
+    md << "| ticks blocked by a perceived obstacle only (phantom) | "
+       << m["safety"]["phantom_blocking_ticks"].get<int64_t>() << " |\n";
+    md << "| ticks truly blocked, perceived free (missed) | "
+       << m["safety"]["missed_blocking_ticks"].get<int64_t>() << " |\n";
+  }
   md << "| red-light violations | " << m["ego"]["red_light_violations"].get<int>() << " |\n";
   md << "| route | " << m["ego"]["route"]["kind"].get<std::string>() << ", "
      << Num(m["ego"]["route"]["driven_m"], 0) << " m, goals reached "

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "planning/collision_check.h"
 #include "sim/ego/ground_truth.h"
 #include "sim/sensing/sensing.h"
 #include "sim/world.h"
@@ -70,12 +71,19 @@ void World::Sense(double dt_s) {
   }
 }
 
-int World::LeadActorOf(const planning::Blocking& blocking) const {
-  if (blocking.id < 0 || blocking.index < 0) return -1;
-  if (!PerceivesWithLidar()) return blocking.id;  // ground-truth ids are actor ids
-  // A track id is not an actor id: the lead is the true vehicle nearest the perceived box.
-  const core::Obstacle& lead = obstacles_[static_cast<size_t>(blocking.index)];
-  return NearestGroundTruthVehicle(lead.box.centre, vehicles_, 0);
+int World::TrueBlockingActor() {
+  const planning::PathResult& path = planner_ego_->path();
+  const planning::Blocking& perceived = path.collision.blocking;
+  if (!PerceivesWithLidar()) return perceived.id;  // ground-truth ids are actor ids
+  // A track id is not an actor id, and a perceived blocker need not be a vehicle at all: ask
+  // the same collision check what the true vehicles within sensing range do to this path.
+  GroundTruthObstacles(vehicles_, actors_, 0, scenario_.perception.sensing_range_m,
+                       true_obstacles_);
+  const planning::CollisionResult truth = planning::CheckCollisions(
+      path.path_ego, path.path_s_m, true_obstacles_, planner_ego_->planner_config());
+  ego_status_.phantom_blocking = perceived.index >= 0 && !truth.blocked();
+  ego_status_.missed_blocking = perceived.index < 0 && truth.blocked();
+  return truth.blocking.id;
 }
 
 }  // namespace jointsim::sim
