@@ -26,8 +26,9 @@ namespace jointsim::sim {
 void ToPerceptionCloud(const std::vector<LidarPoint>& cloud, core::PointCloud& out);
 
 /// The ground-truth vehicle (other than `ego`) whose centre, in the ego frame, is nearest to
-/// `centre_ego` and closer than max_distance_m; -1 when there is none. Maps a perceived lead
-/// to the actor it most likely is, for the following-distance metrics.
+/// `centre_ego` and closer than max_distance_m; -1 when there is none: the actor a track most
+/// likely is. (The safety metrics do not use it: World::TrueBlockingActor asks the collision
+/// check on ground truth instead, so a perceived box beside the ego names no lead.)
 int NearestGroundTruthVehicle(const Eigen::Vector2d& centre_ego,
                               const std::vector<VehicleState>& vehicles, int ego,
                               double max_distance_m = 3.0);
