@@ -312,6 +312,7 @@ void World::Step() {
   const double t = time_s();
   const double dt = scenario_.dt_s;
   const int ego_lane_before = ego_lane();
+  sensed_vehicles_.assign(vehicles_.begin(), vehicles_.end());  // capacity reused
   ApplyEvents(t);
   if (planner_ego_)
     PlanEgo(dt);

@@ -82,8 +82,10 @@ class World {
   /// The obstacles the planner received this tick (ego frame).
   const core::Obstacles& obstacles() const { return obstacles_; }
   /// With a lidar: the confirmed tracks perception produced this tick (what it hands the
-  /// planner when perception.source is lidar), and the vehicles' true state the lidar scanned.
+  /// planner when perception.source is lidar).
   const core::Obstacles* perceived() const { return perceived_; }
+  /// The vehicles' true state at the start of the last Step: what the lidar scanned and the
+  /// planner planned on (empty before the first Step).
   const std::vector<VehicleState>& sensed_vehicles() const { return sensed_vehicles_; }
   /// The lidar and its perception, or nullptr when the scenario has no lidar.
   const LidarSensing* sensing() const { return sensing_.get(); }

@@ -53,7 +53,6 @@ void World::Sense(double dt_s) {
           planner_ego_ ? planner_ego_->state().speed_mps : vehicles_.front().speed_mps;
       const core::Obstacles& perceived = sensing_->Perceive(speed_mps, yaw_rate_radps, dt_s);
       perceived_ = &perceived;
-      sensed_vehicles_.assign(vehicles_.begin(), vehicles_.end());  // capacity reused
       if (PerceivesWithLidar()) obstacles_ = perceived;  // copy: keeps obstacles_'s capacity
     }
     if (!PerceivesWithLidar()) {
