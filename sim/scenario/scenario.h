@@ -13,6 +13,7 @@
 #include "perception/pipeline.h"
 #include "planning/planner_config.h"
 #include "sim/lidar/lidar_config.h"
+#include "sim/render/render_config.h"
 #include "sim/town/town.h"
 
 namespace jointsim::sim {
@@ -129,6 +130,8 @@ struct Scenario {
   /// the scenario's dt_s, not from here).
   planning::PlannerConfig planner;
   control::ControllerConfig control;  ///< dt likewise from dt_s
+  /// Off-screen frames: on with a `render:` block (or `jointsim run --render`).
+  RenderConfig render;
   OutputConfig output;
   std::vector<ExpectBound> expect;
   /// Marks of every key that was read, by dotted path ("traffic.vehicles").

@@ -46,5 +46,8 @@ void ReadPerception(const ReadContext& context, const Field& field, PerceptionCo
 void ReadLidar(const ReadContext& context, const Field& field, LidarConfig& lidar);
 void ReadPlanner(const ReadContext& context, const Field& field, planning::PlannerConfig& planner);
 void ReadControl(const ReadContext& context, const Field& field, control::ControllerConfig& control);
+/// The `render:` section (scenario_render.cpp); a block turns rendering on unless it says
+/// `enabled: false`.
+void ReadRender(const ReadContext& context, const Field& field, RenderConfig& render);
 
 }  // namespace jointsim::sim::detail

@@ -1,8 +1,9 @@
-// Readers for the sections that configure the algorithm modules: perception (with the
-// pipeline's stages), lidar, planner, control. Each maps YAML keys straight onto the module's
-// own config struct (perception::PipelineConfig, LidarConfig, planning::PlannerConfig,
-// control::ControllerConfig), field by field, with a range per field.
+// Readers for the sections that configure the modules: perception (with the pipeline's
+// stages), lidar, planner, control, render. Each maps YAML keys straight onto the module's own
+// config struct (perception::PipelineConfig, LidarConfig, planning::PlannerConfig,
+// control::ControllerConfig, RenderConfig), field by field, with a range per field.
 
+#include <algorithm>
 #include <functional>
 #include <stdexcept>
 
@@ -193,6 +194,52 @@ void CheckBeamPattern(const ReadContext& context, const Field& lidar, const Fiel
   }
 }
 
+void ReadRenderViews(const ReadContext& context, const Field& field, RenderConfig& render) {
+  const std::vector<std::string> allowed = {RenderViewName(RenderView::kBev),
+                                            RenderViewName(RenderView::kChase)};
+  const std::vector<ListItem> items = ReadStringList(context, field);
+  if (items.empty()) {
+    Fail(context, field, "views must list at least one view (allowed: " + JoinNames(allowed) + ")");
+  }
+  render.views.clear();
+  for (const ListItem& item : items) {
+    const RenderView view = item.value == allowed[0] ? RenderView::kBev : RenderView::kChase;
+    if (item.value != allowed[0] && item.value != allowed[1]) {
+      Fail(context, field.path, item.mark,
+           "unknown view '" + item.value + "' (allowed: " + JoinNames(allowed) + ")");
+    }
+    if (std::find(render.views.begin(), render.views.end(), view) != render.views.end())
+      Fail(context, field.path, item.mark, "view '" + item.value + "' is listed twice");
+    render.views.push_back(view);
+  }
+}
+
+void ReadRenderCameras(const ReadContext& context, const Fields& fields, RenderConfig& render) {
+  if (const Field* f = fields.Find("bev")) {
+    BevViewConfig& b = render.bev;
+    ReadFlatSection(context, *f,
+                    {{"metres_per_pixel", &b.metres_per_pixel,
+                      [](double x) { return x > 0.0 && x <= 10.0; }, "must be in (0, 10]"},
+                     Between("centre_ahead_m", &b.centre_ahead_m, -1000, 1000)},
+                    {});
+  }
+  if (const Field* f = fields.Find("chase")) {
+    ChaseViewConfig& c = render.chase;
+    ReadFlatSection(
+        context, *f,
+        {Between("distance_m", &c.distance_m, 0, 200), Between("height_m", &c.height_m, 0.1, 200),
+         Between("look_ahead_m", &c.look_ahead_m, 0, 200),
+         Between("look_height_m", &c.look_height_m, -10, 50),
+         Between("fov_deg", &c.fov_deg, 10, 150)},
+        {});
+    if (c.distance_m + c.look_ahead_m <= 0.0) {
+      Fail(context, *f,
+           "distance_m + look_ahead_m must be > 0 (the camera would look straight "
+           "down its own up axis)");
+    }
+  }
+}
+
 }  // namespace
 
 void ReadPerception(const ReadContext& context, const Field& field, PerceptionConfig& perception) {
@@ -298,6 +345,30 @@ void ReadControl(const ReadContext& context, const Field& field, control::Contro
       Require(context, *f, *value > 0.0 && *value <= 1.0, "must be in (0, 1]");
     }
   }
+}
+
+void ReadRender(const ReadContext& context, const Field& field, RenderConfig& render) {
+  const Fields fields = ReadMap(context, field,
+                                {"enabled", "every", "width", "height", "views", "points",
+                                 "point_size_px", "samples", "video", "overlay", "bev", "chase"});
+  render.enabled = true;
+  ReadKeys(context, fields, {Between("point_size_px", &render.point_size_px, 1, 32)},
+           {{"enabled", &render.enabled}, {"video", &render.video}, {"overlay", &render.overlay}},
+           {{"every", &render.every_ticks, 1, 1000000},
+            {"width", &render.width_px, 16, 4096},
+            {"height", &render.height_px, 16, 4096},
+            {"samples", &render.samples, 1, 4}});
+  if (const Field* f = fields.Find("samples")) {
+    Require(context, *f, render.samples != 3, "must be 1, 2 or 4");
+  }
+  if (const Field* f = fields.Find("views")) ReadRenderViews(context, *f, render);
+  if (const Field* f = fields.Find("points")) {
+    const std::string points = ReadString(context, *f);
+    if (points != "height" && points != "label")
+      Fail(context, *f, "unknown colouring '" + points + "' (allowed: height, label)");
+    render.points = points == "height" ? PointColouring::kHeight : PointColouring::kLabel;
+  }
+  ReadRenderCameras(context, fields, render);
 }
 
 }  // namespace jointsim::sim::detail

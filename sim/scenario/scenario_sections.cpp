@@ -11,7 +11,7 @@ const std::vector<std::string> kTopKeys = {
     "name",   "seed",       "duration_s", "dt_s",    "town",    "traffic", "ego",    "actors",
     "events", "perception", "lidar",      "planner", "control", "render",  "output", "expect"};
 /// Keys DESIGN.md defines whose modules are not in this build: rejected, never ignored.
-const std::vector<std::string> kUnsupportedKeys = {"render"};
+const std::vector<std::string> kUnsupportedKeys = {};
 const std::vector<std::string> kTrafficKeys = {
     "vehicles", "models", "speed_factor_min", "speed_factor_max", "spawn_gap_m", "idm"};
 const std::vector<std::string> kIdmKeys = {"time_headway_s", "min_gap_m", "max_accel_mps2",
@@ -243,6 +243,7 @@ void ReadScenario(const ReadContext& context, const YAML::Node& root, Scenario& 
   }
   if (const Field* f = top.Find("planner")) ReadPlanner(context, *f, scenario.planner);
   if (const Field* f = top.Find("control")) ReadControl(context, *f, scenario.control);
+  if (const Field* f = top.Find("render")) ReadRender(context, *f, scenario.render);
   if (const Field* f = top.Find("output")) ReadOutput(context, *f, scenario.output);
   if (const Field* f = top.Find("expect")) ReadExpect(context, *f, scenario.expect);
 }

@@ -333,7 +333,27 @@ const ErrorCase kErrorCases[] = {
      "bad.yaml:3:12: key 'perception.dbscan.eps_m': eps_m must be in [0.01, 10], got 0"},
     {"name: x\nperception:\n  tracker: {confirm_hits: 0}\n",
      "bad.yaml:3:13: key 'perception.tracker.confirm_hits': confirm_hits must be in [1, 1000]"},
-    {"name: x\nrender: {}\n", "bad.yaml:2:1: key 'render': is not supported by this build yet"},
+    {"name: x\nrender:\n  every: 0\n",
+     "bad.yaml:3:3: key 'render.every': every must be in [1, 1000000], got 0"},
+    {"name: x\nrender:\n  width: 8000\n",
+     "bad.yaml:3:3: key 'render.width': width must be in [16, 4096], got 8000"},
+    {"name: x\nrender:\n  views: [bev, top]\n",
+     "bad.yaml:3:16: key 'render.views': unknown view 'top' (allowed: bev, chase)"},
+    {"name: x\nrender:\n  views: [chase, chase]\n",
+     "bad.yaml:3:18: key 'render.views': view 'chase' is listed twice"},
+    {"name: x\nrender:\n  views: []\n",
+     "bad.yaml:3:3: key 'render.views': views must list at least one view (allowed: bev, chase)"},
+    {"name: x\nrender:\n  points: intensity\n",
+     "bad.yaml:3:3: key 'render.points': unknown colouring 'intensity' (allowed: height, label)"},
+    {"name: x\nrender:\n  samples: 3\n",
+     "bad.yaml:3:3: key 'render.samples': samples must be 1, 2 or 4"},
+    {"name: x\nrender:\n  bev: {metres_per_pixel: 0}\n",
+     "bad.yaml:3:9: key 'render.bev.metres_per_pixel': metres_per_pixel must be in (0, 10], got 0"},
+    {"name: x\nrender:\n  chase: {distance_m: 0, look_ahead_m: 0}\n",
+     "bad.yaml:3:3: key 'render.chase': distance_m + look_ahead_m must be > 0"},
+    {"name: x\nrender:\n  fps: 20\n",
+     "bad.yaml:3:3: key 'render.fps': unknown key (allowed keys: enabled, every, width, height, "},
+    {"name: x\nrender: on\n", "bad.yaml:2:1: key 'render': expected a map, got 'on'"},
     {"name: x\nactors:\n  - {name: a, ahead_of_ego_m: 10, speed: 3}\n",
      "bad.yaml:3:35: key 'actors.0.speed': unknown key (allowed keys: name, model"},
     {"name: x\nactors:\n  - {name: a}\n",
@@ -342,9 +362,11 @@ const ErrorCase kErrorCases[] = {
      "bad.yaml:5:15: key 'events.0.actor': no actor named 'b'"},
     {"name: x\nactors:\n  - {name: a, lane: 3}\nevents:\n  - {at_s: 1, actor: a, action: fly}\n",
      "bad.yaml:5:25: key 'events.0.action': unknown value 'fly' (allowed: set_speed, brake, "},
-    {"name: x\nplanner:\n  f_safe: 0\n", "bad.yaml:3:3: key 'planner.f_safe': f_safe must be > 0, got 0"},
+    {"name: x\nplanner:\n  f_safe: 0\n",
+     "bad.yaml:3:3: key 'planner.f_safe': f_safe must be > 0, got 0"},
     {"name: x\nplanner:\n  same_direction_deg: 120\n",
-     "bad.yaml:3:3: key 'planner.same_direction_deg': same_direction_deg must be in [0, 90], got 120"},
+     "bad.yaml:3:3: key 'planner.same_direction_deg': same_direction_deg must be in [0, 90], got "
+     "120"},
     {"name: x\ncontrol:\n  max_brake: 1.5\n",
      "bad.yaml:3:3: key 'control.max_brake': max_brake must be in (0, 1], got 1.5"},
     {"name: x\nperception:\n  sensing_range_m: -1\n",
@@ -473,6 +495,64 @@ control:
   EXPECT_EQ(s.control.lateral.kd, 0.2);
   EXPECT_EQ(s.control.max_brake, 0.5);
   EXPECT_EQ(s.MarkOf("planner.d_buffer_m").line, 10);
+}
+
+}  // namespace
+}  // namespace jointsim::sim
+
+namespace jointsim::sim {
+namespace {
+
+TEST_F(ScenarioTest, RenderSection) {
+  const Scenario plain = Load("name: x\n");
+  EXPECT_FALSE(plain.render.enabled);  // off unless asked for
+  EXPECT_EQ(plain.render.every_ticks, 10);
+  EXPECT_EQ(plain.render.views, (std::vector<RenderView>{RenderView::kBev, RenderView::kChase}));
+
+  EXPECT_TRUE(Load("name: x\nrender:\n").render.enabled);  // a block turns it on
+  EXPECT_FALSE(Load("name: x\nrender: {enabled: false}\n").render.enabled);
+
+  const Scenario s = Load(R"yaml(name: x
+render:
+  every: 4
+  width: 640
+  height: 360
+  views: [chase]
+  points: label
+  point_size_px: 3
+  samples: 1
+  video: false
+  overlay: false
+  bev: {metres_per_pixel: 0.05, centre_ahead_m: 10}
+  chase: {distance_m: 12, height_m: 6, look_ahead_m: 5, look_height_m: 0.5, fov_deg: 50}
+)yaml");
+  const RenderConfig& r = s.render;
+  EXPECT_TRUE(r.enabled);
+  EXPECT_EQ(r.every_ticks, 4);
+  EXPECT_EQ(r.width_px, 640);
+  EXPECT_EQ(r.height_px, 360);
+  EXPECT_EQ(r.views, std::vector<RenderView>{RenderView::kChase});
+  EXPECT_EQ(r.points, PointColouring::kLabel);
+  EXPECT_EQ(r.point_size_px, 3.0);
+  EXPECT_EQ(r.samples, 1);
+  EXPECT_FALSE(r.video);
+  EXPECT_FALSE(r.overlay);
+  EXPECT_EQ(r.bev.metres_per_pixel, 0.05);
+  EXPECT_EQ(r.bev.centre_ahead_m, 10.0);
+  EXPECT_EQ(r.chase.distance_m, 12.0);
+  EXPECT_EQ(r.chase.height_m, 6.0);
+  EXPECT_EQ(r.chase.look_ahead_m, 5.0);
+  EXPECT_EQ(r.chase.look_height_m, 0.5);
+  EXPECT_EQ(r.chase.fov_deg, 50.0);
+  EXPECT_EQ(s.MarkOf("render.views").line, 6);
+
+  // --set creates the block (and so turns rendering on); errors name the override.
+  const Scenario set = Load("name: x\n", {"render.every=5"});
+  EXPECT_TRUE(set.render.enabled);
+  EXPECT_EQ(set.render.every_ticks, 5);
+  EXPECT_EQ(LoadError("name: x\n", {"render.views=[side]"}),
+            "--set render.views=[side]: key 'render.views': unknown view 'side' (allowed: bev, "
+            "chase)");
 }
 
 }  // namespace
