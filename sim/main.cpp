@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   run->add_option("--threads", options.threads, "Worker threads (results never depend on it)")
       ->check(CLI::Range(1, 256));
   run->add_flag("--quiet", options.quiet, "No progress line and no summary");
+  run->add_flag(
+      "--render", options.render,
+      "Render frames to <out>/frames (the scenario's `render:` block, else its defaults)");
   run->add_option("--save-clouds", save_clouds,
                   "Write the lidar cloud of these ticks to <out>/clouds/frame_NNNNNN.{pcd,bin}: "
                   "'all' or a comma list of ticks and ranges, e.g. 0,100,200-210");

@@ -18,6 +18,7 @@
 #include "sim/output/atomic_file.h"
 #include "sim/output/report.h"
 #include "sim/output/trace.h"
+#include "sim/render/frame_recorder.h"
 #include "sim/sensing/sensing.h"
 #include "sim/world.h"
 
@@ -138,6 +139,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
     }
     std::filesystem::create_directories(dir / "clouds");
   }
+  const auto recorder = FrameRecorder::ForRun(world, options.render, dir);  // null: no frames
   TraceWriter trace(world.total_ticks());
   const bool progress = ShowProgress(options);
   const auto loop_start = Clock::now();
@@ -151,6 +153,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
       SaveCloud(CloudFrameStem(dir, sensing->cloud_tick()), sensing->cloud());
     }
     metrics.Record(world);
+    if (recorder) recorder->Record(world);
     if (scenario.output.trace) trace.Append(world);
     if (progress && Clock::now() - last_progress > std::chrono::milliseconds(250)) {
       last_progress = Clock::now();
@@ -161,6 +164,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   }
   const auto loop_end = Clock::now();
   if (progress) std::fprintf(stderr, "\r%*s\r", 70, "");
+  if (recorder) recorder->Finish(options.quiet);
 
   auto metrics_json = metrics.ToJson(world);
   if (evaluator) metrics_json["detection"] = evaluator->ToJson();

@@ -15,6 +15,8 @@ struct RunOptions {
   /// Ticks whose lidar cloud is written to <out>/clouds/frame_NNNNNN.{pcd,bin} as the run goes
   /// (needs the lidar: a `lidar:` block or perception.source lidar).
   TickSelection save_clouds;
+  /// Render frames even without a `render:` block (its defaults then); never changes results.
+  bool render = false;
 };
 
 /// Checks everything a run would check before it writes anything: the town, the spawn places

@@ -37,6 +37,16 @@ foreach(stem town01_traffic_short town10_traffic_short lidar_town01_short)
   set_tests_properties(scenario_determinism_${stem} PROPERTIES LABELS scenario TIMEOUT 600)
 endforeach()
 
+# Rendering never changes results: a short lidar run without and with frames (check_render.cmake).
+add_test(NAME scenario_render_same_results
+  COMMAND ${CMAKE_COMMAND}
+    -DJOINTSIM=$<TARGET_FILE:jointsim>
+    -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/ci/lidar_town01_short.yaml
+    -DOUT=${CMAKE_BINARY_DIR}/render_out
+    -DDURATION=2
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render.cmake)
+set_tests_properties(scenario_render_same_results PROPERTIES LABELS scenario TIMEOUT 300)
+
 # The shipped scenarios must all validate.
 file(GLOB JOINTSIM_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 foreach(scenario ${JOINTSIM_SHIPPED_SCENARIOS})
