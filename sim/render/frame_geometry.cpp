@@ -10,8 +10,10 @@ namespace jointsim::sim {
 namespace {
 
 constexpr double kMinExtensionM = 0.1;  // slower obstacles show no extension
-constexpr double kSignalHeadHeightM = 3.5;
-constexpr double kSignalHeadHalfM = 0.35;
+constexpr double kSignalHeadHeightM = 3.2;
+constexpr double kSignalHeadHalfM = 0.2;
+constexpr double kSignalPoleHalfM = 0.05;
+constexpr Rgba kSignalPole{60, 62, 66};
 
 // Ego-frame points into the world frame; `scratch` keeps its capacity.
 std::span<const Eigen::Vector2d> ToWorld(const core::Pose2& T_world_ego,
@@ -35,6 +37,10 @@ void AddSignals(const SceneFrame& frame, const OverlayStyle& style, OverlayGeome
     const Eigen::Vector3d c(head.x(), head.y(), kSignalHeadHeightM);
     const Eigen::Vector3d half = Eigen::Vector3d::Constant(kSignalHeadHalfM);
     AppendSolidBox(c - half, c + half, SignalColour(s.state), &out->under_points);
+    const Eigen::Vector3d pole(kSignalPoleHalfM, kSignalPoleHalfM, 0.0);
+    AppendSolidBox({head.x() - pole.x(), head.y() - pole.y(), 0.0},
+                   {head.x() + pole.x(), head.y() + pole.y(), c.z() - kSignalHeadHalfM},
+                   kSignalPole, &out->under_points);
   }
 }
 

@@ -37,8 +37,8 @@ void DrawScaleBar(Image* image, int x, int y, double metres_per_pixel, int scale
 /// The overlay's lines for a frame: time and tick, ego and target speed, speed case and gap.
 std::vector<std::string> StatusLines(const SceneFrame& frame, RenderView view);
 
-/// The bird's-eye view's legend.
-std::vector<LegendEntry> BevLegend(PointColouring points);
+/// The bird's-eye view's legend; perceived boxes and points only when the frame has them.
+std::vector<LegendEntry> BevLegend(PointColouring points, bool perceived, bool cloud);
 
 /// A text scale that reads well at this image height (1 up to 360 px, 2 at 720 px, ...).
 int OverlayScale(int height_px);

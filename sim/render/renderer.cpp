@@ -269,7 +269,9 @@ void Renderer::DrawOverlays(RenderView view, const SceneFrame& frame) {
   const std::vector<std::string> lines = StatusLines(frame, view);
   DrawTextPanel(&image_, 6 * scale, 6 * scale, lines, scale);
   if (view == RenderView::kBev) {
-    const std::vector<LegendEntry> legend = BevLegend(config_.points);
+    // A lidar run shows its perceived boxes and points even in a frame where they are empty.
+    const bool lidar = frame.status.tracks >= 0 || !frame.cloud.empty();
+    const std::vector<LegendEntry> legend = BevLegend(config_.points, lidar, lidar);
     DrawLegend(&image_, 6 * scale, config_.height_px - 6 * scale, legend, scale);
     DrawScaleBar(&image_, config_.width_px - 6 * scale, config_.height_px - 6 * scale,
                  config_.bev.metres_per_pixel, scale);
@@ -318,8 +320,9 @@ void Renderer::DrawOverlayAndPoints(RenderView view, const Camera& camera,
   const bool bev = view == RenderView::kBev;
   BuildOverlay(frame, bev ? BevOverlayStyle(config_.bev.metres_per_pixel) : ChaseOverlayStyle(),
                &overlay_);
-  // The bird's-eye view paints in order over the map; the chase view keeps the depth test so
-  // buildings hide what is behind them, with the bands pulled towards the eye over the road.
+  // The bird's-eye view paints in order over the map: stop lines, points, boxes and paths. The
+  // chase view keeps the depth test so buildings hide what is behind them, with the bands
+  // pulled towards the eye over the road and drawn after the points, over them.
   if (bev) glDisable(GL_DEPTH_TEST);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -335,7 +338,6 @@ void Renderer::DrawOverlayAndPoints(RenderView view, const Camera& camera,
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
   };
   draw_colour(overlay_.under_points);
-  if (!bev) draw_colour(overlay_.over_points);
   glDisable(GL_POLYGON_OFFSET_FILL);
   if (!frame.cloud.empty()) {
     glEnable(GL_PROGRAM_POINT_SIZE);
@@ -348,9 +350,14 @@ void Renderer::DrawOverlayAndPoints(RenderView view, const Camera& camera,
     glUniform1i(d.point.by_label, config_.points == PointColouring::kLabel ? 1 : 0);
     glBindVertexArray(d.points_vao.get());
     Stream(d.points_vbo.get(), frame.cloud.data(), frame.cloud.size_bytes(), &d.points_capacity);
+    // Hidden by the town where it stands in front, but never hiding the bands drawn next.
+    glDepthMask(GL_FALSE);
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(frame.cloud.size()));
+    glDepthMask(GL_TRUE);
   }
-  if (bev) draw_colour(overlay_.over_points);
+  if (!bev) glEnable(GL_POLYGON_OFFSET_FILL);
+  draw_colour(overlay_.over_points);
+  glDisable(GL_POLYGON_OFFSET_FILL);
   render_detail::CheckGl("drawing a frame");
 }
 

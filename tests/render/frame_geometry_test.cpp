@@ -97,7 +97,8 @@ TEST(FrameGeometry, SignalsAreStopLinesAndInTheChaseViewHeads) {
   EXPECT_EQ(CountColour(out.under_points, SignalColour(SignalState::kGreen)), 6u);
   EXPECT_EQ(CountColour(out.under_points, SignalColour(SignalState::kRed)), 6u);
   BuildOverlay(scene.frame, ChaseOverlayStyle(), &out);
-  EXPECT_EQ(CountColour(out.under_points, SignalColour(SignalState::kRed)), 6u + 36u);
+  EXPECT_EQ(CountColour(out.under_points, SignalColour(SignalState::kRed)), 6u + 36u);  // a head
+  EXPECT_EQ(out.under_points.size(), 2 * (6u + 36u + 36u));  // and its pole
 }
 
 }  // namespace

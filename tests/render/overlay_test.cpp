@@ -57,7 +57,7 @@ TEST(Overlay, PanelAndLegendAreTranslucentBoxesWithText) {
   EXPECT_LT(dimmed.r, kGrey.r);
   EXPECT_GT(dimmed.r, 0);
   image = Blank(300, 200);
-  DrawLegend(&image, 5, 195, BevLegend(PointColouring::kHeight), 1);
+  DrawLegend(&image, 5, 195, BevLegend(PointColouring::kHeight, true, true), 1);
   const auto legend = InkBox(image);
   EXPECT_EQ(legend[3], 195);  // the bottom-left corner is given
   // The first swatch is the ground-truth green.
@@ -67,6 +67,14 @@ TEST(Overlay, PanelAndLegendAreTranslucentBoxesWithText) {
       green = green || image.At(x, y) == colours::kGroundTruth;
   }
   EXPECT_TRUE(green);
+}
+
+TEST(Overlay, LegendListsWhatTheFrameHas) {
+  EXPECT_EQ(BevLegend(PointColouring::kHeight, true, true).size(), 8u);
+  EXPECT_EQ(BevLegend(PointColouring::kLabel, true, true).size(), 9u);
+  const auto ground_truth = BevLegend(PointColouring::kHeight, false, false);
+  ASSERT_EQ(ground_truth.size(), 5u);
+  for (const auto& e : ground_truth) EXPECT_NE(e.label, "perceived");
 }
 
 TEST(Overlay, ScaleBarHasARoundLength) {
