@@ -1,8 +1,9 @@
-# Off-screen rendering (OSMesa core profile on llvmpipe; PNG by stb_image_write, text by
-# stb_easy_font, both from libstb-dev).
+# Off-screen rendering (OSMesa core profile on llvmpipe; PNG by libpng, text by stb_easy_font
+# from libstb-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
+find_package(PNG REQUIRED)
+find_path(STB_INCLUDE_DIR stb/stb_easy_font.h REQUIRED)
 target_sources(jointsim_sim PRIVATE
   camera.cpp
   colour.cpp
@@ -17,4 +18,4 @@ target_sources(jointsim_sim PRIVATE
   shaders.cpp
 )
 target_include_directories(jointsim_sim SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(jointsim_sim PRIVATE PkgConfig::OSMESA)
+target_link_libraries(jointsim_sim PRIVATE PkgConfig::OSMESA PNG::PNG)

@@ -1,25 +1,28 @@
 #include "sim/render/image.h"
 
+#include <png.h>
+
+#include <csetjmp>
 #include <stdexcept>
 
 #include "sim/output/atomic_file.h"
 
-// The one translation unit that compiles stb_image_write (libstb-dev's header).
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STBI_WRITE_NO_STDIO
-#include <stb/stb_image_write.h>
-
 namespace jointsim::sim {
 namespace {
 
-// zlib level for the frames: level 1 deflates a 1280 x 720 frame several times faster than
-// stb's default 8, for files about a fifth larger.
-constexpr int kPngCompressionLevel = 1;
+// zlib level 3 with no row filter: on these flat-coloured frames the filters only cost time
+// (a 1280 x 720 chase frame: ~16 ms and ~260 kB, against ~90 ms for stb_image_write).
+constexpr int kZlibLevel = 3;
 
-void AppendBytes(void* context, void* data, int size) {
-  static_cast<std::string*>(context)->append(static_cast<const char*>(data),
-                                             static_cast<size_t>(size));
+void AppendBytes(png_structp png, png_bytep data, png_size_t size) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), size);
 }
+void Flush(png_structp) {}
+
+// libpng reports errors by longjmp to the setjmp in EncodePng; its default handler also prints
+// the message, which is all the detail there is (out of memory, in practice).
+void OnError(png_structp png, png_const_charp) { std::longjmp(png_jmpbuf(png), 1); }
+void OnWarning(png_structp, png_const_charp) {}
 
 }  // namespace
 
@@ -36,12 +39,26 @@ void Image::Blend(int x, int y, Rgba colour) {
 
 void EncodePng(const Image& image, std::string* out) {
   out->clear();
-  stbi_write_png_compression_level = kPngCompressionLevel;
-  if (stbi_write_png_to_func(&AppendBytes, out, image.width, image.height, 4, image.rgba.data(),
-                             image.width * 4) == 0) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, &OnError, &OnWarning);
+  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
+  if (info == nullptr || setjmp(png_jmpbuf(png)) != 0) {
+    png_destroy_write_struct(&png, &info);
     throw std::runtime_error("PNG encoding failed (" + std::to_string(image.width) + " x " +
                              std::to_string(image.height) + ")");
   }
+  png_set_write_fn(png, out, &AppendBytes, &Flush);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, kZlibLevel);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  png_write_info(png, info);
+  png_set_filler(png, 0, PNG_FILLER_AFTER);  // the rows are RGBA: the alpha byte is dropped
+  const size_t row = static_cast<size_t>(image.width) * 4;
+  for (int y = 0; y < image.height; ++y)
+    png_write_row(png, image.rgba.data() + static_cast<size_t>(y) * row);
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
 }
 
 void WritePng(const std::filesystem::path& path, const Image& image, std::string* scratch) {

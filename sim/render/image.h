@@ -1,6 +1,6 @@
 #pragma once
 // An RGBA image with rows top to bottom, as the renderer reads it back, and its PNG encoding
-// (stb_image_write).
+// (libpng).
 
 #include <cstdint>
 #include <filesystem>
@@ -31,7 +31,8 @@ struct Image {
   void Blend(int x, int y, Rgba colour);
 };
 
-/// PNG bytes of an image (RGBA). `out` is overwritten and its capacity reused.
+/// PNG bytes of an image (RGB: frames are opaque). `out` is overwritten and its capacity
+/// reused. Throws std::runtime_error when libpng fails.
 void EncodePng(const Image& image, std::string* out);
 
 /// Encodes and writes a PNG atomically (sim/output/atomic_file.h). `scratch` holds the encoded

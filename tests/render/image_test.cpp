@@ -44,7 +44,7 @@ TEST(Image, BlendMixesByAlphaAndIgnoresOutsidePixels) {
 }
 
 TEST(Image, PngRoundTrip) {
-  const Image image = Gradient(37, 21);  // odd sizes
+  const Image image = Gradient(37, 21);  // odd sizes, opaque
   std::string png;
   EncodePng(image, &png);
   ASSERT_GT(png.size(), 8u);
