@@ -130,7 +130,11 @@ std::vector<std::string> StatusLines(const SceneFrame& frame, RenderView view) {
   lines.emplace_back(head);
   lines.push_back(Format("ego %.2f m/s  target %.2f m/s", s.ego_speed_mps, s.target_speed_mps));
   std::string decision = "case " + s.speed_case;
-  if (std::isfinite(s.gap_m)) decision += Format("  gap %.1f m", s.gap_m, 0.0);
+  if (std::isfinite(s.gap_m)) {
+    decision += Format("  gap %.1f m", s.gap_m, 0.0);
+  } else if (std::isfinite(s.blocking_gap_m)) {
+    decision += Format("  blocked at %.1f m", s.blocking_gap_m, 0.0);
+  }
   if (s.held_by_red) decision += "  red light";
   lines.push_back(decision);
   if (s.tracks >= 0) {

@@ -34,7 +34,8 @@ void DrawLegend(Image* image, int x, int y, std::span<const LegendEntry> entries
 /// with its bottom-right corner at (x, y).
 void DrawScaleBar(Image* image, int x, int y, double metres_per_pixel, int scale);
 
-/// The overlay's lines for a frame: time and tick, ego and target speed, speed case and gap.
+/// The overlay's lines for a frame: time and tick, ego and target speed, speed case and the gap
+/// to the lead (or to the vehicle blocking the path), a red light, the lidar's figures.
 std::vector<std::string> StatusLines(const SceneFrame& frame, RenderView view);
 
 /// The bird's-eye view's legend; perceived boxes and points only when the frame has them.

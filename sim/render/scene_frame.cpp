@@ -58,9 +58,8 @@ void FillSceneFrame(const World& world, SceneFrame* frame) {
   s.ego_speed_mps = vehicles.front().speed_mps;
   s.target_speed_mps = status.target_speed_mps;
   s.speed_case = EgoCaseName(status.speed_case);
-  s.gap_m = status.lead_actor >= 0       ? status.gap_m
-            : status.blocking_actor >= 0 ? status.blocking_gap_m
-                                         : NAN;
+  s.gap_m = status.lead_actor >= 0 ? status.gap_m : NAN;
+  s.blocking_gap_m = status.blocking_actor >= 0 ? status.blocking_gap_m : NAN;
   s.held_by_red = status.held_by_red;
   s.tracks = world.perceived() ? static_cast<int>(world.perceived()->size()) : -1;
 }

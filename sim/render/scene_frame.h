@@ -40,8 +40,9 @@ struct FrameSignal {
 struct FrameStatus {
   double ego_speed_mps = 0.0;
   double target_speed_mps = 0.0;
-  std::string speed_case;  ///< EgoCaseName
-  double gap_m = NAN;      ///< to the lead (or the blocking vehicle); NaN: none
+  std::string speed_case;       ///< EgoCaseName
+  double gap_m = NAN;           ///< to the lead, bumper to bumper; NaN: not following
+  double blocking_gap_m = NAN;  ///< to the vehicle blocking the path; NaN: none
   bool held_by_red = false;
   int tracks = -1;  ///< perceived tracks; -1: no lidar
 };

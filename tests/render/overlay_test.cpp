@@ -90,19 +90,22 @@ TEST(Overlay, StatusLinesCarryTheFrameFigures) {
   render_scenes::KnownScene scene;
   scene.frame.tick = 240;
   scene.frame.time_s = 12.0;
-  scene.frame.status = {8.25, 9.5, "following", 14.24, true, 3};
+  scene.frame.status = {8.25, 9.5, "following", 14.24, 14.24, true, 3};
   const std::vector<std::string> lines = StatusLines(scene.frame, RenderView::kChase);
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0], "chase  t 12.00 s  tick 240");
   EXPECT_EQ(lines[1], "ego 8.25 m/s  target 9.50 m/s");
   EXPECT_EQ(lines[2], "case following  gap 14.2 m  red light");
   EXPECT_EQ(lines[3], "lidar 0 points  3 tracks");
-  scene.frame.status.gap_m = NAN;
+  scene.frame.status.gap_m = NAN;  // not following: the blocking vehicle's distance
+  scene.frame.status.speed_case = "obstacle";
   scene.frame.status.tracks = -1;
   scene.frame.status.held_by_red = false;
   const std::vector<std::string> plain = StatusLines(scene.frame, RenderView::kBev);
   ASSERT_EQ(plain.size(), 3u);
-  EXPECT_EQ(plain[2], "case following");
+  EXPECT_EQ(plain[2], "case obstacle  blocked at 14.2 m");
+  scene.frame.status.blocking_gap_m = NAN;
+  EXPECT_EQ(StatusLines(scene.frame, RenderView::kBev)[2], "case obstacle");
 }
 
 TEST(Overlay, ScaleGrowsWithTheImage) {
