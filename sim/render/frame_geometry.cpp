@@ -10,6 +10,7 @@ namespace jointsim::sim {
 namespace {
 
 constexpr double kMinExtensionM = 0.1;  // slower obstacles show no extension
+constexpr Rgba kPathRim{5, 8, 12, 200};
 constexpr double kSignalHeadHeightM = 3.2;
 constexpr double kSignalHeadHalfM = 0.2;
 constexpr double kSignalPoleHalfM = 0.05;
@@ -102,6 +103,7 @@ OverlayStyle BevOverlayStyle(double metres_per_pixel) {
   s.blocking_width_m = 6.0 * px;
   s.path_width_m = 5.0 * px;
   s.collision_free_width_m = 2.0 * px;
+  s.path_outline_m = 1.0 * px;
   s.stop_line_width_m = std::max(0.5, 4.0 * px);
   s.z_m = 0.0;
   return s;
@@ -130,8 +132,12 @@ void BuildOverlay(const SceneFrame& frame, const OverlayStyle& style, OverlayGeo
   AddObstacles(frame, style, out, scratch);
   AddBlockingPoint(frame, style, out);
   const core::Pose2& T = frame.T_world_ego;
-  AppendBand(ToWorld(T, frame.path_ego, scratch), style.path_width_m, style.z_m, colours::kPath,
-             &out->over_points);
+  const auto path = ToWorld(T, frame.path_ego, scratch);
+  if (style.path_outline_m > 0.0) {
+    AppendBand(path, style.path_width_m + 2.0 * style.path_outline_m, style.z_m, kPathRim,
+               &out->over_points);
+  }
+  AppendBand(path, style.path_width_m, style.z_m, colours::kPath, &out->over_points);
   AppendBand(ToWorld(T, frame.collision_free_path_ego, scratch), style.collision_free_width_m,
              style.z_m, colours::kCollisionFreePath, &out->over_points);
 }

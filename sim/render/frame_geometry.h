@@ -18,6 +18,7 @@ struct OverlayStyle {
   double blocking_width_m = 0.4;
   double path_width_m = 0.4;
   double collision_free_width_m = 0.2;
+  double path_outline_m = 0.0;  ///< a dark rim each side of the path, to part it from points
   double stop_line_width_m = 0.5;
   double z_m = 0.05;          ///< height of the bands
   bool truth_boxes = true;    ///< the chase view shows the vehicles' meshes instead

@@ -28,6 +28,7 @@ TEST(FrameGeometry, BevStyleWidthsArePixels) {
   const OverlayStyle s = BevOverlayStyle(0.1);
   EXPECT_DOUBLE_EQ(s.box_width_m, 0.2);
   EXPECT_DOUBLE_EQ(s.path_width_m, 0.5);
+  EXPECT_DOUBLE_EQ(s.path_outline_m, 0.1);
   EXPECT_TRUE(s.truth_boxes);
   EXPECT_FALSE(ChaseOverlayStyle().truth_boxes);
   EXPECT_TRUE(ChaseOverlayStyle().signal_heads);
@@ -45,6 +46,10 @@ TEST(FrameGeometry, TruthPerceivedPathsAndOrder) {
   EXPECT_EQ(CountColour(out.over_points, colours::kGroundTruth), 24u);  // one box, not the ego
   EXPECT_EQ(CountColour(out.over_points, colours::kPerceived), 24u);
   EXPECT_EQ(CountColour(out.over_points, colours::kPath), 12u);
+  // The path lies on a dark rim, one pixel wider each side, drawn just before it.
+  const size_t path_start = FirstOf(out.over_points, colours::kPath);
+  ASSERT_GE(path_start, 12u);
+  EXPECT_LT(out.over_points[path_start - 1].colour.r, 20);
   EXPECT_EQ(CountColour(out.over_points, colours::kCollisionFreePath), 6u);
   EXPECT_EQ(CountColour(out.over_points, colours::kVelocityExtension), 0u);  // nothing moves
   EXPECT_EQ(CountColour(out.over_points, colours::kBlocking), 0u);
