@@ -24,6 +24,21 @@ std::optional<PixelPoint> ProjectToPixel(const Camera& camera, const Eigen::Vect
   return p;
 }
 
+bool SphereMayBeVisible(const Camera& camera, const Eigen::Vector3d& centre_world,
+                        double radius_m) {
+  // Gribb and Hartmann: the clip planes are row 3 plus or minus rows 0, 1, 2 of the matrix.
+  const Eigen::Matrix4d m = camera.view_projection();
+  const Eigen::Vector4d p = centre_world.homogeneous();
+  for (int row = 0; row < 3; ++row) {
+    for (const double sign : {1.0, -1.0}) {
+      const Eigen::Vector4d plane = m.row(3).transpose() + sign * m.row(row).transpose();
+      const double distance = plane.dot(p) / plane.head<3>().norm();
+      if (distance < -radius_m) return false;
+    }
+  }
+  return true;
+}
+
 Eigen::Matrix4d PlanarTransform(const core::Pose2& T) {
   const double c = std::cos(T.yaw_rad), s = std::sin(T.yaw_rad);
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();

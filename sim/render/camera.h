@@ -34,6 +34,10 @@ struct PixelPoint {
 /// range. Points outside the image still get their (off-image) pixel.
 std::optional<PixelPoint> ProjectToPixel(const Camera& camera, const Eigen::Vector3d& p_world);
 
+/// False when a sphere lies wholly outside the camera's view volume (its six clip planes); true
+/// when it may be seen. For skipping vehicles off the image before the GPU transforms them.
+bool SphereMayBeVisible(const Camera& camera, const Eigen::Vector3d& centre_world, double radius_m);
+
 /// The 4x4 homogeneous matrix of a planar pose (rotation about z, translation in the plane).
 Eigen::Matrix4d PlanarTransform(const core::Pose2& T);
 

@@ -2,6 +2,7 @@
 
 #include <xmmintrin.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <stdexcept>
@@ -41,7 +42,7 @@ struct MeshRange {
 };
 
 struct MeshUniforms {
-  GLint view_projection, model, colour, light, ambient, eye, fog_colour, fog_m;
+  GLint view, projection, model, colour, light, ambient, fog_colour, fog_m;
 };
 struct PointUniforms {
   GLint view_projection, model, eye, towards_eye_m, point_size, by_label, ramp, ramp_m, labels;
@@ -84,6 +85,21 @@ void Stream(GLuint vbo, const void* data, size_t bytes, size_t* capacity) {
   if (bytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
 }
 
+// Draw order of the town's meshes: what stands up first, then the sidewalks, the roads and the
+// ground they cover.
+int SurfaceRank(SemanticClass semantic) {
+  switch (semantic) {
+    case SemanticClass::kSidewalk:
+      return 1;
+    case SemanticClass::kRoad:
+      return 2;
+    case SemanticClass::kGround:
+      return 3;
+    default:
+      return 0;
+  }
+}
+
 const Eigen::Vector3d kLightTowards = Eigen::Vector3d(0.35, 0.25, 0.9).normalized();
 
 }  // namespace
@@ -120,8 +136,8 @@ void Renderer::Impl::CompilePrograms() {
   colour_program = LinkProgram(kColourVertexShader, kColourFragmentShader, "overlay");
   point_program = LinkProgram(kPointVertexShader, kPointFragmentShader, "point");
   const auto m = [&](const char* name) { return glGetUniformLocation(mesh_program.get(), name); };
-  mesh = {m("u_view_projection"), m("u_model"), m("u_colour"),     m("u_light"),
-          m("u_ambient"),         m("u_eye"),   m("u_fog_colour"), m("u_fog_m")};
+  mesh = {m("u_view"),  m("u_projection"), m("u_model"),      m("u_colour"),
+          m("u_light"), m("u_ambient"),    m("u_fog_colour"), m("u_fog_m")};
   const auto p = [&](const char* name) { return glGetUniformLocation(point_program.get(), name); };
   point = {p("u_view_projection"), p("u_model"),    p("u_eye"),  p("u_towards_eye_m"),
            p("u_point_size"),      p("u_by_label"), p("u_ramp"), p("u_ramp_m"),
@@ -227,6 +243,10 @@ Renderer::Renderer(const Town& town, const std::vector<VehicleMesh>& prototypes,
     d.town_meshes.push_back(
         {"", mesh.semantic, first, static_cast<GLsizei>(vertices.size()) - first});
   }
+  std::stable_sort(d.town_meshes.begin(), d.town_meshes.end(),
+                   [](const MeshRange& a, const MeshRange& b) {
+                     return SurfaceRank(a.semantic) < SurfaceRank(b.semantic);
+                   });
   d.town_vao = render_detail::NewVertexArray();
   d.town_vbo = render_detail::NewBuffer();
   UploadMeshes(vertices, d.town_vao.get(), d.town_vbo.get());
@@ -290,27 +310,35 @@ void Renderer::DrawScene(RenderView view, const Camera& camera, const SceneFrame
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_BLEND);
   glUseProgram(d.mesh_program.get());
-  SetMatrix(d.mesh.view_projection, camera.view_projection());
-  SetMatrix(d.mesh.model, Eigen::Matrix4d::Identity());
+  SetMatrix(d.mesh.view, camera.view);
+  SetMatrix(d.mesh.projection, camera.projection);
   SetVector(d.mesh.light, kLightTowards);
   glUniform1f(d.mesh.ambient, bev ? 0.6f : 0.45f);
-  SetVector(d.mesh.eye, camera.eye_world);
   SetColour(d.mesh.fog_colour, colours::kSky);
   // Fog only in the chase view (the bird's-eye eye is 500 m up).
   glUniform2f(d.mesh.fog_m, bev ? 1e6f : 120.0f, bev ? 2e6f : 420.0f);
-  glBindVertexArray(d.town_vao.get());
-  for (const MeshRange& m : d.town_meshes) {
-    SetColour(d.mesh.colour, MeshColour(m.semantic, view));
-    glDrawArrays(GL_TRIANGLES, m.first, m.count);
-  }
+  // Nearest surfaces first, the ground last: the depth test then rejects what is hidden before
+  // llvmpipe shades it (the ground and roads would otherwise be shaded under everything).
   glBindVertexArray(d.vehicle_vao.get());
   for (const FrameVehicle& v : frame.vehicles) {
     if (v.model == nullptr) continue;
     const MeshRange& p = d.Prototype(*v.model);
+    // ~3000 triangles a vehicle: those off the image are not sent at all.
+    const double radius =
+        0.5 * Eigen::Vector3d(v.model->length_m, v.model->width_m, v.model->height_m).norm();
+    const Eigen::Vector3d centre(v.T_world_vehicle.x_m, v.T_world_vehicle.y_m,
+                                 0.5 * v.model->height_m);
+    if (!SphereMayBeVisible(camera, centre, radius)) continue;
     SetMatrix(d.mesh.model, PlanarTransform(v.T_world_vehicle));
     SetColour(d.mesh.colour, bev ? (v.ego ? colours::kEgo : colours::kBevVehicle)
                                  : VehicleColour(v.actor_id, v.ego));
     glDrawArrays(GL_TRIANGLES, p.first, p.count);
+  }
+  SetMatrix(d.mesh.model, Eigen::Matrix4d::Identity());
+  glBindVertexArray(d.town_vao.get());
+  for (const MeshRange& m : d.town_meshes) {  // sorted at set-up: the ground last
+    SetColour(d.mesh.colour, MeshColour(m.semantic, view));
+    glDrawArrays(GL_TRIANGLES, m.first, m.count);
   }
 }
 

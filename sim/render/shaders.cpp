@@ -2,36 +2,38 @@
 
 namespace jointsim::sim::render_detail {
 
+// Flat shading: the face's light is computed per vertex (all three share the face normal) and
+// passed flat; the fog follows the view depth, which interpolates exactly across a triangle
+// (the distance would not, over the ground's 100 m triangles).
 const char* const kMeshVertexShader = R"glsl(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
-uniform mat4 u_view_projection;
-uniform mat4 u_model;  // a planar pose: its upper 3x3 is a rotation
-out vec3 v_world;
-out vec3 v_normal;
+uniform mat4 u_view;
+uniform mat4 u_projection;
+uniform mat4 u_model;    // a planar pose: its upper 3x3 is a rotation
+uniform vec3 u_colour;
+uniform vec3 u_light;    // unit vector towards the light
+uniform float u_ambient; // share of the colour an unlit face keeps
+flat out vec3 v_colour;
+out float v_depth;
 void main() {
-  vec4 world = u_model * vec4(a_position, 1.0);
-  v_world = world.xyz;
-  v_normal = mat3(u_model) * a_normal;
-  gl_Position = u_view_projection * world;
+  vec4 view = u_view * (u_model * vec4(a_position, 1.0));
+  float diffuse = max(dot(mat3(u_model) * a_normal, u_light), 0.0);
+  v_colour = u_colour * (u_ambient + (1.0 - u_ambient) * diffuse);
+  v_depth = -view.z;
+  gl_Position = u_projection * view;
 }
 )glsl";
 
 const char* const kMeshFragmentShader = R"glsl(#version 330 core
-in vec3 v_world;
-in vec3 v_normal;
-uniform vec3 u_colour;
-uniform vec3 u_light;    // unit vector towards the light
-uniform float u_ambient; // share of the colour an unlit face keeps
-uniform vec3 u_eye;
+flat in vec3 v_colour;
+in float v_depth;
 uniform vec3 u_fog_colour;
-uniform vec2 u_fog_m;    // fog from distance x (none) to y (all)
+uniform vec2 u_fog_m;    // fog from depth x (none) to y (all)
 out vec4 o_colour;
 void main() {
-  float diffuse = max(dot(normalize(v_normal), u_light), 0.0);
-  vec3 colour = u_colour * (u_ambient + (1.0 - u_ambient) * diffuse);
-  float fog = clamp((distance(v_world, u_eye) - u_fog_m.x) / (u_fog_m.y - u_fog_m.x), 0.0, 1.0);
-  o_colour = vec4(mix(colour, u_fog_colour, fog), 1.0);
+  float fog = clamp((v_depth - u_fog_m.x) / (u_fog_m.y - u_fog_m.x), 0.0, 1.0);
+  o_colour = vec4(mix(v_colour, u_fog_colour, fog), 1.0);
 }
 )glsl";
 

@@ -4,7 +4,8 @@
 //    (and without MSAA, for its cost);
 //  - encoding that frame as PNG (stb_image_write), and writing it (encode + atomic write);
 //  - setting the renderer up (context, shaders, the town and vehicle meshes uploaded).
-// llvmpipe draws on its own threads: wall-clock time.
+// llvmpipe draws on its own threads: wall-clock time, and the CPU time of the whole process
+// (all of llvmpipe's threads), which does not depend on what else the machine runs.
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -58,18 +59,26 @@ void BM_RenderFrame(benchmark::State& state, RenderView view) {
   for (auto _ : state) benchmark::DoNotOptimize(renderer.Draw(view, s.frame).rgba.data());
   state.counters["points"] = static_cast<double>(s.cloud.size());
   state.counters["vehicles"] = static_cast<double>(s.frame.vehicles.size());
+  int visible = 0;  // drawn: the others are culled before the GPU sees them
+  for (const FrameVehicle& v : s.frame.vehicles) {
+    const Eigen::Vector3d centre(v.T_world_vehicle.x_m, v.T_world_vehicle.y_m, 1.0);
+    visible += SphereMayBeVisible(renderer.CameraFor(view, s.frame.T_world_ego), centre, 4.0);
+  }
+  state.counters["drawn_vehicles"] = visible;
 }
 BENCHMARK_CAPTURE(BM_RenderFrame, bev, RenderView::kBev)
     ->Arg(4)
     ->Arg(1)
     ->ArgName("samples")
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_RenderFrame, chase, RenderView::kChase)
     ->Arg(4)
     ->Arg(1)
     ->ArgName("samples")
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 void BM_EncodePng(benchmark::State& state, RenderView view) {
@@ -96,9 +105,11 @@ void BM_FrameToFile(benchmark::State& state, RenderView view) {
 }
 BENCHMARK_CAPTURE(BM_FrameToFile, bev, RenderView::kBev)
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_FrameToFile, chase, RenderView::kChase)
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 void BM_RendererSetUp(benchmark::State& state) {
@@ -112,7 +123,11 @@ void BM_RendererSetUp(benchmark::State& state) {
   }
   state.counters["town_triangles"] = static_cast<double>(triangles);
 }
-BENCHMARK(BM_RendererSetUp)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+BENCHMARK(BM_RendererSetUp)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace jointsim::sim

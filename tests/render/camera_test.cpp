@@ -96,6 +96,22 @@ TEST(Camera, ChaseLooksAtItsTargetFromBehind) {
               0.0, 1e-12);
 }
 
+TEST(Camera, SpheresOffTheImageAreNotVisible) {
+  BevViewConfig bev;
+  bev.metres_per_pixel = 0.1;
+  const Camera top = BevCamera({}, bev, 400, 200);  // 40 m across, 20 m ahead-to-back
+  EXPECT_TRUE(SphereMayBeVisible(top, {0, 0, 0}, 1.0));
+  EXPECT_TRUE(SphereMayBeVisible(top, {11.0, 0, 0}, 2.0));   // pokes in past the top edge
+  EXPECT_FALSE(SphereMayBeVisible(top, {13.0, 0, 0}, 2.0));  // 1 m beyond it
+  EXPECT_TRUE(SphereMayBeVisible(top, {0, 21.0, 0}, 2.0));
+  EXPECT_FALSE(SphereMayBeVisible(top, {0, 23.0, 0}, 2.0));  // beyond the left edge
+  const Camera chase = ChaseCamera({}, ChaseViewConfig{}, 320, 240);
+  EXPECT_TRUE(SphereMayBeVisible(chase, {20, 0, 1}, 3.0));
+  EXPECT_FALSE(SphereMayBeVisible(chase, {-30, 0, 1}, 3.0));   // behind the eye
+  EXPECT_FALSE(SphereMayBeVisible(chase, {20, 60, 1}, 3.0));   // far to the left
+  EXPECT_FALSE(SphereMayBeVisible(chase, {1000, 0, 1}, 3.0));  // past the far plane
+}
+
 TEST(Camera, DepthGrowsAwayFromTheEye) {
   const Camera camera = ChaseCamera({}, ChaseViewConfig{}, 320, 240);
   const auto near = ProjectToPixel(camera, {5.0, 0.0, 0.0});
