@@ -14,6 +14,7 @@ target_sources(jointsim_sim PRIVATE
   overlay.cpp
   primitives.cpp
   renderer.cpp
+  renderer_setup.cpp
   scene_frame.cpp
   shaders.cpp
 )

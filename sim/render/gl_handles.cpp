@@ -61,9 +61,13 @@ OsMesaContext::OsMesaContext(int width_px, int height_px)
 
 OsMesaContext::~OsMesaContext() { OSMesaDestroyContext(context_); }
 
+bool OsMesaContext::TryMakeCurrent() noexcept {
+  return OSMesaGetCurrentContext() == context_ ||
+         OSMesaMakeCurrent(context_, pixels_.data(), GL_UNSIGNED_BYTE, width_, height_);
+}
+
 void OsMesaContext::MakeCurrent() {
-  if (OSMesaGetCurrentContext() == context_) return;
-  if (!OSMesaMakeCurrent(context_, pixels_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+  if (!TryMakeCurrent()) {
     throw std::runtime_error("OSMesa: cannot make the context current (" + std::to_string(width_) +
                              " x " + std::to_string(height_) + ")");
   }

@@ -22,8 +22,11 @@ class OsMesaContext {
   OsMesaContext(const OsMesaContext&) = delete;
   OsMesaContext& operator=(const OsMesaContext&) = delete;
 
-  /// Makes the context current on this thread (another renderer's may have been).
+  /// Makes the context current on this thread (another renderer's may have been). Throws
+  /// std::runtime_error when OSMesa refuses.
   void MakeCurrent();
+  /// The same without throwing (for destructors); false when OSMesa refused.
+  bool TryMakeCurrent() noexcept;
   /// The default framebuffer's pixels (valid after glFinish), row 0 at the bottom.
   const std::vector<unsigned char>& pixels() const { return pixels_; }
   int width() const { return width_; }
