@@ -149,8 +149,13 @@ void FrameRecorder::Finish(bool quiet) {
     if (!ffmpeg.empty() && EncodeVideo(view, ffmpeg)) videos += (videos.empty() ? "" : ",") + name;
   }
   if (quiet) return;
-  std::printf("frames: %s/{%s}_NNNNNN.png (%zu ticks)", dir_.c_str(), views.c_str(), ticks_.size());
-  if (!videos.empty()) std::printf(", videos %s/{%s}.mp4", dir_.c_str(), videos.c_str());
+  // "{bev,chase}" for two views, "bev" for one.
+  const auto set = [](const std::string& names) {
+    return names.find(',') == std::string::npos ? names : "{" + names + "}";
+  };
+  std::printf("frames: %s/%s_NNNNNN.png (%zu ticks)", dir_.c_str(), set(views).c_str(),
+              ticks_.size());
+  if (!videos.empty()) std::printf(", videos %s/%s.mp4", dir_.c_str(), set(videos).c_str());
   if (config_.video && ffmpeg.empty() && !ticks_.empty()) std::printf(", no ffmpeg for videos");
   std::printf("\n");
 }

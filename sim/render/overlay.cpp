@@ -144,13 +144,16 @@ std::vector<std::string> StatusLines(const SceneFrame& frame, RenderView view) {
   return lines;
 }
 
-std::vector<LegendEntry> BevLegend(PointColouring points, bool perceived, bool cloud) {
+std::vector<LegendEntry> BevLegend(PointColouring points, bool perceived, bool cloud,
+                                   bool planner) {
   std::vector<LegendEntry> legend = {{"ground truth", colours::kGroundTruth}};
   if (perceived) legend.push_back({"perceived", colours::kPerceived});
-  legend.insert(legend.end(), {{"velocity extension", colours::kVelocityExtension},
-                               {"path", colours::kPath},
-                               {"collision-free path", colours::kCollisionFreePath},
-                               {"blocking", colours::kBlocking}});
+  if (planner) {
+    legend.insert(legend.end(), {{"velocity extension", colours::kVelocityExtension},
+                                 {"path", colours::kPath},
+                                 {"collision-free path", colours::kCollisionFreePath},
+                                 {"blocking", colours::kBlocking}});
+  }
   if (!cloud) return legend;
   if (points == PointColouring::kHeight) {
     legend.push_back({"points: low", HeightColour(0.0)});

@@ -38,8 +38,10 @@ void DrawScaleBar(Image* image, int x, int y, double metres_per_pixel, int scale
 /// to the lead (or to the vehicle blocking the path), a red light, the lidar's figures.
 std::vector<std::string> StatusLines(const SceneFrame& frame, RenderView view);
 
-/// The bird's-eye view's legend; perceived boxes and points only when the frame has them.
-std::vector<LegendEntry> BevLegend(PointColouring points, bool perceived, bool cloud);
+/// The bird's-eye view's legend; perceived boxes, points and the planner's drawings only when
+/// the run has them.
+std::vector<LegendEntry> BevLegend(PointColouring points, bool perceived, bool cloud,
+                                   bool planner = true);
 
 /// A text scale that reads well at this image height (1 up to 360 px, 2 at 720 px, ...).
 int OverlayScale(int height_px);

@@ -69,7 +69,8 @@ void Renderer::DrawOverlays(RenderView view, const SceneFrame& frame) {
   if (view == RenderView::kBev) {
     // A lidar run shows its perceived boxes and points even in a frame where they are empty.
     const bool lidar = frame.status.tracks >= 0 || !frame.cloud.empty();
-    const std::vector<LegendEntry> legend = BevLegend(config_.points, lidar, lidar);
+    const bool planner = !frame.path_ego.empty() || !frame.planner_obstacles.empty();
+    const std::vector<LegendEntry> legend = BevLegend(config_.points, lidar, lidar, planner);
     DrawLegend(&image_, 6 * scale, config_.height_px - 6 * scale, legend, scale);
     DrawScaleBar(&image_, config_.width_px - 6 * scale, config_.height_px - 6 * scale,
                  config_.bev.metres_per_pixel, scale);

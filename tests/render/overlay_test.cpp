@@ -75,6 +75,7 @@ TEST(Overlay, LegendListsWhatTheFrameHas) {
   const auto ground_truth = BevLegend(PointColouring::kHeight, false, false);
   ASSERT_EQ(ground_truth.size(), 5u);
   for (const auto& e : ground_truth) EXPECT_NE(e.label, "perceived");
+  EXPECT_EQ(BevLegend(PointColouring::kHeight, false, false, false).size(), 1u);  // idm ego
 }
 
 TEST(Overlay, ScaleBarHasARoundLength) {
