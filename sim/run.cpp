@@ -19,6 +19,7 @@
 #include "sim/output/report.h"
 #include "sim/output/tick_timings.h"
 #include "sim/output/trace.h"
+#include "sim/render/frame_recorder.h"
 #include "sim/sensing/sensing.h"
 #include "sim/world.h"
 
@@ -139,6 +140,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
     }
     std::filesystem::create_directories(dir / "clouds");
   }
+  const auto recorder = FrameRecorder::ForRun(world, options.render, dir);  // null: no frames
   TraceWriter trace(world.total_ticks());
   TickTimingsWriter tick_timings(world.total_ticks());
   const bool progress = ShowProgress(options);
@@ -153,6 +155,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
       SaveCloud(CloudFrameStem(dir, sensing->cloud_tick()), sensing->cloud());
     }
     metrics.Record(world);
+    if (recorder) recorder->Record(world);
     if (scenario.output.trace) {
       trace.Append(world);
       tick_timings.Append(world.tick(), world.time_s(), world.profiler());
@@ -166,6 +169,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   }
   const auto loop_end = Clock::now();
   if (progress) std::fprintf(stderr, "\r%*s\r", 70, "");
+  if (recorder) recorder->Finish(options.quiet);
 
   auto metrics_json = metrics.ToJson(world);
   if (evaluator) metrics_json["detection"] = evaluator->ToJson();
