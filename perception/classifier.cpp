@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "core/pose2.h"
 
 namespace jointsim::perception {
 
@@ -23,6 +26,8 @@ std::string_view ClassReasonName(ClassReason reason) {
       return "too_large";
     case ClassReason::kTooSquare:
       return "too_square";
+    case ClassReason::kNotTruck:
+      return "not_truck";
     case ClassReason::kTooTall:
       return "too_tall";
     case ClassReason::kTooLow:
@@ -43,7 +48,8 @@ bool CouldBeVehicle(const Points3f& points, const int32_t* indices, int count,
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  if (hi.z() > config.max_top_m || hi.z() < config.min_top_m || lo.z() > config.max_bottom_m) {
+  const double max_bottom = std::max(config.max_bottom_m, config.occluded_max_bottom_m);
+  if (hi.z() > config.max_top_m || hi.z() < config.min_top_m || lo.z() > max_bottom) {
     return false;
   }
   // Any rectangle holding the points has a diagonal at least as long as their bounding
@@ -60,14 +66,82 @@ ClassReason Classify(const BoxFit& fit, const ClassifierConfig& config) {
   if (length < config.min_length_m) return ClassReason::kTooShort;
   if (length > config.max_length_m) return ClassReason::kTooLong;
   if (width > config.max_width_m) return ClassReason::kTooWide;
-  if (length * width > config.max_area_m2) return ClassReason::kTooLarge;
+  const bool long_vehicle = length > config.long_min_length_m;
+  if (length * width > (long_vehicle ? config.long_max_area_m2 : config.max_area_m2)) {
+    return ClassReason::kTooLarge;
+  }
   if (length >= config.square_min_length_m && width > config.max_aspect_ratio * length) {
     return ClassReason::kTooSquare;
+  }
+  if (long_vehicle && (width < config.long_min_width_m || fit.z_max_m < config.long_min_top_m ||
+                       fit.z_min_m > config.long_max_bottom_m)) {
+    return ClassReason::kNotTruck;
   }
   if (fit.z_max_m > config.max_top_m) return ClassReason::kTooTall;
   if (fit.z_max_m < config.min_top_m) return ClassReason::kTooLow;
   if (fit.z_min_m > config.max_bottom_m) return ClassReason::kFloating;
   return ClassReason::kVehicle;
+}
+
+namespace {
+
+// Azimuth interval [lo, hi] (rad, about the bearing of `reference`) and nearest range of a box.
+struct AzimuthSpan {
+  double lo = 0.0, hi = 0.0, nearest_m = 0.0;
+};
+
+AzimuthSpan SpanOf(const core::OrientedBox& box, const Eigen::Vector2d& sensor_xy,
+                   double reference_rad) {
+  AzimuthSpan span{std::numeric_limits<double>::infinity(),
+                   -std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::infinity()};
+  for (const Eigen::Vector2d& c : box.Corners()) {
+    const Eigen::Vector2d d = c - sensor_xy;
+    const double a = core::WrapAngle(std::atan2(d.y(), d.x()) - reference_rad);
+    span.lo = std::min(span.lo, a);
+    span.hi = std::max(span.hi, a);
+    span.nearest_m = std::min(span.nearest_m, d.norm());
+  }
+  return span;
+}
+
+}  // namespace
+
+double OcclusionShare(const core::OrientedBox& far, const core::OrientedBox& near,
+                      const Eigen::Vector2d& sensor_xy) {
+  const Eigen::Vector2d d = far.centre - sensor_xy;
+  const double reference = std::atan2(d.y(), d.x());
+  const AzimuthSpan f = SpanOf(far, sensor_xy, reference);
+  const AzimuthSpan n = SpanOf(near, sensor_xy, reference);
+  // A box around the sensor or across the far side (|azimuth| near pi) occludes nothing here.
+  if (n.nearest_m >= f.nearest_m || n.hi - n.lo > core::kPi || f.hi <= f.lo) return 0.0;
+  return std::max(0.0, std::min(f.hi, n.hi) - std::max(f.lo, n.lo)) / (f.hi - f.lo);
+}
+
+void SelectVehicles(const std::vector<BoxFit>& fits, const ClassifierConfig& config,
+                    const LShapeConfig& lshape, std::vector<BoxFit>& detections) {
+  detections.clear();
+  for (const BoxFit& fit : fits) {
+    if (IsVehicle(fit, config)) detections.push_back(fit);
+  }
+  const size_t kept = detections.size();
+  for (const BoxFit& fit : fits) {
+    if (Classify(fit, config) != ClassReason::kFloating || fit.z_min_m > config.occluded_max_bottom_m ||
+        fit.observed.width_m < config.occluded_min_width_m) {
+      continue;
+    }
+    bool hidden = false;
+    for (size_t k = 0; k < kept && !hidden; ++k) {
+      hidden = OcclusionShare(fit.observed, detections[k].observed, lshape.sensor_xy_ego) >=
+               config.occluded_min_overlap;
+    }
+    if (!hidden) continue;
+    BoxFit& d = detections.emplace_back(fit);
+    d.occluded = true;
+    d.box.centre = fit.observed.centre;
+    d.box.length_m = std::max(d.box.length_m, lshape.min_length_m);
+    d.box.width_m = std::max(d.box.width_m, lshape.min_width_m);
+  }
 }
 
 }  // namespace jointsim::perception

@@ -1,9 +1,12 @@
 #pragma once
 // Stage 5 (paper, "Rule-based Classifier"): thresholds on the number of points, the width,
 // length, area and width-to-length ratio of the BEV box, plus the cluster's height, keep the
-// vehicles and reject walls, fences, poles and trees.
+// vehicles and reject walls, fences, poles and trees. Two rules need more than one cluster's
+// box: a long cluster must look like a truck (tall, down to the ground, with some depth), and a
+// cluster with no low points is a vehicle when a nearer vehicle hides its lower part.
 
 #include <string_view>
+#include <vector>
 
 #include "perception/lshape.h"
 
@@ -13,9 +16,9 @@ struct ClassifierConfig {
   int min_points = 8;                ///< after down-sampling: a car at 45 m still gives ~30
   int max_points = 6000;             ///< a car at 5 m gives ~1500 voxels
   double min_length_m = 0.8;         ///< longer observed side: poles and trunks are shorter
-  double max_length_m = 7.0;         ///< walls, fences and hedges are longer
+  double max_length_m = 8.0;         ///< walls, fences and hedges are longer (trucks: 7.4 m)
   double max_width_m = 3.0;          ///< shorter observed side
-  double max_area_m2 = 16.0;         ///< observed rectangle (7 m x 2.3 m at most)
+  double max_area_m2 = 16.0;         ///< observed rectangle (a van with mirrors: 5.6 x 2.3 m)
   double max_aspect_ratio = 0.8;     ///< width / length, applied from square_min_length_m up:
   double square_min_length_m = 3.0;  ///< large square clusters are canopies and building corners
   double max_top_m = 2.7;            ///< ego frame z: cars and vans (<= 2.5 m) are below (a no-op
@@ -23,6 +26,17 @@ struct ClassifierConfig {
   double min_top_m = 1.3;            ///< the cluster must reach this high: cars are >= 1.3 m,
                                      ///< garden walls and fences lower
   double max_bottom_m = 1.0;         ///< the cluster must come down near the ground (canopies)
+  // Long vehicles (trucks): longer than any car, so they must look like a truck, not a wall.
+  double long_min_length_m = 6.0;   ///< clusters longer than this (cars and vans <= 5.6 m) ...
+  double long_max_area_m2 = 22.0;   ///< ... may cover up to this (a truck with mirrors) ...
+  double long_min_width_m = 0.8;    ///< ... if this deep (walls and fences are thin) ...
+  double long_min_top_m = 1.9;      ///< ... this tall (the truck reaches the region ceiling) ...
+  double long_max_bottom_m = 0.5;   ///< ... and down to the ground (walls above fences are not)
+  // Vehicles seen over a nearer vehicle show only their upper part.
+  double occluded_max_bottom_m = 1.5;  ///< a cluster this low at most may be such a vehicle ...
+  double occluded_min_width_m = 0.3;   ///< ... if this deep (a roof; wall tops are thin) ...
+  double occluded_min_overlap = 0.5;   ///< ... and this much of its azimuth span lies behind
+                                       ///< a nearer vehicle detection
 };
 
 enum class ClassReason {
@@ -34,6 +48,7 @@ enum class ClassReason {
   kTooWide,
   kTooLarge,
   kTooSquare,
+  kNotTruck,
   kTooTall,
   kTooLow,
   kFloating,
@@ -46,12 +61,25 @@ ClassReason Classify(const BoxFit& fit, const ClassifierConfig& config);
 
 /// The rules that need no box, on a cluster's raw points: false only when Classify would reject
 /// the cluster's box anyway (point count, height, or a bounding square too large for any
-/// allowed rectangle), so the L-shape fit can skip it.
+/// allowed rectangle), so the L-shape fit can skip it. Floating clusters low enough to be an
+/// occluded vehicle pass.
 bool CouldBeVehicle(const Points3f& points, const int32_t* indices, int count,
                     const ClassifierConfig& config);
 
 inline bool IsVehicle(const BoxFit& fit, const ClassifierConfig& config) {
   return Classify(fit, config) == ClassReason::kVehicle;
 }
+
+/// The share of `far`'s azimuth span (seen from sensor_xy) covered by `near`'s, when `near`'s
+/// nearest corner is nearer than `far`'s; 0 otherwise.
+double OcclusionShare(const core::OrientedBox& far, const core::OrientedBox& near,
+                      const Eigen::Vector2d& sensor_xy);
+
+/// Stage 5 on a frame's fits: appends to `detections` the fits Classify keeps, then those
+/// floating only because a kept vehicle hides their lower part (flagged `occluded`, their box
+/// completed about the observed centre: the seen corner is no corner of the vehicle), in fit
+/// order within each group.
+void SelectVehicles(const std::vector<BoxFit>& fits, const ClassifierConfig& config,
+                    const LShapeConfig& lshape, std::vector<BoxFit>& detections);
 
 }  // namespace jointsim::perception

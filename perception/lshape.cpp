@@ -65,16 +65,17 @@ double Score(const Points2d& points, double theta, const LShapeConfig& config,
   return -Variance(ws.c1, ws.c2, true) - Variance(ws.c2, ws.c1, false);
 }
 
-// ws.band = the points of ws.bev within band_m of the boundary of their convex hull.
-void HullBand(double band_m, LShapeWorkspace& ws) {
-  ConvexHull(ws.bev, ws.hull);
+// ws.band = the points within band_m of the boundary of their convex hull (ws.hull); `points`
+// is sorted in place.
+void HullBand(Points2d& points, double band_m, LShapeWorkspace& ws) {
+  ConvexHull(points, ws.hull);
   ws.band.clear();
   const size_t h = ws.hull.size();
   if (h < 3 || band_m <= 0.0) {
     ws.band = ws.hull;
     return;
   }
-  for (const Eigen::Vector2d& p : ws.bev) {
+  for (const Eigen::Vector2d& p : points) {
     for (size_t e = 0; e < h; ++e) {
       const Eigen::Vector2d& a = ws.hull[e];
       const Eigen::Vector2d& b = ws.hull[(e + 1) % h];
@@ -142,21 +143,27 @@ BoxFit FitLShape(const Points3f& points, const int32_t* indices, int count,
   BoxFit fit;
   fit.num_points = count;
   ws.bev.clear();
+  ws.low.clear();
   fit.z_min_m = std::numeric_limits<double>::infinity();
   fit.z_max_m = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < count; ++k) {
     const Eigen::Vector3f& p = points[static_cast<size_t>(indices[k])];
     ws.bev.emplace_back(p.x(), p.y());
+    if (p.z() <= config.heading_max_z_m) ws.low.emplace_back(p.x(), p.y());
     fit.z_min_m = std::min(fit.z_min_m, static_cast<double>(p.z()));
     fit.z_max_m = std::max(fit.z_max_m, static_cast<double>(p.z()));
   }
+  // The heading from the low points (or all), on their hull band; the extents from all points,
+  // whose extremes lie on the hull of all points.
+  const bool use_low = static_cast<int>(ws.low.size()) >= config.heading_min_points;
+  Points2d& heading_points = use_low ? ws.low : ws.bev;
   if (config.use_convex_hull) {
-    HullBand(config.hull_band_m, ws);
+    HullBand(heading_points, config.hull_band_m, ws);
   } else {
-    ws.band = ws.bev;
+    ws.band = heading_points;
   }
-  // The rectangle's extremes come from all band points; the heading search from at most
-  // max_scored_points of them (an even stride keeps both edges represented).
+  // The heading search scores at most max_scored_points of them (an even stride keeps both
+  // edges represented).
   const Points2d& shape = ws.band;
   if (static_cast<int>(shape.size()) > config.max_scored_points) {
     const size_t stride = (shape.size() + static_cast<size_t>(config.max_scored_points) - 1) /
@@ -167,13 +174,15 @@ BoxFit FitLShape(const Points3f& points, const int32_t* indices, int count,
     ws.scored = shape;
   }
   fit.num_hull_points = static_cast<int>(shape.size());
+  const double theta = SearchHeading(ws.scored, config, ws);
+  if (use_low || !config.use_convex_hull) ConvexHull(ws.bev, ws.hull);
+  const Points2d& outline = ws.hull;
 
   // Rectangle from the extremes along the best axes (Zhang et al. 2017, Algorithm 1, 8-13).
-  const double theta = SearchHeading(ws.scored, config, ws);
   fit.heading_deg = theta / kDegToRad;
   const Eigen::Vector2d e1(std::cos(theta), std::sin(theta)), e2(-std::sin(theta), std::cos(theta));
   double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
-  for (const Eigen::Vector2d& p : shape) {
+  for (const Eigen::Vector2d& p : outline) {
     lo1 = std::min(lo1, p.dot(e1));
     hi1 = std::max(hi1, p.dot(e1));
     lo2 = std::min(lo2, p.dot(e2));
@@ -203,9 +212,14 @@ BoxFit FitLShape(const Points3f& points, const int32_t* indices, int count,
     }
   }
 
-  // A short thin cluster is a vehicle's rear or front: the length runs away from the sensor.
+  // A cluster no longer than a vehicle is wide shows a vehicle end-on (its rear or front,
+  // perhaps with the trunk or hood and the roof behind): the length axis is the one nearer the
+  // line of sight. (On the town's clouds this holds for 270 of 270 short clusters seen within
+  // 30 deg of face-on.)
   core::OrientedBox oriented = obs;
-  if (obs.length_m <= config.face_max_length_m && obs.width_m <= config.face_max_depth_m) {
+  const Eigen::Vector2d sight = obs.centre - config.sensor_xy_ego;
+  if (obs.length_m <= config.end_on_max_length_m &&
+      std::abs(sight.dot(obs.axis())) < std::abs(sight.dot(obs.normal()))) {
     oriented.yaw_rad = obs.yaw_rad + (obs.yaw_rad > 0.0 ? -0.5 : 0.5) * core::kPi;
     oriented.length_m = obs.width_m;
     oriented.width_m = obs.length_m;

@@ -64,10 +64,7 @@ core::Obstacles Pipeline::Process(const core::PointCloud& cloud_ego, double ego_
   times_.ms[kStageLShape] = MsSince(t) - prefilter_ms;
 
   // 5. Rule-based classifier.
-  detections_.clear();
-  for (const BoxFit& fit : fits_) {
-    if (IsVehicle(fit, config_.classifier)) detections_.push_back(fit);
-  }
+  SelectVehicles(fits_, config_.classifier, config_.lshape, detections_);
   counts_.detections = static_cast<int>(detections_.size());
   times_.ms[kStageClassifier] = MsSince(t) + prefilter_ms;
 

@@ -33,7 +33,7 @@ Eigen::Vector2d Tracker::MeasuredCentre(const Track& track, const BoxFit& detect
   const double yaw = AlignYaw(detection.box.yaw_rad, track.filter.x(kYaw));
   const bool agree = std::abs(yaw - track.filter.x(kYaw)) <= config_.max_yaw_innovation_rad;
   if (axes_agree != nullptr) *axes_agree = agree;
-  if (!agree) return detection.box.centre;
+  if (!agree || detection.occluded) return detection.box.centre;
   // Partly seen vehicles: the seen corner is right, the far sides come from the track's size.
   return AnchorBoxAtCorner(detection.box, detection.seen_corner,
                            std::max(track.length_m, detection.box.length_m),

@@ -28,8 +28,8 @@ struct TrackerConfig {
   double init_speed_std_mps = 8.0;      ///< unknown speed at birth (0 +- 8 m/s)
   double init_yaw_std_rad = 0.3;
   double init_yaw_rate_std_radps = 0.3;
-  double max_length_m = 6.5;  ///< the per-track size never grows beyond these
-  double max_width_m = 2.5;
+  double max_length_m = 8.0;  ///< the per-track size never grows beyond these (a truck 7.4 m)
+  double max_width_m = 2.8;  ///< (a truck with its mirrors)
   double size_gain_grow = 0.3;     ///< a larger extent is adopted quickly (partial views
   double size_gain_shrink = 0.02;  ///< only ever show less), a smaller one very slowly
 };

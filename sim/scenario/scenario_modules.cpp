@@ -126,10 +126,11 @@ void ReadPipeline(const ReadContext& context, const Fields& fields, perception::
          Between("fine_step_deg", &l.fine_step_deg, 0.001, 45),
          Positive("closeness_d0_m", &l.closeness_d0_m),
          NonNegative("min_length_m", &l.min_length_m), NonNegative("min_width_m", &l.min_width_m),
-         NonNegative("face_max_length_m", &l.face_max_length_m),
-         NonNegative("face_max_depth_m", &l.face_max_depth_m)},
+         NonNegative("end_on_max_length_m", &l.end_on_max_length_m),
+         Between("heading_max_z_m", &l.heading_max_z_m, -10, 10)},
         {{"use_convex_hull", &l.use_convex_hull}},
-        {{"max_scored_points", &l.max_scored_points, 3, 1 << 20}});
+        {{"max_scored_points", &l.max_scored_points, 3, 1 << 20},
+         {"heading_min_points", &l.heading_min_points, 0, 1 << 20}});
   }
   if (const Field* f = fields.Find("classifier")) {
     perception::ClassifierConfig& c = p.classifier;
@@ -140,7 +141,15 @@ void ReadPipeline(const ReadContext& context, const Fields& fields, perception::
          Positive("max_aspect_ratio", &c.max_aspect_ratio),
          NonNegative("square_min_length_m", &c.square_min_length_m),
          Between("max_top_m", &c.max_top_m, -10, 10), Between("min_top_m", &c.min_top_m, -10, 10),
-         Between("max_bottom_m", &c.max_bottom_m, -10, 10)},
+         Between("max_bottom_m", &c.max_bottom_m, -10, 10),
+         Positive("long_min_length_m", &c.long_min_length_m),
+         Positive("long_max_area_m2", &c.long_max_area_m2),
+         NonNegative("long_min_width_m", &c.long_min_width_m),
+         Between("long_min_top_m", &c.long_min_top_m, -10, 10),
+         Between("long_max_bottom_m", &c.long_max_bottom_m, -10, 10),
+         Between("occluded_max_bottom_m", &c.occluded_max_bottom_m, -10, 10),
+         NonNegative("occluded_min_width_m", &c.occluded_min_width_m),
+         Between("occluded_min_overlap", &c.occluded_min_overlap, 0, 1)},
         {}, {{"min_points", &c.min_points, 0, 1 << 24}, {"max_points", &c.max_points, 1, 1 << 24}});
   }
   if (const Field* f = fields.Find("tracker")) {

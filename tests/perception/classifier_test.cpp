@@ -32,7 +32,12 @@ TEST(Classifier, EachRule) {
   EXPECT_EQ(Classify(Fit(0.3, 0.3), c), ClassReason::kTooShort);  // pole, trunk
   EXPECT_EQ(Classify(Fit(12.0, 0.3), c), ClassReason::kTooLong);  // wall, fence
   EXPECT_EQ(Classify(Fit(5.0, 3.2), c), ClassReason::kTooWide);
-  EXPECT_EQ(Classify(Fit(6.5, 2.9), c), ClassReason::kTooLarge);
+  EXPECT_EQ(Classify(Fit(5.8, 2.9), c), ClassReason::kTooLarge);
+  EXPECT_EQ(Classify(Fit(7.4, 2.9, 600, 0.25, 2.1), c), ClassReason::kVehicle);  // a truck
+  EXPECT_EQ(Classify(Fit(7.9, 2.95, 600, 0.25, 2.1), c), ClassReason::kTooLarge);
+  EXPECT_EQ(Classify(Fit(6.5, 2.5), c), ClassReason::kNotTruck);                 // too low
+  EXPECT_EQ(Classify(Fit(7.0, 0.1, 600, 0.3, 2.1), c), ClassReason::kNotTruck);  // a wall
+  EXPECT_EQ(Classify(Fit(7.0, 2.0, 600, 0.9, 2.1), c), ClassReason::kNotTruck);  // above a fence
   EXPECT_EQ(Classify(Fit(3.5, 3.0), c), ClassReason::kTooSquare);  // canopy, bush
   EXPECT_EQ(Classify(Fit(4.5, 1.8, 200, 0.3, 3.2), c), ClassReason::kTooTall);
   EXPECT_EQ(Classify(Fit(4.5, 1.8, 200, 0.3, 1.2), c), ClassReason::kTooLow);    // fence

@@ -140,11 +140,16 @@ TEST(LShape, ShortSideViewIsCompletedAwayFromTheSensor) {
   LShapeWorkspace ws;
   const BoxFit fit =
       FitLShape(points, idx.data(), static_cast<int>(idx.size()), LShapeConfig{}, ws);
+  // The side's length is seen (4.6 m) but shorter than the completion length (a side may be
+  // partly hidden): the box grows to min_length_m away from the corner nearest the sensor, at
+  // x = 0.7 m.
+  const LShapeConfig config;
   EXPECT_LT(YawErrorDeg(fit.box.yaw_rad, 0.0), 1.0);
-  EXPECT_NEAR(fit.box.length_m, 4.6, 0.05);
-  EXPECT_NEAR(fit.box.width_m, LShapeConfig{}.min_width_m, 1e-9);
-  EXPECT_NEAR(fit.box.centre.y(), 8.0 + 0.5 * LShapeConfig{}.min_width_m, 0.03);
-  EXPECT_NEAR(fit.box.centre.x(), 3.0, 0.05);
+  EXPECT_NEAR(fit.observed.length_m, 4.6, 0.05);
+  EXPECT_NEAR(fit.box.length_m, std::max(4.6, config.min_length_m), 0.05);
+  EXPECT_NEAR(fit.box.width_m, config.min_width_m, 1e-9);
+  EXPECT_NEAR(fit.box.centre.y(), 8.0 + 0.5 * config.min_width_m, 0.03);
+  EXPECT_NEAR(fit.box.centre.x(), 0.7 + 0.5 * fit.box.length_m, 0.05);
 }
 
 TEST(LShape, AnchorKeepsTheCornerAndGrowsInward) {
