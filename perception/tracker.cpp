@@ -41,8 +41,37 @@ Eigen::Vector2d Tracker::MeasuredCentre(const Track& track, const BoxFit& detect
       .centre;
 }
 
+void Tracker::ReseedHeading(Track& track, const BoxFit& detection) const {
+  // The state restarts as at birth, at the measured box (keeping id and confirmation): the old
+  // motion was estimated along the wrong axis, and a centre that jumps with the new size and
+  // heading must not read as speed.
+  CtrvFilter& f = track.filter;
+  const double yaw = AlignYaw(detection.box.yaw_rad, f.x(kYaw));
+  track.length_m = std::min(detection.box.length_m, config_.max_length_m);
+  track.width_m = std::min(detection.box.width_m, config_.max_width_m);
+  const Eigen::Vector2d centre = MeasuredCentre(track, detection, nullptr);
+  f.x << centre.x(), centre.y(), core::WrapAngle(yaw), 0.0, 0.0;
+  f.P = CtrvCovariance::Zero();
+  f.P.diagonal() << config_.position_std_m * config_.position_std_m,
+      config_.position_std_m * config_.position_std_m,
+      config_.init_yaw_std_rad * config_.init_yaw_std_rad,
+      config_.init_speed_std_mps * config_.init_speed_std_mps,
+      config_.init_yaw_rate_std_radps * config_.init_yaw_rate_std_radps;
+  track.yaw_disagreements = 0;
+}
+
 void Tracker::UpdateTrack(Track& track, const BoxFit& detection) const {
   bool axes_agree = false;
+  MeasuredCentre(track, detection, &axes_agree);
+  // Only boxes with a face or side of some length tell the heading (small pieces do not).
+  const bool informative =
+      !detection.occluded && detection.observed.length_m >= config_.reseed_min_length_m;
+  if (axes_agree) {
+    track.yaw_disagreements = 0;
+  } else if (informative) {
+    ++track.yaw_disagreements;
+  }
+  if (track.yaw_disagreements >= config_.yaw_reseed_updates) ReseedHeading(track, detection);
   const Eigen::Vector2d centre = MeasuredCentre(track, detection, &axes_agree);
   const bool moving = std::abs(track.filter.x(kSpeed)) > config_.moving_speed_mps;
   UkfUpdatePose(track.filter, centre, AlignYaw(detection.box.yaw_rad, track.filter.x(kYaw)),

@@ -22,8 +22,13 @@ struct TrackerConfig {
   double birth_exclusion_m = 2.0;       ///< no new track this close to an existing one
   double position_std_m = 0.2;          ///< measured box centre (L-shape jitter)
   double yaw_std_static_rad = 0.05;     ///< box yaw of a static track: the box decides heading
-  double yaw_std_moving_rad = 0.25;     ///< box yaw of a moving track: the motion decides
-  double max_yaw_innovation_rad = 0.5;  ///< box yaw further off (mod pi) is not used
+  double yaw_std_moving_rad = 0.1;      ///< box yaw of a moving track (the motion helps; the
+                                        ///< L-shape heading is good to ~1 deg on the town)
+  double max_yaw_innovation_rad = 0.5;  ///< box yaw further off (mod pi) is not used ...
+  int yaw_reseed_updates = 2;  ///< ... unless this many updates in a row say so: then the track's
+                               ///< heading was wrong (born from a bad box, or turned by a jump
+                               ///< of the centre) and restarts from the box's
+  double reseed_min_length_m = 1.5;  ///< boxes of clusters this long at least (a vehicle's end)
   double moving_speed_mps = 1.0;        ///< faster tracks are "moving"
   double init_speed_std_mps = 8.0;      ///< unknown speed at birth (0 +- 8 m/s)
   double init_yaw_std_rad = 0.3;
@@ -41,6 +46,7 @@ struct Track {
   double width_m = 1.7;
   int hits = 0;
   int misses = 0;  ///< consecutive
+  int yaw_disagreements = 0;  ///< consecutive updates whose box yaw was not used
   int age = 0;     ///< ticks since birth
   bool confirmed = false;
   bool updated = false;  ///< had a detection this tick
@@ -63,6 +69,9 @@ class Tracker {
   Eigen::Vector2d MeasuredCentre(const Track& track, const BoxFit& detection,
                                  bool* axes_agree) const;
   void UpdateTrack(Track& track, const BoxFit& detection) const;
+  /// The track's heading restarts from the box's (the direction nearer its motion), its speed
+  /// from the motion along it, its size from the box.
+  void ReseedHeading(Track& track, const BoxFit& detection) const;
   void Birth(const BoxFit& detection);
 
   TrackerConfig config_;

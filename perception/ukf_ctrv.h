@@ -15,8 +15,10 @@ using CtrvCovariance = Eigen::Matrix<double, 5, 5>;
 enum CtrvIndex { kX = 0, kY = 1, kYaw = 2, kSpeed = 3, kYawRate = 4 };
 
 struct UkfConfig {
-  double accel_noise_mps2 = 1.0;        ///< std of the longitudinal acceleration (white)
-  double yaw_accel_noise_radps2 = 0.3;  ///< std of the yaw acceleration (white)
+  double accel_noise_mps2 = 2.0;  ///< std of the longitudinal acceleration (white): town traffic
+                                  ///< brakes and pulls away at up to 3-4 m/s^2
+  double yaw_accel_noise_radps2 = 1.0;  ///< std of the yaw acceleration (white): a junction
+                                        ///< turn builds 0.5 rad/s within about a second
   double lambda = 0.0;  ///< sigma-point spread; 0 keeps every weight positive (P stays PSD)
 };
 

@@ -167,9 +167,12 @@ void ReadPipeline(const ReadContext& context, const Fields& fields, perception::
          Positive("init_yaw_rate_std_radps", &t.init_yaw_rate_std_radps),
          Positive("max_length_m", &t.max_length_m), Positive("max_width_m", &t.max_width_m),
          Between("size_gain_grow", &t.size_gain_grow, 0, 1),
-         Between("size_gain_shrink", &t.size_gain_shrink, 0, 1)},
+         Between("size_gain_shrink", &t.size_gain_shrink, 0, 1),
+         Positive("accel_noise_mps2", &t.ukf.accel_noise_mps2),
+         Positive("yaw_accel_noise_radps2", &t.ukf.yaw_accel_noise_radps2)},
         {},
         {{"confirm_hits", &t.confirm_hits, 1, 1000},
+         {"yaw_reseed_updates", &t.yaw_reseed_updates, 1, 1000},
          {"max_misses_tentative", &t.max_misses_tentative, 0, 1000},
          {"max_misses_confirmed", &t.max_misses_confirmed, 0, 1000}});
   }

@@ -39,7 +39,11 @@ TEST(Ukf, CarOnACircleSpeedAndYawRateAfterTwoSeconds) {
     const core::CounterRng rng(seed, core::RandomPurpose::kPerception, 1);
     uint64_t k = 0;
     CtrvFilter filter;
-    const UkfConfig config;
+    // A steady turn is tracked best with little process noise; the tracker's defaults are set
+    // for town traffic that brakes and turns (Tracker.CarOnACircleThroughTheTracker covers them).
+    UkfConfig config;
+    config.accel_noise_mps2 = 1.0;
+    config.yaw_accel_noise_radps2 = 0.3;
     for (int step = 0; step <= 120; ++step) {
       const double t = step * dt, angle = w * t;
       const Eigen::Vector2d truth(10.0 + radius * std::sin(angle),
