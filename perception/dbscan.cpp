@@ -7,42 +7,61 @@ namespace jointsim::perception {
 
 namespace {
 
-constexpr int32_t kUnvisited = -2;
-
+// Grid DBSCAN (Gunawan 2013, "A faster algorithm for DBSCAN", in 3-D): cells of side
+// eps / sqrt(3) (eps / sqrt(2) in bird's-eye view), so any two points of a cell are neighbours.
+// A cell holding min_points points makes all of them core points without a query, and all core
+// points of a cell belong to one cluster; neighbouring cells join when any pair of their core
+// points is within eps. The result is DBSCAN's: the same noise and the same partition of the
+// core points; a border point joins the cluster of a core neighbour.
 struct Grid {
-  float x0 = 0.0f, y0 = 0.0f, inv_cell = 1.0f;
-  int nx = 1, ny = 1;
-  int CellX(float x) const { return std::clamp(static_cast<int>((x - x0) * inv_cell), 0, nx - 1); }
-  int CellY(float y) const { return std::clamp(static_cast<int>((y - y0) * inv_cell), 0, ny - 1); }
+  float x0 = 0.0f, y0 = 0.0f, z0 = 0.0f, inv_cell = 1.0f;
+  int nx = 1, ny = 1, nz = 1;
+  bool dense_cells_are_cliques = true;  ///< false when max_grid_cells forced larger cells
+  int Index(int ix, int iy, int iz) const { return (iz * ny + iy) * nx + ix; }
+  int Cell(float v, float v0, int n) const {
+    return std::clamp(static_cast<int>((v - v0) * inv_cell), 0, n - 1);
+  }
 };
 
-// Counting sort of the points into BEV cells of at least eps / 2, row-major (y, then x), with
-// the coordinates copied into cell order.
+// Counting sort of the points into cells (x fastest, then y, then z), coordinates copied into
+// cell order; the neighbour offsets whose cells can hold points within eps.
 Grid BuildGrid(const Points3f& points, const DbscanConfig& config, DbscanWorkspace& ws) {
   Grid grid;
-  float x_min = points[0].x(), x_max = x_min, y_min = points[0].y(), y_max = y_min;
+  Eigen::Vector3f lo = points[0], hi = points[0];
   for (const Eigen::Vector3f& p : points) {
-    x_min = std::min(x_min, p.x());
-    x_max = std::max(x_max, p.x());
-    y_min = std::min(y_min, p.y());
-    y_max = std::max(y_max, p.y());
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
   }
-  double cell = 0.5 * config.eps_m;  // two cells reach eps: 5 x 5 cells cover the disc tighter
-  while (((x_max - x_min) / cell + 1.0) * ((y_max - y_min) / cell + 1.0) > config.max_grid_cells) {
+  if (!config.use_z) lo.z() = hi.z() = 0.0f;
+  // Slightly below eps / sqrt(d), so that float rounding never separates a cell's points by
+  // more than eps.
+  const double dims = config.use_z ? 3.0 : 2.0;
+  double cell = config.eps_m / std::sqrt(dims) * (1.0 - 1e-4);
+  const auto cells_for = [&](double c) {
+    return ((hi.x() - lo.x()) / c + 1.0) * ((hi.y() - lo.y()) / c + 1.0) *
+           ((hi.z() - lo.z()) / c + 1.0);
+  };
+  while (cells_for(cell) > config.max_grid_cells) {
     cell *= 2.0;
+    grid.dense_cells_are_cliques = false;
   }
-  grid.x0 = x_min;
-  grid.y0 = y_min;
+  grid.x0 = lo.x();
+  grid.y0 = lo.y();
+  grid.z0 = lo.z();
   grid.inv_cell = static_cast<float>(1.0 / cell);
-  grid.nx = static_cast<int>((x_max - x_min) / cell) + 1;
-  grid.ny = static_cast<int>((y_max - y_min) / cell) + 1;
+  grid.nx = static_cast<int>((hi.x() - lo.x()) / cell) + 1;
+  grid.ny = static_cast<int>((hi.y() - lo.y()) / cell) + 1;
+  grid.nz = static_cast<int>((hi.z() - lo.z()) / cell) + 1;
 
   const size_t n = points.size();
-  const size_t cells = static_cast<size_t>(grid.nx) * static_cast<size_t>(grid.ny);
+  const size_t cells = static_cast<size_t>(grid.nx) * static_cast<size_t>(grid.ny) *
+                       static_cast<size_t>(grid.nz);
   ws.cell_start.assign(cells + 1, 0);
   ws.cell_of_point.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const int c = grid.CellY(points[i].y()) * grid.nx + grid.CellX(points[i].x());
+    const Eigen::Vector3f& p = points[i];
+    const int c = grid.Index(grid.Cell(p.x(), grid.x0, grid.nx), grid.Cell(p.y(), grid.y0, grid.ny),
+                             config.use_z ? grid.Cell(p.z(), grid.z0, grid.nz) : 0);
     ws.cell_of_point[i] = c;
     ++ws.cell_start[static_cast<size_t>(c) + 1];
   }
@@ -62,27 +81,62 @@ Grid BuildGrid(const Points3f& points, const DbscanConfig& config, DbscanWorkspa
     ws.ys[k] = points[i].y();
     ws.zs[k] = config.use_z ? points[i].z() : 0.0f;
   }
+
+  // Offsets to every cell whose nearest point can be within eps (with a margin for rounding).
+  const int reach = static_cast<int>(std::ceil(config.eps_m / cell));
+  const int reach_z = config.use_z ? reach : 0;
+  const double limit2 = config.eps_m * config.eps_m * (1.0 + 1e-3);
+  ws.offsets.clear();
+  for (int dz = -reach_z; dz <= reach_z; ++dz) {
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const auto gap = [cell](int d) { return std::max(std::abs(d) - 1, 0) * cell; };
+        if (gap(dx) * gap(dx) + gap(dy) * gap(dy) + gap(dz) * gap(dz) <= limit2) {
+          ws.offsets.push_back({dx, dy, dz});
+        }
+      }
+    }
+  }
   return grid;
 }
 
-// Sorted positions of all points within eps of sorted point k (k included). The cells x-2..x+2
-// of one row are adjacent in cell order, so each of the 5 rows is one contiguous range.
-void RegionQuery(const Grid& grid, const DbscanWorkspace& ws, int32_t k, float eps2,
-                 std::vector<int32_t>& out) {
-  out.clear();
-  const auto ks = static_cast<size_t>(k);
-  const float px = ws.xs[ks], py = ws.ys[ks], pz = ws.zs[ks];
-  const int cx = grid.CellX(px), cy = grid.CellY(py);
-  const int x_lo = std::max(0, cx - 2), x_hi = std::min(grid.nx - 1, cx + 2);
-  for (int y = std::max(0, cy - 2); y <= std::min(grid.ny - 1, cy + 2); ++y) {
-    const int32_t begin = ws.cell_start[static_cast<size_t>(y * grid.nx + x_lo)];
-    const int32_t end = ws.cell_start[static_cast<size_t>(y * grid.nx + x_hi) + 1];
-    for (int32_t j = begin; j < end; ++j) {
-      const auto js = static_cast<size_t>(j);
-      const float dx = ws.xs[js] - px, dy = ws.ys[js] - py, dz = ws.zs[js] - pz;
-      if (dx * dx + dy * dy + dz * dz <= eps2) out.push_back(j);
-    }
+int32_t Find(std::vector<int32_t>& parent, int32_t a) {
+  while (parent[static_cast<size_t>(a)] != a) {
+    parent[static_cast<size_t>(a)] = parent[static_cast<size_t>(parent[static_cast<size_t>(a)])];
+    a = parent[static_cast<size_t>(a)];
   }
+  return a;
+}
+
+// Union by the smaller root (so the result never depends on the order of the unions).
+void Union(std::vector<int32_t>& parent, int32_t a, int32_t b) {
+  a = Find(parent, a);
+  b = Find(parent, b);
+  if (a < b) {
+    parent[static_cast<size_t>(b)] = a;
+  } else if (b < a) {
+    parent[static_cast<size_t>(a)] = b;
+  }
+}
+
+// Calls visit(c2) for every non-empty neighbour cell c2 of cell (ix, iy, iz), the cell itself
+// included, in the fixed order of ws.offsets; stops when visit returns true.
+template <typename Visit>
+void ForNeighbourCells(const Grid& grid, const DbscanWorkspace& ws, int ix, int iy, int iz,
+                       Visit&& visit) {
+  for (const auto& o : ws.offsets) {
+    const int x = ix + o[0], y = iy + o[1], z = iz + o[2];
+    if (x < 0 || y < 0 || z < 0 || x >= grid.nx || y >= grid.ny || z >= grid.nz) continue;
+    const auto c = static_cast<size_t>(grid.Index(x, y, z));
+    if (ws.cell_start[c] == ws.cell_start[c + 1]) continue;
+    if (visit(c)) return;
+  }
+}
+
+float Distance2(const DbscanWorkspace& ws, int32_t a, int32_t b) {
+  const auto i = static_cast<size_t>(a), j = static_cast<size_t>(b);
+  const float dx = ws.xs[i] - ws.xs[j], dy = ws.ys[i] - ws.ys[j], dz = ws.zs[i] - ws.zs[j];
+  return dx * dx + dy * dy + dz * dz;
 }
 
 }  // namespace
@@ -95,48 +149,127 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
   if (points.empty()) return;
   const Grid grid = BuildGrid(points, config, ws);
   const auto eps2 = static_cast<float>(config.eps_m * config.eps_m);
-  const auto min_points = static_cast<size_t>(config.min_points);
-  auto& labels = ws.sorted_labels;  // indexed by sorted position
-  labels.assign(points.size(), kUnvisited);
-  int32_t cluster = 0;
-  for (size_t i = 0; i < points.size(); ++i) {  // seeds in input order
-    const int32_t seed = ws.sorted_of_point[i];
-    if (labels[static_cast<size_t>(seed)] != kUnvisited) continue;
-    RegionQuery(grid, ws, seed, eps2, ws.neighbours);
-    if (ws.neighbours.size() < min_points) {
-      labels[static_cast<size_t>(seed)] = kNoise;  // may become a border point later
+  const int32_t min_points = config.min_points;
+  const auto n = static_cast<int32_t>(points.size());
+  const auto cells = static_cast<int32_t>(ws.cell_start.size() - 1);
+  const auto cell_coords = [&grid](int32_t c, int* ix, int* iy, int* iz) {
+    *ix = c % grid.nx;
+    *iy = (c / grid.nx) % grid.ny;
+    *iz = c / (grid.nx * grid.ny);
+  };
+
+  // 1. Core points (indexed by sorted position): a full cell of a clique grid makes them all.
+  ws.is_core.assign(static_cast<size_t>(n), 0);
+  for (int32_t c = 0; c < cells; ++c) {
+    const int32_t begin = ws.cell_start[static_cast<size_t>(c)];
+    const int32_t end = ws.cell_start[static_cast<size_t>(c) + 1];
+    if (begin == end) continue;
+    if (grid.dense_cells_are_cliques && end - begin >= min_points) {
+      std::fill(ws.is_core.begin() + begin, ws.is_core.begin() + end, 1);
       continue;
     }
-    // Expand breadth-first. A point is labelled when queued, so it is queued once; noise
-    // points were queried already and are not core, so they only join as border points.
-    labels[static_cast<size_t>(seed)] = cluster;
-    ws.queue.clear();
-    ws.queue.push_back(seed);
-    for (size_t head = 0; head < ws.queue.size(); ++head) {
-      const int32_t q = ws.queue[head];
-      if (head > 0) {
-        RegionQuery(grid, ws, q, eps2, ws.neighbours);
-        if (ws.neighbours.size() < min_points) continue;  // border point
+    int ix, iy, iz;
+    cell_coords(c, &ix, &iy, &iz);
+    for (int32_t k = begin; k < end; ++k) {
+      int32_t count = 0;
+      ForNeighbourCells(grid, ws, ix, iy, iz, [&](size_t c2) {
+        for (int32_t j = ws.cell_start[c2]; j < ws.cell_start[c2 + 1]; ++j) {
+          if (Distance2(ws, k, j) <= eps2 && ++count >= min_points) return true;
+        }
+        return false;
+      });
+      ws.is_core[static_cast<size_t>(k)] = count >= min_points ? 1 : 0;
+    }
+  }
+
+  // 2. Core points into clusters: union-find over sorted positions. In a clique grid all core
+  //    points of a cell are one set, and one core pair within eps joins two cells' sets.
+  ws.parent.resize(static_cast<size_t>(n));
+  for (int32_t k = 0; k < n; ++k) ws.parent[static_cast<size_t>(k)] = k;
+  ws.first_core.assign(static_cast<size_t>(cells), -1);
+  for (int32_t c = 0; c < cells; ++c) {
+    for (int32_t k = ws.cell_start[static_cast<size_t>(c)];
+         k < ws.cell_start[static_cast<size_t>(c) + 1]; ++k) {
+      if (!ws.is_core[static_cast<size_t>(k)]) continue;
+      if (ws.first_core[static_cast<size_t>(c)] < 0) {
+        ws.first_core[static_cast<size_t>(c)] = k;
+      } else if (grid.dense_cells_are_cliques) {
+        Union(ws.parent, ws.first_core[static_cast<size_t>(c)], k);
       }
-      for (const int32_t j : ws.neighbours) {
-        int32_t& label = labels[static_cast<size_t>(j)];
-        if (label == kNoise) {
-          label = cluster;
-        } else if (label == kUnvisited) {
-          label = cluster;
-          ws.queue.push_back(j);
+    }
+  }
+  const auto join_cells = [&](int32_t c, size_t c2) {
+    const int32_t begin = ws.cell_start[static_cast<size_t>(c)];
+    const int32_t end = ws.cell_start[static_cast<size_t>(c) + 1];
+    const bool same = static_cast<int32_t>(c2) == c;
+    if (grid.dense_cells_are_cliques) {
+      if (same || Find(ws.parent, ws.first_core[static_cast<size_t>(c)]) ==
+                      Find(ws.parent, ws.first_core[c2])) {
+        return;
+      }
+      for (int32_t k = begin; k < end; ++k) {
+        if (!ws.is_core[static_cast<size_t>(k)]) continue;
+        for (int32_t j = ws.first_core[c2]; j < ws.cell_start[c2 + 1]; ++j) {
+          if (ws.is_core[static_cast<size_t>(j)] && Distance2(ws, k, j) <= eps2) {
+            Union(ws.parent, k, j);
+            return;
+          }
+        }
+      }
+      return;
+    }
+    for (int32_t k = begin; k < end; ++k) {
+      if (!ws.is_core[static_cast<size_t>(k)]) continue;
+      for (int32_t j = same ? k + 1 : ws.cell_start[c2]; j < ws.cell_start[c2 + 1]; ++j) {
+        if (ws.is_core[static_cast<size_t>(j)] && Distance2(ws, k, j) <= eps2) {
+          Union(ws.parent, k, j);
         }
       }
     }
-    ++cluster;
+  };
+  for (int32_t c = 0; c < cells; ++c) {
+    if (ws.first_core[static_cast<size_t>(c)] < 0) continue;
+    int ix, iy, iz;
+    cell_coords(c, &ix, &iy, &iz);
+    ForNeighbourCells(grid, ws, ix, iy, iz, [&](size_t c2) {
+      if (static_cast<int32_t>(c2) >= c && ws.first_core[c2] >= 0) join_cells(c, c2);
+      return false;  // each pair of cells once (from the lower index)
+    });
   }
 
-  // Labels back to input order, then indices grouped by cluster (a counting sort keeps the
-  // ascending input order within each cluster).
+  // 3. Labels in input order: clusters numbered by their lowest-index core point; a border
+  //    point joins the cluster of its first core neighbour (cell order, then sorted order).
+  auto& root_label = ws.sorted_labels;  // by sorted position of the root
+  root_label.assign(static_cast<size_t>(n), kNoise);
+  int32_t cluster = 0;
+  for (int32_t i = 0; i < n; ++i) {
+    const int32_t k = ws.sorted_of_point[static_cast<size_t>(i)];
+    if (!ws.is_core[static_cast<size_t>(k)]) continue;
+    int32_t& label = root_label[static_cast<size_t>(Find(ws.parent, k))];
+    if (label == kNoise) label = cluster++;
+    clusters.labels[static_cast<size_t>(i)] = label;
+  }
+  for (int32_t i = 0; i < n; ++i) {
+    const int32_t k = ws.sorted_of_point[static_cast<size_t>(i)];
+    if (ws.is_core[static_cast<size_t>(k)]) continue;
+    int ix, iy, iz;
+    cell_coords(ws.cell_of_point[static_cast<size_t>(i)], &ix, &iy, &iz);
+    ForNeighbourCells(grid, ws, ix, iy, iz, [&](size_t c2) {
+      for (int32_t j = ws.cell_start[c2]; j < ws.cell_start[c2 + 1]; ++j) {
+        if (ws.is_core[static_cast<size_t>(j)] && Distance2(ws, k, j) <= eps2) {
+          clusters.labels[static_cast<size_t>(i)] =
+              root_label[static_cast<size_t>(Find(ws.parent, j))];
+          return true;
+        }
+      }
+      return false;
+    });
+  }
+
+  // Indices grouped by cluster (a counting sort keeps the ascending input order within each).
   ws.cluster_count.assign(static_cast<size_t>(cluster) + 1, 0);
-  for (size_t i = 0; i < points.size(); ++i) {
-    const int32_t label = labels[static_cast<size_t>(ws.sorted_of_point[i])];
-    clusters.labels[i] = label;
+  for (int32_t i = 0; i < n; ++i) {
+    const int32_t label = clusters.labels[static_cast<size_t>(i)];
     if (label >= 0) ++ws.cluster_count[static_cast<size_t>(label) + 1];
   }
   clusters.offsets.resize(static_cast<size_t>(cluster) + 1);
@@ -146,11 +279,10 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
   }
   clusters.indices.resize(static_cast<size_t>(clusters.offsets.back()));
   ws.queue.assign(clusters.offsets.begin(), clusters.offsets.end() - 1);
-  for (size_t i = 0; i < points.size(); ++i) {
-    const int32_t label = clusters.labels[i];
+  for (int32_t i = 0; i < n; ++i) {
+    const int32_t label = clusters.labels[static_cast<size_t>(i)];
     if (label < 0) continue;
-    clusters.indices[static_cast<size_t>(ws.queue[static_cast<size_t>(label)]++)] =
-        static_cast<int32_t>(i);
+    clusters.indices[static_cast<size_t>(ws.queue[static_cast<size_t>(label)]++)] = i;
   }
 }
 

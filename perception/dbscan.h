@@ -1,8 +1,10 @@
 #pragma once
-// Stage 3 (paper, "Vehicle Instancing"): DBSCAN (Ester et al. 1996) on the non-ground points.
-// Neighbours come from a dense bird's-eye-view grid of eps-sized cells (a counting sort of the
-// points), so a query touches 3 x 3 cells instead of all n points.
+// Stage 3 (paper, "Vehicle Instancing"): DBSCAN (Ester et al. 1996) on the non-ground points,
+// computed on a grid (Gunawan 2013): cells of side eps / sqrt(3) (a counting sort of the points),
+// so that every point of a cell with min_points points is a core point without a query and the
+// core points of a cell form one set; cells join when a pair of their core points is within eps.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -15,12 +17,13 @@ struct DbscanConfig {
                        ///< above the column spacing of car sides seen obliquely within 20 m
   int min_points = 5;  ///< neighbours within eps (the point itself included) of a core point
   bool use_z = true;   ///< 3-D distance; false clusters in bird's-eye view
-  int max_grid_cells = 1 << 22;  ///< cells grow beyond eps when the extent would need more
+  int max_grid_cells = 1 << 22;  ///< cells grow (losing the one-cell shortcuts, not exactness)
+                                 ///< when the extent would need more
 };
 
 inline constexpr int32_t kNoise = -1;
 
-/// Clusters numbered in the order of their lowest-index point; indices ascend within each
+/// Clusters numbered in the order of their lowest-index core point; indices ascend within each
 /// cluster. The result depends only on the points and their order.
 struct Clusters {
   std::vector<int32_t> labels;   ///< per point: cluster index or kNoise
@@ -39,8 +42,11 @@ struct DbscanWorkspace {
   std::vector<int32_t> cell_points;      ///< original index of each point in cell order
   std::vector<int32_t> sorted_of_point;  ///< position in cell order of each original point
   std::vector<float> xs, ys, zs;         ///< coordinates in cell order (contiguous scans)
+  std::vector<std::array<int, 3>> offsets;  ///< neighbour cells that can hold points within eps
+  std::vector<char> is_core;                ///< by position in cell order
+  std::vector<int32_t> parent;              ///< union-find over positions in cell order
+  std::vector<int32_t> first_core;          ///< per cell: its first core point, or -1
   std::vector<int32_t> sorted_labels;
-  std::vector<int32_t> neighbours;
   std::vector<int32_t> queue;
   std::vector<int32_t> cluster_count;
 };

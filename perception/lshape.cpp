@@ -153,8 +153,7 @@ BoxFit FitLShape(const Points3f& points, const int32_t* indices, int count,
     fit.z_min_m = std::min(fit.z_min_m, static_cast<double>(p.z()));
     fit.z_max_m = std::max(fit.z_max_m, static_cast<double>(p.z()));
   }
-  // The heading from the low points (or all), on their hull band; the extents from all points,
-  // whose extremes lie on the hull of all points.
+  // The heading from the low points (or all), on their hull band; the extents from all points.
   const bool use_low = static_cast<int>(ws.low.size()) >= config.heading_min_points;
   Points2d& heading_points = use_low ? ws.low : ws.bev;
   if (config.use_convex_hull) {
@@ -175,14 +174,12 @@ BoxFit FitLShape(const Points3f& points, const int32_t* indices, int count,
   }
   fit.num_hull_points = static_cast<int>(shape.size());
   const double theta = SearchHeading(ws.scored, config, ws);
-  if (use_low || !config.use_convex_hull) ConvexHull(ws.bev, ws.hull);
-  const Points2d& outline = ws.hull;
 
   // Rectangle from the extremes along the best axes (Zhang et al. 2017, Algorithm 1, 8-13).
   fit.heading_deg = theta / kDegToRad;
   const Eigen::Vector2d e1(std::cos(theta), std::sin(theta)), e2(-std::sin(theta), std::cos(theta));
   double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
-  for (const Eigen::Vector2d& p : outline) {
+  for (const Eigen::Vector2d& p : ws.bev) {
     lo1 = std::min(lo1, p.dot(e1));
     hi1 = std::max(hi1, p.dot(e1));
     lo2 = std::min(lo2, p.dot(e2));

@@ -34,9 +34,10 @@ struct LShapeConfig {
   /// of a noisy edge are few (O(log n)) and bias the heading; a band of a few noise widths
   /// keeps the visible edges and still drops the roof and the interior.
   double hull_band_m = 0.08;
-  double coarse_step_deg = 2.0;  ///< search over [0, 90) deg in these steps ...
+  double coarse_step_deg = 3.0;  ///< search over [0, 90) deg in these steps ...
   double fine_step_deg = 0.2;    ///< ... then +- one coarse step around the best in these
-  int max_scored_points = 256;   ///< more band points are thinned by an even stride
+  int max_scored_points = 128;   ///< more band points are thinned by an even stride (the
+                                 ///< town clusters: no loss from 256)
   double closeness_d0_m = 0.05;  ///< Zhang et al.'s d0 (0.01 there); ~2.5 noise widths here
   Eigen::Vector2d sensor_xy_ego = Eigen::Vector2d::Zero();  ///< lidar position in BEV
   // Partly seen vehicles are completed to at least a typical car's size (the town's cars are
