@@ -1,5 +1,9 @@
-// Perception pipeline time per frame on one thread: a default HDL-64E scan (64 x 1042 rays) of a
-// street with 50 vehicles, buildings, fences, poles and trees, the ego driving at 6 m/s.
+// Perception pipeline time per frame on one thread, on two sets of clouds:
+//  - Town: the perception tests' synthetic street (tests/perception/synthetic_scene.h) with 50
+//    vehicles, buildings, fences, poles and trees, a default HDL-64E scan, the ego at 6 m/s;
+//  - Town01Lidar: the clouds the simulator's own Embree lidar recorded in town01 with 50 NPCs
+//    (the CI lidar scenario's scene, tests/sim/traffic_scenario.h), the planner-driven ego's
+//    speed and yaw rate with each, processed in order as in the closed loop.
 // Reports the mean and p99 of every stage over the frames as counters (ms), and the stage's
 // share of the total.
 
@@ -12,6 +16,9 @@
 
 #include "../perception/synthetic_scene.h"
 #include "perception/pipeline.h"
+#include "sim/sensing/sensing.h"
+#include "sim/world.h"
+#include "tests/sim/traffic_scenario.h"
 
 namespace jointsim::perception {
 namespace {
@@ -29,7 +36,17 @@ test::LidarSpec BenchLidar() {
 
 struct Frames {
   std::vector<core::PointCloud> clouds;
+  std::vector<double> speeds_mps, yaw_rates_radps;
   double mean_points = 0.0;
+  void Add(core::PointCloud cloud, double speed_mps, double yaw_rate_radps) {
+    clouds.push_back(std::move(cloud));
+    speeds_mps.push_back(speed_mps);
+    yaw_rates_radps.push_back(yaw_rate_radps);
+  }
+  void Finish() {
+    for (const auto& c : clouds)
+      mean_points += static_cast<double>(c.size()) / static_cast<double>(clouds.size());
+  }
 };
 
 const Frames& TownFrames() {
@@ -39,10 +56,32 @@ const Frames& TownFrames() {
     for (int k = 0; k < kFrames; ++k) {
       const double t = k * kDt;
       const core::Pose2 T_world_ego{kEgoSpeed * t, -1.75, 0.0};
-      f.clouds.push_back(
-          test::ScanScene(scene, T_world_ego, t, BenchLidar(), static_cast<uint64_t>(k)));
-      f.mean_points += static_cast<double>(f.clouds.back().size()) / kFrames;
+      f.Add(test::ScanScene(scene, T_world_ego, t, BenchLidar(), static_cast<uint64_t>(k)),
+            kEgoSpeed, 0.0);
     }
+    f.Finish();
+    return f;
+  }();
+  return frames;
+}
+
+// 10 s of the closed loop in town01 (after a 5 s start), one cloud per tick as the lidar
+// produced it, with the ego's speed and yaw rate the pipeline received.
+const Frames& Town01LidarFrames() {
+  static const Frames frames = [] {
+    sim::Scenario sc = sim::testing::TrafficScenario("perception_bench", "town01", 50, 7, 15.0);
+    sc.perception.source = "lidar";
+    sim::World world(sc, 2);
+    Frames f;
+    while (!world.done()) {
+      world.Step();
+      if (world.time_s() <= 5.0) continue;
+      core::PointCloud cloud;
+      sim::ToPerceptionCloud(world.sensing()->cloud(), cloud);
+      const auto& ego = world.planner_ego()->state();
+      f.Add(std::move(cloud), ego.speed_mps, ego.yaw_rate_radps);
+    }
+    f.Finish();
     return f;
   }();
   return frames;
@@ -54,14 +93,14 @@ double Percentile(std::vector<double> v, double q) {
   return v[std::min(i, v.size() - 1)];
 }
 
-void BM_PerceptionPipelineTown(benchmark::State& state) {
-  const Frames& frames = TownFrames();
+void RunPipeline(benchmark::State& state, const Frames& frames) {
   Pipeline pipeline;
   std::array<std::vector<double>, kStageCount> series;
   double detections = 0.0, confirmed = 0.0, voxels = 0.0, non_ground = 0.0, clusters = 0.0;
   size_t k = 0;
   for (auto _ : state) {
-    const core::Obstacles obstacles = pipeline.Process(frames.clouds[k], kEgoSpeed, 0.0, kDt);
+    const core::Obstacles obstacles =
+        pipeline.Process(frames.clouds[k], frames.speeds_mps[k], frames.yaw_rates_radps[k], kDt);
     benchmark::DoNotOptimize(obstacles.data());
     for (int s = 0; s < kStageCount; ++s)
       series[static_cast<size_t>(s)].push_back(pipeline.last_times().ms[static_cast<size_t>(s)]);
@@ -92,7 +131,14 @@ void BM_PerceptionPipelineTown(benchmark::State& state) {
   state.counters["detections"] = detections / frames_run;
   state.counters["confirmed"] = confirmed / frames_run;
 }
+void BM_PerceptionPipelineTown(benchmark::State& state) { RunPipeline(state, TownFrames()); }
 BENCHMARK(BM_PerceptionPipelineTown)->Iterations(kFrames)->Unit(benchmark::kMillisecond);
+
+void BM_PerceptionPipelineTown01Lidar(benchmark::State& state) {
+  const Frames& frames = Town01LidarFrames();
+  RunPipeline(state, frames);
+}
+BENCHMARK(BM_PerceptionPipelineTown01Lidar)->Iterations(200)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace jointsim::perception
