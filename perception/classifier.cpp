@@ -130,11 +130,15 @@ void SelectVehicles(const std::vector<BoxFit>& fits, const ClassifierConfig& con
         fit.observed.width_m < config.occluded_min_width_m) {
       continue;
     }
-    bool hidden = false;
-    for (size_t k = 0; k < kept && !hidden; ++k) {
-      hidden = OcclusionShare(fit.observed, detections[k].observed, lshape.sensor_xy_ego) >=
-               config.occluded_min_overlap;
+    // Hidden behind another vehicle; a piece inside a vehicle's completed box (a roof that the
+    // shallow rays split off its body) is not a vehicle of its own.
+    bool hidden = false, own_part = false;
+    for (size_t k = 0; k < kept; ++k) {
+      own_part = own_part || core::BoxesOverlap(fit.observed, detections[k].box);
+      hidden = hidden || OcclusionShare(fit.observed, detections[k].observed,
+                                        lshape.sensor_xy_ego) >= config.occluded_min_overlap;
     }
+    if (own_part) continue;
     if (!hidden) continue;
     BoxFit& d = detections.emplace_back(fit);
     d.occluded = true;

@@ -43,8 +43,7 @@ void EdgeDistances(std::vector<double>& c) {
   for (double& v : c) v = use_lo ? v - lo : hi - v;
 }
 
-double Score(const Points2d& points, double theta, const LShapeConfig& config,
-             LShapeWorkspace& ws) {
+void EdgeDistancesAt(const Points2d& points, double theta, LShapeWorkspace& ws) {
   const double c = std::cos(theta), s = std::sin(theta);
   ws.c1.resize(points.size());
   ws.c2.resize(points.size());
@@ -54,6 +53,11 @@ double Score(const Points2d& points, double theta, const LShapeConfig& config,
   }
   EdgeDistances(ws.c1);
   EdgeDistances(ws.c2);
+}
+
+double Score(const Points2d& points, double theta, const LShapeConfig& config,
+             LShapeWorkspace& ws) {
+  EdgeDistancesAt(points, theta, ws);
   if (config.criterion == LShapeCriterion::kCloseness) {
     double beta = 0.0;
     for (size_t i = 0; i < points.size(); ++i) {
@@ -119,6 +123,44 @@ double SearchHeading(const Points2d& points, const LShapeConfig& config, LShapeW
   return best_theta;
 }
 
+double RefineHeading(const Points2d& points, double theta, const LShapeConfig& config,
+                     LShapeWorkspace& ws) {
+  if (config.refine_band_m <= 0.0 || points.size() < 3) return theta;
+  EdgeDistancesAt(points, theta, ws);
+  // Scatter of each edge's points: a = near an edge normal to e1, b = near one normal to e2.
+  Eigen::Vector2d sum_a = Eigen::Vector2d::Zero(), sum_b = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d sq_a = Eigen::Matrix2d::Zero(), sq_b = Eigen::Matrix2d::Zero();
+  int n_a = 0, n_b = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d& p = points[i];
+    if (ws.c1[i] < ws.c2[i] && ws.c1[i] <= config.refine_band_m) {
+      sum_a += p;
+      sq_a += p * p.transpose();
+      ++n_a;
+    } else if (ws.c2[i] <= ws.c1[i] && ws.c2[i] <= config.refine_band_m) {
+      sum_b += p;
+      sq_b += p * p.transpose();
+      ++n_b;
+    }
+  }
+  if (n_a + n_b < 3) return theta;
+  const auto scatter = [](const Eigen::Vector2d& sum, const Eigen::Matrix2d& sq, int n) {
+    return n > 0 ? Eigen::Matrix2d(sq - sum * sum.transpose() / n) : Eigen::Matrix2d::Zero();
+  };
+  // Residuals e1 . (p - mean_a) and e2 . (p - mean_b) with e2 = R e1 (R a quarter turn):
+  // minimise e1' (C_a + R' C_b R) e1, the eigenvector of the smaller eigenvalue.
+  const Eigen::Matrix2d c_a = scatter(sum_a, sq_a, n_a), c_b = scatter(sum_b, sq_b, n_b);
+  Eigen::Matrix2d r;
+  r << 0.0, -1.0, 1.0, 0.0;
+  const Eigen::Matrix2d m = c_a + r.transpose() * c_b * r;
+  const double major = 0.5 * std::atan2(2.0 * m(0, 1), m(0, 0) - m(1, 1));
+  double refined = major + 0.5 * core::kPi;  // the direction of the smaller eigenvalue
+  // The representative of refined + k pi/2 nearest theta.
+  refined = theta + std::remainder(refined - theta, 0.5 * core::kPi);
+  if (std::abs(refined - theta) > config.refine_max_step_deg * kDegToRad) return theta;
+  return std::fmod(refined + core::kPi, 0.5 * core::kPi);
+}
+
 core::OrientedBox AnchorBoxAtCorner(const core::OrientedBox& box, const Eigen::Vector2d& corner,
                                     double length_m, double width_m,
                                     const Eigen::Vector2d& sensor_xy) {
@@ -149,9 +191,14 @@ BoxFit FitLShape(const Points3f& points, const int32_t* indices, int count,
   for (int k = 0; k < count; ++k) {
     const Eigen::Vector3f& p = points[static_cast<size_t>(indices[k])];
     ws.bev.emplace_back(p.x(), p.y());
-    if (p.z() <= config.heading_max_z_m) ws.low.emplace_back(p.x(), p.y());
     fit.z_min_m = std::min(fit.z_min_m, static_cast<double>(p.z()));
     fit.z_max_m = std::max(fit.z_max_m, static_cast<double>(p.z()));
+  }
+  const double heading_z =
+      std::max(config.heading_max_z_m, fit.z_min_m + config.heading_min_depth_m);
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Vector3f& p = points[static_cast<size_t>(indices[k])];
+    if (p.z() <= heading_z) ws.low.emplace_back(p.x(), p.y());
   }
   // The heading from the low points (or all), on their hull band; the extents from all points.
   const bool use_low = static_cast<int>(ws.low.size()) >= config.heading_min_points;
@@ -173,7 +220,7 @@ BoxFit FitLShape(const Points3f& points, const int32_t* indices, int count,
     ws.scored = shape;
   }
   fit.num_hull_points = static_cast<int>(shape.size());
-  const double theta = SearchHeading(ws.scored, config, ws);
+  const double theta = RefineHeading(ws.band, SearchHeading(ws.scored, config, ws), config, ws);
 
   // Rectangle from the extremes along the best axes (Zhang et al. 2017, Algorithm 1, 8-13).
   fit.heading_deg = theta / kDegToRad;

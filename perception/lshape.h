@@ -24,11 +24,13 @@ struct LShapeConfig {
   LShapeCriterion criterion = LShapeCriterion::kCloseness;
   bool use_convex_hull = true;  ///< score only the points on the hull (the paper's speed-up)
   /// The heading is searched on the points at most this high (ego frame, ground near z = 0):
-  /// the body below the belt line shows its edges, while the hood, windows and roof, seen from
-  /// the roof-mounted sensor, fill an area whose outline (tapered bumpers, narrower glasshouse,
-  /// mirrors) pulls the heading off. Clusters with fewer such points (a car seen over another
-  /// one) use all their points.
-  double heading_max_z_m = 1.2;
+  /// the body below the belt line and the wing mirrors shows its edges, while the hood, windows
+  /// and roof, seen from the roof-mounted sensor, fill an area whose outline (tapered bumpers,
+  /// narrower glasshouse) pulls the heading off, and a mirror sticking out 10 cm beyond the side
+  /// turns it by 2 deg. A cluster seen over another vehicle (no low points) uses its lowest
+  /// heading_min_depth_m; one with fewer than heading_min_points such points uses all.
+  double heading_max_z_m = 0.9;
+  double heading_min_depth_m = 0.2;
   int heading_min_points = 8;
   /// Points within this distance inside the hull's boundary count as on it. The bare vertices
   /// of a noisy edge are few (O(log n)) and bias the heading; a band of a few noise widths
@@ -39,6 +41,11 @@ struct LShapeConfig {
   int max_scored_points = 128;   ///< more band points are thinned by an even stride (the
                                  ///< town clusters: no loss from 256)
   double closeness_d0_m = 0.05;  ///< Zhang et al.'s d0 (0.01 there); ~2.5 noise widths here
+  /// After the search, the band points within this distance of the edge they are nearer to fit
+  /// two perpendicular lines by least squares (0: no refinement) ...
+  double refine_band_m = 0.10;
+  double refine_max_step_deg = 3.0;  ///< ... which may turn the heading this far at most (the
+                                     ///< closeness score is flat within atan(d0 / edge length))
   Eigen::Vector2d sensor_xy_ego = Eigen::Vector2d::Zero();  ///< lidar position in BEV
   // Partly seen vehicles are completed to at least a typical car's size (the town's cars are
   // 4.26-5.30 m x 1.79-2.00 m): on the town's clouds this raises the mean IoU of the boxes of
@@ -77,6 +84,12 @@ struct LShapeWorkspace {
 
 /// Best rectangle heading theta (rad, in [0, pi/2)) of BEV points, by the configured criterion.
 double SearchHeading(const Points2d& points, const LShapeConfig& config, LShapeWorkspace& ws);
+
+/// theta refined by least squares: the points near the edges of the rectangle at theta fit two
+/// perpendicular lines with one direction (the smaller eigenvector of their summed scatter, one
+/// edge's turned a quarter); in [0, pi/2), or theta when the step exceeds refine_max_step_deg.
+double RefineHeading(const Points2d& points, double theta, const LShapeConfig& config,
+                     LShapeWorkspace& ws);
 
 /// Fits the box of the cluster points[indices[begin..end)].
 BoxFit FitLShape(const Points3f& points, const int32_t* indices, int count,

@@ -76,7 +76,9 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& detection) const {
   const bool moving = std::abs(track.filter.x(kSpeed)) > config_.moving_speed_mps;
   UkfUpdatePose(track.filter, centre, AlignYaw(detection.box.yaw_rad, track.filter.x(kYaw)),
                 axes_agree, config_.position_std_m,
-                moving ? config_.yaw_std_moving_rad : config_.yaw_std_static_rad);
+                detection.occluded ? config_.yaw_std_occluded_rad
+                : moving           ? config_.yaw_std_moving_rad
+                                   : config_.yaw_std_static_rad);
   // Moving tracks: the heading follows the velocity (never drive backwards at speed).
   if (track.filter.x(kSpeed) < -config_.moving_speed_mps) FlipHeading(track.filter);
   // Size: a robust upper envelope of the extents seen (a partial view only ever shows less

@@ -24,6 +24,10 @@ struct TrackerConfig {
   double yaw_std_static_rad = 0.05;     ///< box yaw of a static track: the box decides heading
   double yaw_std_moving_rad = 0.1;      ///< box yaw of a moving track (the motion helps; the
                                         ///< L-shape heading is good to ~1 deg on the town)
+  double yaw_std_occluded_rad = 0.3;  ///< box yaw of a vehicle seen over another one: its
+                                      ///< lowest visible edge is the shadow's (town clouds: 3.4
+                                      ///< deg mean error, 10 % over 10 deg), so the heading it
+                                      ///< had when seen whole (or moving) prevails
   double max_yaw_innovation_rad = 0.5;  ///< box yaw further off (mod pi) is not used ...
   int yaw_reseed_updates = 2;  ///< ... unless this many updates in a row say so: then the track's
                                ///< heading was wrong (born from a bad box, or turned by a jump

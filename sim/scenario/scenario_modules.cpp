@@ -160,6 +160,7 @@ void ReadPipeline(const ReadContext& context, const Fields& fields, perception::
          Positive("position_std_m", &t.position_std_m),
          Positive("yaw_std_static_rad", &t.yaw_std_static_rad),
          Positive("yaw_std_moving_rad", &t.yaw_std_moving_rad),
+         Positive("yaw_std_occluded_rad", &t.yaw_std_occluded_rad),
          Positive("max_yaw_innovation_rad", &t.max_yaw_innovation_rad),
          NonNegative("moving_speed_mps", &t.moving_speed_mps),
          Positive("init_speed_std_mps", &t.init_speed_std_mps),

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "perception/pipeline.h"
 #include "synthetic_scene.h"
 
@@ -66,6 +69,11 @@ TEST(Classifier, RejectsScannedWallsFencesPolesAndTrees) {
       {"tree",
        {test::MakeStatic(ObjectKind::kTrunk, {10.0, 5.0}, 0.0, 0.4, 0.4, 0.0, 2.5),
         test::MakeStatic(ObjectKind::kCanopy, {10.0, 5.0}, 0.3, 3.5, 3.5, 2.2, 6.0)}},
+      // A wall piece as long as a truck, taller than the region ceiling, but thin.
+      {"house wall", {test::MakeStatic(ObjectKind::kWall, {9.0, 7.0}, 0.3, 7.4, 0.3, 0.0, 5.0)}},
+      // A canopy low enough to enter the region, over no vehicle: floating, nothing hides it.
+      {"canopy alone", {test::MakeStatic(ObjectKind::kCanopy, {11.0, -5.0}, 0.0, 2.2, 2.0, 1.1,
+                                         3.0)}},
       {"low tree",
        {test::MakeStatic(ObjectKind::kTrunk, {-8.0, 6.0}, 0.0, 0.3, 0.3, 0.0, 1.6),
         test::MakeStatic(ObjectKind::kCanopy, {-8.0, 6.0}, 0.0, 3.2, 3.2, 1.5, 4.0)}},
@@ -100,6 +108,99 @@ TEST(Classifier, KeepsScannedVehiclesAtAnyHeadingWithinTwentyMetres) {
     }
   }
   std::printf("single vehicles detected (exactly one box) in %d of %d views\n", kept, cases);
+}
+
+TEST(Classifier, KeepsTrucksWithinTwentyMetres) {
+  // A 7.4 m x 2.4 m x 3.2 m box truck: longer than a car, so the truck rules apply (tall, down
+  // to the ground, deep enough). Seen square from the side, this box model is a thin wall to
+  // the rules, as any 7 m wall piece (a real truck shows its chassis and far wheels under the
+  // box: LidarSensing.EveryVehicleModelIsDetectedWithItsHeading); every other view is kept.
+  int cases = 0;
+  for (const double range : {8.0, 13.0, 19.0}) {
+    for (const double bearing : {0.0, 0.9, 2.0, -2.6}) {
+      for (const double yaw : {0.0, 0.4, 0.7, 1.1, 1.5, 2.0, 2.4, 2.8}) {
+        test::Scene scene;
+        const Eigen::Vector2d centre = range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+        // The end facing the sensor, if any, seen at least 20 deg off its plane.
+        const Eigen::Vector2d axis(std::cos(yaw), std::sin(yaw));
+        bool end_seen = false;
+        for (const double sign : {1.0, -1.0}) {
+          const Eigen::Vector2d end = centre + sign * 3.7 * axis;
+          end_seen = end_seen || sign * axis.dot(-end) > std::sin(0.35) * end.norm();
+        }
+        if (!end_seen) continue;
+        scene.objects = {test::MakeVehicle(0, centre, yaw, 7.4, 2.4, 3.2)};
+        const std::vector<BoxFit> detections = DetectionsOf(scene);
+        const std::string where = "range " + std::to_string(range) + " bearing " +
+                                  std::to_string(bearing) + " yaw " + std::to_string(yaw);
+        ASSERT_EQ(detections.size(), 1u) << where;
+        double e = std::fmod(std::abs(detections[0].box.yaw_rad - yaw), core::kPi);
+        e = std::min(e, core::kPi - e);
+        EXPECT_LT(e, 1.0 * core::kPi / 180.0) << where;
+        EXPECT_LT((detections[0].box.centre - centre).norm(), 2.0) << where;
+        ++cases;
+      }
+    }
+  }
+  EXPECT_GE(cases, 57);
+}
+
+TEST(Classifier, FloatingClusterHiddenBehindAVehicleIsOne) {
+  // Stage 5 on hand-made fits: a car 6.7 m behind the ego, and behind it the top of an SUV
+  // (what shows over the car's roof: z 1.05-1.74 m, 2.5 m x 2.0 m).
+  const ClassifierConfig config;
+  const LShapeConfig lshape;
+  BoxFit car = Fit(4.3, 1.9, 380, 0.25, 1.45);
+  car.observed.centre = {-6.5, 0.0};
+  car.box = car.observed;
+  car.box.length_m = lshape.min_length_m;
+  BoxFit top = Fit(2.5, 2.0, 110, 1.05, 1.74);
+  top.observed.centre = {-13.8, 0.0};
+  top.box = top.observed;
+  top.box.centre = {-14.9, 0.0};  // as completed away from the sensor
+  top.box.length_m = lshape.min_length_m;
+  ASSERT_EQ(Classify(top, config), ClassReason::kFloating);
+  std::vector<BoxFit> out;
+  SelectVehicles({car, top}, config, lshape, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_FALSE(out[0].occluded);
+  EXPECT_TRUE(out[1].occluded);
+  // Completed about the seen part's centre: the hidden lower body is nearer the sensor.
+  EXPECT_EQ(out[1].box.centre, top.observed.centre);
+  EXPECT_DOUBLE_EQ(out[1].box.length_m, lshape.min_length_m);
+  // Not behind anything: a floating cluster stays rejected.
+  SelectVehicles({top}, config, lshape, out);
+  EXPECT_TRUE(out.empty());
+  // Behind the car but thin (a wall's top over a fence line), or too high: rejected.
+  BoxFit thin = top;
+  thin.observed.width_m = 0.1;
+  BoxFit high = top;
+  high.z_min_m = 1.6;
+  SelectVehicles({car, thin, high}, config, lshape, out);
+  EXPECT_EQ(out.size(), 1u);
+  // A piece inside the car's completed box (its roof, split off) is no vehicle of its own.
+  BoxFit roof = top;
+  roof.observed.centre = {-8.2, 0.0};
+  roof.observed.length_m = 1.0;
+  SelectVehicles({car, roof}, config, lshape, out);
+  EXPECT_EQ(out.size(), 1u);
+}
+
+TEST(Classifier, OcclusionShareOfBoxesSeenFromTheSensor) {
+  core::OrientedBox near_box{{6.0, 0.0}, 0.0, 4.0, 2.0};
+  core::OrientedBox far_box{{14.0, 0.0}, 0.0, 4.0, 2.0};
+  const Eigen::Vector2d sensor = Eigen::Vector2d::Zero();
+  // Straight behind: the near box's span (atan(1/4) each way) covers the far one's
+  // (atan(1/12)) completely; the other way round nothing is hidden.
+  EXPECT_DOUBLE_EQ(OcclusionShare(far_box, near_box, sensor), 1.0);
+  EXPECT_DOUBLE_EQ(OcclusionShare(near_box, far_box, sensor), 0.0);
+  // Shifted 4 m sideways, the far box spans atan(3/16)..atan(5/12) = 10.6..22.6 deg, of which
+  // the near box's 14.0 deg edge hides 0.28.
+  far_box.centre.y() = 4.0;
+  EXPECT_NEAR(OcclusionShare(far_box, near_box, sensor),
+              (std::atan(0.25) - std::atan(3.0 / 16.0)) /
+                  (std::atan(5.0 / 12.0) - std::atan(3.0 / 16.0)),
+              1e-12);
 }
 
 }  // namespace

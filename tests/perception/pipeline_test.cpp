@@ -82,12 +82,13 @@ TEST(Pipeline, TownStreetWithinTwentyMetres) {
       "mean centre error %.3f m, E_theta %.2f deg, E_v %.3f m/s\n",
       recall, score.matched, score.ground_truth, precision, score.centre_err / score.matched,
       score.yaw_err_deg / score.matched, score.speed_err / score.matched);
-  // Measured: recall 0.80 (occluded vehicles count as misses), precision 0.96, E_theta 7.3 deg
-  // (a few 90-degree flips of partly seen boxes dominate the mean), E_v 0.40 m/s.
-  EXPECT_GE(recall, 0.75);
-  EXPECT_GE(precision, 0.9);
-  EXPECT_LT(score.yaw_err_deg / score.matched, 10.0);
-  EXPECT_LT(score.speed_err / score.matched, 0.5);
+  // Measured: recall 0.82 (occluded vehicles count as misses), precision 0.99, E_theta 0.5 deg,
+  // E_v 0.25 m/s (before the end-on rule and the heading restart: E_theta 7.3 deg from 90-degree
+  // flips of partly seen boxes, E_v 0.40 m/s).
+  EXPECT_GE(recall, 0.8);
+  EXPECT_GE(precision, 0.95);
+  EXPECT_LT(score.yaw_err_deg / score.matched, 1.5);
+  EXPECT_LT(score.speed_err / score.matched, 0.4);
   const PerceptionCounts& n = pipeline.last_counts();
   EXPECT_GT(n.input_points, 30000);
   EXPECT_LT(n.input_points, 66000);

@@ -11,6 +11,7 @@
 #include "core/pose2.h"
 #include "core/random.h"
 #include "perception/ego_motion.h"
+#include "synthetic_scene.h"
 
 namespace jointsim::perception {
 namespace {
@@ -233,6 +234,115 @@ TEST(Tracker, PartlySeenCarGrowsToItsSizeWithTheSeenCornerFixed) {
   EXPECT_NEAR(out[0].box.length_m, 4.8, 0.16);
   EXPECT_NEAR(out[0].box.centre.x(), 12.0 + 0.5 * out[0].box.length_m, 0.02);  // rear stays
   EXPECT_NEAR(out[0].box.centre.x(), 14.4, 0.1);
+}
+
+// What the L-shape stage reports of `truth` (ego frame) seen from the origin: its visible
+// faces sampled every 10 cm with 2 cm noise, fitted.
+BoxFit FitVisible(const core::OrientedBox& truth, uint64_t seed) {
+  const std::vector<Eigen::Vector2d> xy = test::SampleVisibleEdges(truth, 0.10, 0.02, seed);
+  Points3f points;
+  for (const Eigen::Vector2d& p : xy) {
+    points.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.6f);
+  }
+  std::vector<int32_t> idx(points.size());
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int32_t>(i);
+  LShapeWorkspace ws;
+  return FitLShape(points, idx.data(), static_cast<int>(idx.size()), LShapeConfig{}, ws);
+}
+
+TEST(Tracker, HeadingHoldsWhileTheAspectChanges) {
+  // An oncoming car passes the standing ego one lane over at 8 m/s, from 30 m ahead to 30 m
+  // behind: it is seen end-on (front), as an L, broadside, as an L again and end-on (rear),
+  // each box fitted by the L-shape stage. One track throughout; from 1 s on its heading (with
+  // direction) is within 3 deg of the truth and its speed within 0.5 m/s.
+  Tracker tracker;
+  const double v = 8.0;
+  int id = -1;
+  double worst_yaw = 0.0, worst_speed = 0.0;
+  for (int step = 0; step <= 150; ++step) {
+    const double t = step * kDt;
+    core::OrientedBox truth;
+    truth.centre = {30.0 - v * t, 3.5};
+    truth.yaw_rad = core::kPi;
+    truth.length_m = 4.6;
+    truth.width_m = 1.9;
+    const core::Obstacles out =
+        tracker.Update({FitVisible(truth, static_cast<uint64_t>(step))}, 0.0, 0.0, kDt);
+    if (t < 1.0) continue;
+    ASSERT_EQ(out.size(), 1u) << "t " << t;
+    if (id < 0) id = out[0].id;
+    EXPECT_EQ(out[0].id, id) << "t " << t;
+    const double yaw_err = std::abs(core::WrapAngle(out[0].box.yaw_rad - core::kPi));
+    const double speed_err = std::abs(out[0].speed_mps() - v);
+    EXPECT_LT(yaw_err, 3.0 * core::kPi / 180.0) << "t " << t;
+    EXPECT_LT(speed_err, 0.5) << "t " << t;
+    worst_yaw = std::max(worst_yaw, yaw_err);
+    worst_speed = std::max(worst_speed, speed_err);
+  }
+  std::printf("passing car, 1-7.5 s: worst heading error %.2f deg, worst speed error %.2f m/s\n",
+              worst_yaw * 180.0 / core::kPi, worst_speed);
+}
+
+TEST(Tracker, ParkedCarPassedByTheEgoKeepsItsHeading) {
+  // The ego drives at 6 m/s past a car parked at the curb (3.5 m to the right, 25 m ahead):
+  // rear end-on, L, side, L, front. Heading (period pi) within 2 deg and speed below 0.3 m/s
+  // from 1 s on, one track.
+  Tracker tracker;
+  const double v_ego = 6.0;
+  const Eigen::Vector2d car(25.0, -3.5);
+  int id = -1;
+  for (int step = 0; step <= 140; ++step) {
+    const double x_ego = v_ego * step * kDt;
+    core::OrientedBox truth;
+    truth.centre = car - Eigen::Vector2d(x_ego, 0.0);
+    truth.yaw_rad = 0.0;
+    truth.length_m = 4.6;
+    truth.width_m = 1.9;
+    const core::Obstacles out =
+        tracker.Update({FitVisible(truth, 1000 + static_cast<uint64_t>(step))}, v_ego, 0.0, kDt);
+    if (step * kDt < 1.0) continue;
+    ASSERT_EQ(out.size(), 1u) << "step " << step;
+    if (id < 0) id = out[0].id;
+    EXPECT_EQ(out[0].id, id);
+    double e = std::fmod(std::abs(out[0].box.yaw_rad), core::kPi);
+    EXPECT_LT(std::min(e, core::kPi - e), 2.0 * core::kPi / 180.0) << "step " << step;
+    EXPECT_LT(out[0].speed_mps(), 0.3) << "step " << step;
+  }
+}
+
+TEST(Tracker, TrackBornFromAQuarterTurnedBoxRecovers) {
+  // A parked car whose first three boxes came out a quarter turn off (length across the car),
+  // then right: after yaw_reseed_updates right boxes the track has the right heading, keeps
+  // its id and confirmation, and reports no speed.
+  const TrackerConfig config;
+  Tracker tracker(config);
+  core::OrientedBox truth;
+  truth.centre = {12.0, -5.0};
+  truth.yaw_rad = 0.3;
+  truth.length_m = 4.6;
+  truth.width_m = 1.9;
+  core::OrientedBox wrong = truth;
+  wrong.yaw_rad = truth.yaw_rad + 0.5 * core::kPi;
+  wrong.length_m = truth.width_m;
+  wrong.width_m = truth.length_m;
+  for (int step = 0; step < 3; ++step) tracker.Update({Detect(wrong)}, 0.0, 0.0, kDt);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const int id = tracker.tracks()[0].id;
+  EXPECT_TRUE(tracker.tracks()[0].confirmed);
+  core::Obstacles out;
+  for (int step = 0; step < config.yaw_reseed_updates; ++step) {
+    out = tracker.Update({Detect(truth)}, 0.0, 0.0, kDt);
+  }
+  for (int step = 0; step < 20; ++step) {
+    out = tracker.Update({Detect(truth)}, 0.0, 0.0, kDt);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].id, id);
+    double e = std::fmod(std::abs(out[0].box.yaw_rad - truth.yaw_rad), core::kPi);
+    EXPECT_LT(std::min(e, core::kPi - e), 0.5 * core::kPi / 180.0) << "step " << step;
+    EXPECT_LT(out[0].speed_mps(), 0.2) << "step " << step;
+    EXPECT_NEAR(out[0].box.length_m, truth.length_m, 0.05);
+    EXPECT_LT((out[0].box.centre - truth.centre).norm(), 0.05);
+  }
 }
 
 }  // namespace

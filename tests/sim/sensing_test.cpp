@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -127,6 +128,107 @@ TEST(LidarSensing, SeesTheVehicleAheadInTheNextLaneWithinHalfAMetre) {
     EXPECT_EQ(e.matched_actor, 1);
     EXPECT_LT(e.centre_m, 0.5);
     EXPECT_LT(e.width_error_m, 0.5);
+  }
+}
+
+TEST(LidarSensing, EveryVehicleModelIsDetectedWithItsHeading) {
+  // Each of the five vehicle meshes alone on open ground (the straight town without its poles,
+  // trees and buildings) at 7-18 m from the ego, ahead, behind and to both sides, at headings
+  // all round, scanned by the HDL-64E: the front end (stages 1-5) keeps exactly one box near it
+  // (within 3 m), whose centre is within the evaluation's 2 m gate and whose heading (period
+  // pi) is within 3 deg, 0.5 deg on average over a model's views. (A truck seen end-on is
+  // completed to a car's length, so its centre may be 1.3 m short.)
+  const Scenario sc = StraightLidarScenario();
+  Town town = BuildTown(sc.town);
+  std::erase_if(town.meshes, [](const TriangleMesh& m) {
+    return m.semantic != SemanticClass::kGround && m.semantic != SemanticClass::kRoad &&
+           m.semantic != SemanticClass::kSidewalk;
+  });
+  LidarSensing sensing(sc, town, 2);
+  std::vector<Actor> actors = {{0, ActorRole::kEgo, FindVehicleModel("sedan")},
+                               {1, ActorRole::kNpc, nullptr}};
+  std::vector<VehicleState> vehicles(2);
+  vehicles[0] = {{100.0, kLaneY, 0.0}, {0.0, 0.0}, 0.0};
+  int64_t tick = 0;
+  for (const VehicleModel& model : VehicleModels()) {
+    actors[1].model = &model;
+    int views = 0;
+    double worst_yaw_deg = 0.0, worst_centre_m = 0.0, sum_yaw_deg = 0.0;
+    for (const double range : {7.0, 12.0, 18.0}) {
+      for (const double bearing : {0.0, 0.5, 1.57, 2.6, 3.14, -0.5, -1.57, -2.6}) {
+        for (int deg = 0; deg < 180; deg += 30) {
+          const Eigen::Vector2d p = vehicles[0].T_world_vehicle.translation() +
+                                    range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+          vehicles[1] = {{p.x(), p.y(), deg * core::kPi / 180.0}, {0.0, 0.0}, 0.0};
+          sensing.UpdateScene(vehicles, actors);
+          sensing.Scan(vehicles[0].T_world_vehicle, tick++);
+          sensing.Perceive(0.0, 0.0, kDt);
+          const core::OrientedBox truth =
+              BoxInEgoFrame(vehicles[0].T_world_vehicle, vehicles[1], model);
+          const std::string where = model.name + " range " + std::to_string(range) + " bearing " +
+                                    std::to_string(bearing) + " heading " + std::to_string(deg);
+          int near = 0;
+          for (const perception::BoxFit& d : sensing.pipeline().detections()) {
+            if ((d.box.centre - truth.centre).norm() > 3.0) continue;
+            ++near;
+            double e = std::fmod(std::abs(d.box.yaw_rad - truth.yaw_rad), core::kPi);
+            e = std::min(e, core::kPi - e) * 180.0 / core::kPi;
+            const double centre = (d.box.centre - truth.centre).norm();
+            EXPECT_LT(e, 3.0) << where;
+            EXPECT_LT(centre, 2.0) << where;
+            sum_yaw_deg += e;
+            worst_yaw_deg = std::max(worst_yaw_deg, e);
+            worst_centre_m = std::max(worst_centre_m, centre);
+          }
+          EXPECT_EQ(near, 1) << where;
+          ++views;
+        }
+      }
+    }
+    std::printf(
+        "%-9s %d views: heading error mean %.2f deg, worst %.2f deg; worst centre error %.2f m\n",
+        model.name.c_str(), views, sum_yaw_deg / views, worst_yaw_deg, worst_centre_m);
+    EXPECT_LT(sum_yaw_deg / views, 0.5) << model.name;
+  }
+}
+
+TEST(LidarSensing, SeesACarQueuedBehindAnotherOverItsRoof) {
+  // The ego stopped in a queue: a sedan 6.7 m behind it and an SUV 13.5 m behind (town01 has
+  // this at red lights). Over the sedan's roof only the SUV's upper part shows, floating above
+  // 1 m: it is kept because the sedan hides its lower part, with its box centred on what shows.
+  const Scenario sc = StraightLidarScenario();
+  Town town = BuildTown(sc.town);
+  std::erase_if(town.meshes, [](const TriangleMesh& m) {
+    return m.semantic != SemanticClass::kGround && m.semantic != SemanticClass::kRoad &&
+           m.semantic != SemanticClass::kSidewalk;
+  });
+  LidarSensing sensing(sc, town, 2);
+  const std::vector<Actor> actors = {{0, ActorRole::kEgo, FindVehicleModel("sedan")},
+                                     {1, ActorRole::kNpc, FindVehicleModel("sedan")},
+                                     {2, ActorRole::kNpc, FindVehicleModel("suv")}};
+  std::vector<VehicleState> vehicles(3);
+  vehicles[0] = {{100.0, kLaneY, 0.0}, {0.0, 0.0}, 0.0};
+  vehicles[1] = {{100.0 - 6.7, kLaneY, 0.0}, {0.0, 0.0}, 0.0};
+  vehicles[2] = {{100.0 - 13.5, kLaneY, 0.0}, {0.0, 0.0}, 0.0};
+  sensing.UpdateScene(vehicles, actors);
+  sensing.Scan(vehicles[0].T_world_vehicle, 0);
+  sensing.Perceive(0.0, 0.0, kDt);
+  for (size_t i = 1; i < 3; ++i) {
+    const core::OrientedBox truth =
+        BoxInEgoFrame(vehicles[0].T_world_vehicle, vehicles[i], *actors[i].model);
+    int near = 0;
+    for (const perception::BoxFit& d : sensing.pipeline().detections()) {
+      if ((d.box.centre - truth.centre).norm() > 3.0) continue;
+      ++near;
+      EXPECT_EQ(d.occluded, i == 2) << "vehicle " << i;
+      EXPECT_LT((d.box.centre - truth.centre).norm(), 1.0) << "vehicle " << i;
+      double e = std::fmod(std::abs(d.box.yaw_rad - truth.yaw_rad), core::kPi);
+      EXPECT_LT(std::min(e, core::kPi - e), 2.0 * core::kPi / 180.0) << "vehicle " << i;
+      if (i == 2) {
+        EXPECT_GT(d.z_min_m, 1.0);
+      }
+    }
+    EXPECT_EQ(near, 1) << "vehicle " << i;
   }
 }
 
