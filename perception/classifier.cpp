@@ -28,6 +28,8 @@ std::string_view ClassReasonName(ClassReason reason) {
       return "too_square";
     case ClassReason::kNotTruck:
       return "not_truck";
+    case ClassReason::kWall:
+      return "wall";
     case ClassReason::kTooTall:
       return "too_tall";
     case ClassReason::kTooLow:
@@ -76,6 +78,10 @@ ClassReason Classify(const BoxFit& fit, const ClassifierConfig& config) {
   if (long_vehicle && (width < config.long_min_width_m || fit.z_max_m < config.long_min_top_m ||
                        fit.z_min_m > config.long_max_bottom_m)) {
     return ClassReason::kNotTruck;
+  }
+  if (length >= config.wall_min_length_m && width < config.wall_max_width_m &&
+      fit.z_max_m >= config.wall_min_top_m) {
+    return ClassReason::kWall;
   }
   if (fit.z_max_m > config.max_top_m) return ClassReason::kTooTall;
   if (fit.z_max_m < config.min_top_m) return ClassReason::kTooLow;

@@ -32,6 +32,12 @@ struct ClassifierConfig {
   double long_min_width_m = 0.8;    ///< ... if this deep (walls and fences are thin) ...
   double long_min_top_m = 1.9;      ///< ... this tall (the truck reaches the region ceiling) ...
   double long_max_bottom_m = 0.5;   ///< ... and down to the ground (walls above fences are not)
+  // A thin cluster this long at least, up to the region ceiling, is a wall: a car's side
+  // comes with its roof, a van's and a truck's with the wheels and body below (town clouds
+  // within 30 m: 12 wall clusters, no vehicle).
+  double wall_min_length_m = 3.0;
+  double wall_max_width_m = 0.3;
+  double wall_min_top_m = 2.0;
   // Vehicles seen over a nearer vehicle show only their upper part.
   double occluded_max_bottom_m = 1.5;  ///< a cluster this low at most may be such a vehicle ...
   double occluded_min_width_m = 0.3;   ///< ... if this deep (a roof; wall tops are thin) ...
@@ -49,6 +55,7 @@ enum class ClassReason {
   kTooLarge,
   kTooSquare,
   kNotTruck,
+  kWall,
   kTooTall,
   kTooLow,
   kFloating,

@@ -41,6 +41,8 @@ TEST(Classifier, EachRule) {
   EXPECT_EQ(Classify(Fit(6.5, 2.5), c), ClassReason::kNotTruck);                 // too low
   EXPECT_EQ(Classify(Fit(7.0, 0.1, 600, 0.3, 2.1), c), ClassReason::kNotTruck);  // a wall
   EXPECT_EQ(Classify(Fit(7.0, 2.0, 600, 0.9, 2.1), c), ClassReason::kNotTruck);  // above a fence
+  EXPECT_EQ(Classify(Fit(4.5, 0.1, 300, 0.3, 2.1), c), ClassReason::kWall);  // up to the ceiling
+  EXPECT_EQ(Classify(Fit(4.5, 0.1, 300, 0.3, 1.6), c), ClassReason::kVehicle);  // a car's side
   EXPECT_EQ(Classify(Fit(3.5, 3.0), c), ClassReason::kTooSquare);  // canopy, bush
   EXPECT_EQ(Classify(Fit(4.5, 1.8, 200, 0.3, 3.2), c), ClassReason::kTooTall);
   EXPECT_EQ(Classify(Fit(4.5, 1.8, 200, 0.3, 1.2), c), ClassReason::kTooLow);    // fence
