@@ -12,6 +12,9 @@ constexpr int kMaxLatencyTicks = 1000;
 perception::PipelineConfig PipelineConfigOf(const Scenario& scenario) {
   perception::PipelineConfig config = scenario.perception.pipeline;
   config.ground.seed = scenario.seed;  // RANSAC draws are keyed by the scenario's seed
+  // The L-shape stage completes boxes away from the sensor and tells ends seen end-on by the
+  // line of sight from it: the lidar's mount, not the ego's centre.
+  config.lshape.sensor_xy_ego = {scenario.lidar.mount_x_m, scenario.lidar.mount_y_m};
   return config;
 }
 
