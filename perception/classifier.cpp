@@ -28,6 +28,8 @@ std::string_view ClassReasonName(ClassReason reason) {
       return "too_square";
     case ClassReason::kNotTruck:
       return "not_truck";
+    case ClassReason::kWall:
+      return "wall";
     case ClassReason::kTooTall:
       return "too_tall";
     case ClassReason::kTooLow:
@@ -76,6 +78,10 @@ ClassReason Classify(const BoxFit& fit, const ClassifierConfig& config) {
   if (long_vehicle && (width < config.long_min_width_m || fit.z_max_m < config.long_min_top_m ||
                        fit.z_min_m > config.long_max_bottom_m)) {
     return ClassReason::kNotTruck;
+  }
+  if (length >= config.wall_min_length_m && width < config.wall_max_width_m &&
+      fit.z_max_m >= config.wall_min_top_m) {
+    return ClassReason::kWall;
   }
   if (fit.z_max_m > config.max_top_m) return ClassReason::kTooTall;
   if (fit.z_max_m < config.min_top_m) return ClassReason::kTooLow;
@@ -130,11 +136,15 @@ void SelectVehicles(const std::vector<BoxFit>& fits, const ClassifierConfig& con
         fit.observed.width_m < config.occluded_min_width_m) {
       continue;
     }
-    bool hidden = false;
-    for (size_t k = 0; k < kept && !hidden; ++k) {
-      hidden = OcclusionShare(fit.observed, detections[k].observed, lshape.sensor_xy_ego) >=
-               config.occluded_min_overlap;
+    // Hidden behind another vehicle; a piece inside a vehicle's completed box (a roof that the
+    // shallow rays split off its body) is not a vehicle of its own.
+    bool hidden = false, own_part = false;
+    for (size_t k = 0; k < kept; ++k) {
+      own_part = own_part || core::BoxesOverlap(fit.observed, detections[k].box);
+      hidden = hidden || OcclusionShare(fit.observed, detections[k].observed,
+                                        lshape.sensor_xy_ego) >= config.occluded_min_overlap;
     }
+    if (own_part) continue;
     if (!hidden) continue;
     BoxFit& d = detections.emplace_back(fit);
     d.occluded = true;
