@@ -132,7 +132,8 @@ void SelectVehicles(const std::vector<BoxFit>& fits, const ClassifierConfig& con
   }
   const size_t kept = detections.size();
   for (const BoxFit& fit : fits) {
-    if (Classify(fit, config) != ClassReason::kFloating || fit.z_min_m > config.occluded_max_bottom_m ||
+    if (Classify(fit, config) != ClassReason::kFloating ||
+        fit.z_min_m > config.occluded_max_bottom_m ||
         fit.observed.width_m < config.occluded_min_width_m) {
       continue;
     }

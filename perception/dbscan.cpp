@@ -54,8 +54,8 @@ Grid BuildGrid(const Points3f& points, const DbscanConfig& config, DbscanWorkspa
   grid.nz = static_cast<int>((hi.z() - lo.z()) / cell) + 1;
 
   const size_t n = points.size();
-  const size_t cells = static_cast<size_t>(grid.nx) * static_cast<size_t>(grid.ny) *
-                       static_cast<size_t>(grid.nz);
+  const size_t cells =
+      static_cast<size_t>(grid.nx) * static_cast<size_t>(grid.ny) * static_cast<size_t>(grid.nz);
   ws.cell_start.assign(cells + 1, 0);
   ws.cell_of_point.resize(n);
   for (size_t i = 0; i < n; ++i) {

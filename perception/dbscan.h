@@ -39,9 +39,9 @@ struct Clusters {
 struct DbscanWorkspace {
   std::vector<int32_t> cell_of_point;
   std::vector<int32_t> cell_start;
-  std::vector<int32_t> cell_points;      ///< original index of each point in cell order
-  std::vector<int32_t> sorted_of_point;  ///< position in cell order of each original point
-  std::vector<float> xs, ys, zs;         ///< coordinates in cell order (contiguous scans)
+  std::vector<int32_t> cell_points;         ///< original index of each point in cell order
+  std::vector<int32_t> sorted_of_point;     ///< position in cell order of each original point
+  std::vector<float> xs, ys, zs;            ///< coordinates in cell order (contiguous scans)
   std::vector<std::array<int, 3>> offsets;  ///< neighbour cells that can hold points within eps
   std::vector<char> is_core;                ///< by position in cell order
   std::vector<int32_t> parent;              ///< union-find over positions in cell order

@@ -24,21 +24,21 @@ struct TrackerConfig {
   double yaw_std_static_rad = 0.05;     ///< box yaw of a static track: the box decides heading
   double yaw_std_moving_rad = 0.1;      ///< box yaw of a moving track (the motion helps; the
                                         ///< L-shape heading is good to ~1 deg on the town)
-  double yaw_std_occluded_rad = 0.3;  ///< box yaw of a vehicle seen over another one: its
-                                      ///< lowest visible edge is the shadow's (town clouds: 3.4
-                                      ///< deg mean error, 10 % over 10 deg), so the heading it
-                                      ///< had when seen whole (or moving) prevails
+  double yaw_std_occluded_rad = 0.3;    ///< box yaw of a vehicle seen over another one: its
+                                        ///< lowest visible edge is the shadow's (town clouds: 3.4
+                                        ///< deg mean error, 10 % over 10 deg), so the heading it
+                                        ///< had when seen whole (or moving) prevails
   double max_yaw_innovation_rad = 0.5;  ///< box yaw further off (mod pi) is not used ...
   int yaw_reseed_updates = 2;  ///< ... unless this many updates in a row say so: then the track's
                                ///< heading was wrong (born from a bad box, or turned by a jump
                                ///< of the centre) and restarts from the box's
   double reseed_min_length_m = 1.5;  ///< boxes of clusters this long at least (a vehicle's end)
-  double moving_speed_mps = 1.0;        ///< faster tracks are "moving"
-  double init_speed_std_mps = 8.0;      ///< unknown speed at birth (0 +- 8 m/s)
+  double moving_speed_mps = 1.0;     ///< faster tracks are "moving"
+  double init_speed_std_mps = 8.0;   ///< unknown speed at birth (0 +- 8 m/s)
   double init_yaw_std_rad = 0.3;
   double init_yaw_rate_std_radps = 0.3;
-  double max_length_m = 8.0;  ///< the per-track size never grows beyond these (a truck 7.4 m)
-  double max_width_m = 2.8;  ///< (a truck with its mirrors)
+  double max_length_m = 8.0;       ///< the per-track size never grows beyond these (a truck 7.4 m)
+  double max_width_m = 2.8;        ///< (a truck with its mirrors)
   double size_gain_grow = 0.3;     ///< a larger extent is adopted quickly (partial views
   double size_gain_shrink = 0.02;  ///< only ever show less), a smaller one very slowly
 };
@@ -49,9 +49,9 @@ struct Track {
   double length_m = 4.0;  ///< robust upper estimate of the extents seen (vehicles keep size)
   double width_m = 1.7;
   int hits = 0;
-  int misses = 0;  ///< consecutive
+  int misses = 0;             ///< consecutive
   int yaw_disagreements = 0;  ///< consecutive updates whose box yaw was not used
-  int age = 0;     ///< ticks since birth
+  int age = 0;                ///< ticks since birth
   bool confirmed = false;
   bool updated = false;  ///< had a detection this tick
 };

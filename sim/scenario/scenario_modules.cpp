@@ -136,11 +136,14 @@ void ReadPipeline(const ReadContext& context, const Fields& fields, perception::
     perception::ClassifierConfig& c = p.classifier;
     ReadFlatSection(
         context, *f,
-        {NonNegative("min_length_m", &c.min_length_m), Positive("max_length_m", &c.max_length_m),
-         Positive("max_width_m", &c.max_width_m), Positive("max_area_m2", &c.max_area_m2),
+        {NonNegative("min_length_m", &c.min_length_m),
+         Positive("max_length_m", &c.max_length_m),
+         Positive("max_width_m", &c.max_width_m),
+         Positive("max_area_m2", &c.max_area_m2),
          Positive("max_aspect_ratio", &c.max_aspect_ratio),
          NonNegative("square_min_length_m", &c.square_min_length_m),
-         Between("max_top_m", &c.max_top_m, -10, 10), Between("min_top_m", &c.min_top_m, -10, 10),
+         Between("max_top_m", &c.max_top_m, -10, 10),
+         Between("min_top_m", &c.min_top_m, -10, 10),
          Between("max_bottom_m", &c.max_bottom_m, -10, 10),
          Positive("long_min_length_m", &c.long_min_length_m),
          Positive("long_max_area_m2", &c.long_max_area_m2),

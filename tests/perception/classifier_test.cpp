@@ -41,9 +41,9 @@ TEST(Classifier, EachRule) {
   EXPECT_EQ(Classify(Fit(6.5, 2.5), c), ClassReason::kNotTruck);                 // too low
   EXPECT_EQ(Classify(Fit(7.0, 0.1, 600, 0.3, 2.1), c), ClassReason::kNotTruck);  // a wall
   EXPECT_EQ(Classify(Fit(7.0, 2.0, 600, 0.9, 2.1), c), ClassReason::kNotTruck);  // above a fence
-  EXPECT_EQ(Classify(Fit(4.5, 0.1, 300, 0.3, 2.1), c), ClassReason::kWall);  // up to the ceiling
+  EXPECT_EQ(Classify(Fit(4.5, 0.1, 300, 0.3, 2.1), c), ClassReason::kWall);     // up to the ceiling
   EXPECT_EQ(Classify(Fit(4.5, 0.1, 300, 0.3, 1.6), c), ClassReason::kVehicle);  // a car's side
-  EXPECT_EQ(Classify(Fit(3.5, 3.0), c), ClassReason::kTooSquare);  // canopy, bush
+  EXPECT_EQ(Classify(Fit(3.5, 3.0), c), ClassReason::kTooSquare);               // canopy, bush
   EXPECT_EQ(Classify(Fit(4.5, 1.8, 200, 0.3, 3.2), c), ClassReason::kTooTall);
   EXPECT_EQ(Classify(Fit(4.5, 1.8, 200, 0.3, 1.2), c), ClassReason::kTooLow);    // fence
   EXPECT_EQ(Classify(Fit(4.5, 1.8, 200, 1.4, 1.6), c), ClassReason::kFloating);  // roof line
@@ -74,8 +74,8 @@ TEST(Classifier, RejectsScannedWallsFencesPolesAndTrees) {
       // A wall piece as long as a truck, taller than the region ceiling, but thin.
       {"house wall", {test::MakeStatic(ObjectKind::kWall, {9.0, 7.0}, 0.3, 7.4, 0.3, 0.0, 5.0)}},
       // A canopy low enough to enter the region, over no vehicle: floating, nothing hides it.
-      {"canopy alone", {test::MakeStatic(ObjectKind::kCanopy, {11.0, -5.0}, 0.0, 2.2, 2.0, 1.1,
-                                         3.0)}},
+      {"canopy alone",
+       {test::MakeStatic(ObjectKind::kCanopy, {11.0, -5.0}, 0.0, 2.2, 2.0, 1.1, 3.0)}},
       {"low tree",
        {test::MakeStatic(ObjectKind::kTrunk, {-8.0, 6.0}, 0.0, 0.3, 0.3, 0.0, 1.6),
         test::MakeStatic(ObjectKind::kCanopy, {-8.0, 6.0}, 0.0, 3.2, 3.2, 1.5, 4.0)}},
@@ -122,7 +122,8 @@ TEST(Classifier, KeepsTrucksWithinTwentyMetres) {
     for (const double bearing : {0.0, 0.9, 2.0, -2.6}) {
       for (const double yaw : {0.0, 0.4, 0.7, 1.1, 1.5, 2.0, 2.4, 2.8}) {
         test::Scene scene;
-        const Eigen::Vector2d centre = range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+        const Eigen::Vector2d centre =
+            range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
         // The end facing the sensor, if any, seen at least 20 deg off its plane.
         const Eigen::Vector2d axis(std::cos(yaw), std::sin(yaw));
         bool end_seen = false;
@@ -199,10 +200,10 @@ TEST(Classifier, OcclusionShareOfBoxesSeenFromTheSensor) {
   // Shifted 4 m sideways, the far box spans atan(3/16)..atan(5/12) = 10.6..22.6 deg, of which
   // the near box's 14.0 deg edge hides 0.28.
   far_box.centre.y() = 4.0;
-  EXPECT_NEAR(OcclusionShare(far_box, near_box, sensor),
-              (std::atan(0.25) - std::atan(3.0 / 16.0)) /
-                  (std::atan(5.0 / 12.0) - std::atan(3.0 / 16.0)),
-              1e-12);
+  EXPECT_NEAR(
+      OcclusionShare(far_box, near_box, sensor),
+      (std::atan(0.25) - std::atan(3.0 / 16.0)) / (std::atan(5.0 / 12.0) - std::atan(3.0 / 16.0)),
+      1e-12);
 }
 
 }  // namespace

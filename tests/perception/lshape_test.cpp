@@ -229,7 +229,8 @@ TEST(LShape, PartialViewsOfACarHaveItsHeading) {
           std::vector<int> partial;  // faces seen for one metre only
         };
         std::vector<View> views;
-        if (faces.side >= 0 && faces.end >= 0) views.push_back({"L", {faces.side, faces.end}, 1.0, {}});
+        if (faces.side >= 0 && faces.end >= 0)
+          views.push_back({"L", {faces.side, faces.end}, 1.0, {}});
         if (faces.side >= 0) views.push_back({"side", {faces.side}, 1.0, {}});
         if (faces.end >= 0 && view_deg <= 30.0) views.push_back({"end", {faces.end}, 1.0, {}});
         if (faces.end >= 0 && faces.side >= 0 && view_deg <= 40.0) {
@@ -263,9 +264,8 @@ TEST(LShape, PartialViewsOfACarHaveItsHeading) {
             ++ends;
           }
           if (std::string(view.name) != "side") {  // the box grows away from the sensor
-            EXPECT_LT((fit.box.centre - truth.centre).norm(), 0.5 * std::abs(truth.length_m -
-                                                                            config.min_length_m) +
-                                                                  0.1)
+            EXPECT_LT((fit.box.centre - truth.centre).norm(),
+                      0.5 * std::abs(truth.length_m - config.min_length_m) + 0.1)
                 << where;
           }
           worst_yaw = std::max(worst_yaw, yaw_err);
