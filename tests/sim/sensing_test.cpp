@@ -29,6 +29,16 @@ Scenario StraightLidarScenario() {
   return sc;
 }
 
+/// The straight town without its poles, trees and buildings: only ground, road and sidewalk.
+Town OpenGroundTown(const Scenario& sc) {
+  Town town = BuildTown(sc.town);
+  std::erase_if(town.meshes, [](const TriangleMesh& m) {
+    return m.semantic != SemanticClass::kGround && m.semantic != SemanticClass::kRoad &&
+           m.semantic != SemanticClass::kSidewalk;
+  });
+  return town;
+}
+
 /// The ego and one sedan ahead on the straight's eastbound lane, both driving east.
 struct TwoCars {
   std::vector<Actor> actors;
@@ -139,11 +149,7 @@ TEST(LidarSensing, EveryVehicleModelIsDetectedWithItsHeading) {
   // pi) is within 3 deg, 0.5 deg on average over a model's views. (A truck seen end-on is
   // completed to a car's length, so its centre may be 1.3 m short.)
   const Scenario sc = StraightLidarScenario();
-  Town town = BuildTown(sc.town);
-  std::erase_if(town.meshes, [](const TriangleMesh& m) {
-    return m.semantic != SemanticClass::kGround && m.semantic != SemanticClass::kRoad &&
-           m.semantic != SemanticClass::kSidewalk;
-  });
+  const Town town = OpenGroundTown(sc);
   LidarSensing sensing(sc, town, 2);
   std::vector<Actor> actors = {{0, ActorRole::kEgo, FindVehicleModel("sedan")},
                                {1, ActorRole::kNpc, nullptr}};
@@ -197,11 +203,7 @@ TEST(LidarSensing, SeesACarQueuedBehindAnotherOverItsRoof) {
   // this at red lights). Over the sedan's roof only the SUV's upper part shows, floating above
   // 1 m: it is kept because the sedan hides its lower part, with its box centred on what shows.
   const Scenario sc = StraightLidarScenario();
-  Town town = BuildTown(sc.town);
-  std::erase_if(town.meshes, [](const TriangleMesh& m) {
-    return m.semantic != SemanticClass::kGround && m.semantic != SemanticClass::kRoad &&
-           m.semantic != SemanticClass::kSidewalk;
-  });
+  const Town town = OpenGroundTown(sc);
   LidarSensing sensing(sc, town, 2);
   const std::vector<Actor> actors = {{0, ActorRole::kEgo, FindVehicleModel("sedan")},
                                      {1, ActorRole::kNpc, FindVehicleModel("sedan")},
