@@ -63,3 +63,10 @@ add_test(NAME detection_recompute
   COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/scripts/recompute_test.py $<TARGET_FILE:jointsim>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(detection_recompute PROPERTIES LABELS scripts TIMEOUT 300)
+
+# Golden results: every scenarios/ci/ scenario and the paper's 40-minute drives, run with 2
+# threads, must give the state_hash in tests/golden/state_hashes.txt (made with 1 thread).
+add_test(NAME golden_state_hashes
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/golden.py check $<TARGET_FILE:jointsim>
+          --threads 2)
+set_tests_properties(golden_state_hashes PROPERTIES LABELS scenario TIMEOUT 900)
