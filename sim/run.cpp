@@ -13,10 +13,12 @@
 #include "sim/ego/ground_truth.h"
 #include "sim/lidar/cloud_io.h"
 #include "sim/metrics/detection_eval.h"
+#include "sim/metrics/ego_evaluation.h"
 #include "sim/metrics/expect.h"
 #include "sim/metrics/run_metrics.h"
 #include "sim/output/atomic_file.h"
 #include "sim/output/report.h"
+#include "sim/output/run_profile.h"
 #include "sim/output/tick_timings.h"
 #include "sim/output/trace.h"
 #include "sim/render/frame_recorder.h"
@@ -55,7 +57,8 @@ void CheckFinite(const World& world) {
   }
 }
 
-nlohmann::ordered_json TimingsJson(const World& world, double setup_s, double loop_s, int threads) {
+nlohmann::ordered_json TimingsJson(const World& world, const core::StageProfiler& profiler,
+                                   double setup_s, double loop_s, int threads) {
   nlohmann::ordered_json j;
   j["build"] = JOINTSIM_BUILD_INFO;
   j["threads"] = threads;
@@ -64,7 +67,7 @@ nlohmann::ordered_json TimingsJson(const World& world, double setup_s, double lo
   j["simulated_s"] = world.time_s();
   j["real_time_factor"] = loop_s > 0.0 ? world.time_s() / loop_s : 0.0;
   nlohmann::ordered_json stages;
-  for (const auto& s : world.profiler().Stats()) {
+  for (const auto& s : profiler.Stats()) {
     stages[s.name] = {{"samples", s.samples},
                       {"mean_ms", s.mean_ms},
                       {"p50_ms", s.p50_ms},
@@ -88,30 +91,23 @@ nlohmann::ordered_json MetricsSkeleton(const World& world) {
 }
 
 // The frame the lidar scanned this tick, against the vehicles' true state at the scan.
-void EvaluateFrame(const World& world, DetectionEvaluator& evaluator,
+void EvaluateFrame(const World& world, const TickRecord& record, DetectionEvaluator& evaluator,
                    std::vector<GroundTruthView>& truth, std::vector<int>& points_per_actor) {
-  const LidarSensing& sensing = *world.sensing();
-  const auto& vehicles = world.sensed_vehicles();
+  const auto& vehicles = record.vehicles_sensed;
   points_per_actor.assign(vehicles.size(), 0);
-  for (const LidarPoint& p : sensing.cloud()) {
+  for (const LidarPoint& p : record.cloud) {
     if (p.actor_id > 0 && p.actor_id < static_cast<int>(vehicles.size()))
       ++points_per_actor[static_cast<size_t>(p.actor_id)];
   }
   truth.clear();
   const core::Pose2& T_world_ego = vehicles.front().T_world_vehicle;
-  const double c = std::cos(T_world_ego.yaw_rad), s = std::sin(T_world_ego.yaw_rad);
   for (size_t i = 1; i < vehicles.size(); ++i) {
-    GroundTruthView g;
-    g.actor = static_cast<int>(i);
-    g.box = BoxInEgoFrame(T_world_ego, vehicles[i], *world.actors()[i].model);
-    const Eigen::Vector2d v = vehicles[i].velocity_world_mps;
-    g.velocity_mps = Eigen::Vector2d(c * v.x() + s * v.y(), -s * v.x() + c * v.y());
-    g.points = points_per_actor[i];
-    truth.push_back(g);
+    const core::Obstacle o = GroundTruthObstacle(T_world_ego, vehicles[i], world.actors()[i]);
+    truth.push_back({o.id, o.box, o.velocity_mps, points_per_actor[i]});
   }
-  const int64_t frame = sensing.cloud_tick();
-  evaluator.AddFrame(frame, static_cast<double>(frame) * world.scenario().dt_s, truth,
-                     world.perceived() ? *world.perceived() : core::Obstacles{});
+  const int64_t frame = record.cloud_tick;
+  evaluator.AddFrame(frame, static_cast<double>(frame) * record.dt_s, truth,
+                     record.has_perception ? record.perceived : core::Obstacles{});
 }
 
 }  // namespace
@@ -125,6 +121,9 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto setup_start = Clock::now();
   World world(scenario, options.threads);
   RunMetrics metrics(world);
+  EgoEvaluator ego_evaluator(EgoEvaluationContextOf(world));
+  RunProfile profile(world.total_ticks(), world.sensing() != nullptr,
+                     world.planner_ego() != nullptr);
   CheckExpectKeys(scenario, MetricsSkeleton(world));
   std::unique_ptr<DetectionEvaluator> evaluator;
   if (world.sensing()) evaluator = std::make_unique<DetectionEvaluator>(LidarXy(scenario));
@@ -140,7 +139,8 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
     }
     std::filesystem::create_directories(dir / "clouds");
   }
-  const auto recorder = FrameRecorder::ForRun(world, options.render, dir);  // null: no frames
+  // null: no frames
+  const auto recorder = FrameRecorder::ForRun(world, profile.profiler(), options.render, dir);
   TraceWriter trace(world.total_ticks());
   TickTimingsWriter tick_timings(world.total_ticks());
   const bool progress = ShowProgress(options);
@@ -148,17 +148,19 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   auto last_progress = loop_start;
   while (!world.done()) {
-    world.Step();
+    const TickRecord& record = world.Step();
     CheckFinite(world);
-    if (evaluator) EvaluateFrame(world, *evaluator, truth, points_per_actor);
-    if (sensing && options.save_clouds.Contains(sensing->cloud_tick())) {
-      SaveCloud(CloudFrameStem(dir, sensing->cloud_tick()), sensing->cloud());
+    const EgoEvaluation ego = ego_evaluator.Evaluate(record);
+    profile.Record(record.profile);
+    if (evaluator) EvaluateFrame(world, record, *evaluator, truth, points_per_actor);
+    if (sensing && options.save_clouds.Contains(record.cloud_tick)) {
+      SaveCloud(CloudFrameStem(dir, record.cloud_tick), record.cloud);
     }
-    metrics.Record(world);
-    if (recorder) recorder->Record(world);
+    metrics.Record(record, ego);
+    if (recorder) recorder->Record(world, record, ego);
     if (scenario.output.trace) {
-      trace.Append(world);
-      tick_timings.Append(world.tick(), world.time_s(), world.profiler());
+      trace.Append(MakeTraceRow(record, ego));
+      tick_timings.Append(world.tick(), world.time_s(), profile.profiler());
     }
     if (progress && Clock::now() - last_progress > std::chrono::milliseconds(250)) {
       last_progress = Clock::now();
@@ -173,7 +175,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   auto metrics_json = metrics.ToJson(world);
   if (evaluator) metrics_json["detection"] = evaluator->ToJson();
-  const auto timings = TimingsJson(world, Seconds(loop_start - setup_start),
+  const auto timings = TimingsJson(world, profile.profiler(), Seconds(loop_start - setup_start),
                                    Seconds(loop_end - loop_start), options.threads);
   const auto verdicts = EvaluateExpect(scenario, metrics_json);
 
@@ -181,7 +183,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   WriteFileAtomically(dir / "metrics.json", metrics_json.dump(2) + "\n");
   if (scenario.output.trace) {
     WriteFileAtomically(dir / "trace.csv", trace.csv());
-    WriteFileAtomically(dir / "timings.csv", tick_timings.Csv(world.profiler()));
+    WriteFileAtomically(dir / "timings.csv", tick_timings.Csv(profile.profiler()));
   }
   if (evaluator) WriteFileAtomically(dir / "detections.csv", evaluator->csv());
   WriteFileAtomically(dir / "timings.json", timings.dump(2) + "\n");

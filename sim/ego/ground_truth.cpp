@@ -1,5 +1,7 @@
 #include "sim/ego/ground_truth.h"
 
+#include <cmath>
+
 namespace jointsim::sim {
 
 core::OrientedBox BoxInEgoFrame(const core::Pose2& T_world_ego, const VehicleState& vehicle,
@@ -8,25 +10,29 @@ core::OrientedBox BoxInEgoFrame(const core::Pose2& T_world_ego, const VehicleSta
   return {T_ego_vehicle.translation(), T_ego_vehicle.yaw_rad, model.length_m, model.width_m};
 }
 
+core::Obstacle GroundTruthObstacle(const core::Pose2& T_world_ego, const VehicleState& vehicle,
+                                   const Actor& actor) {
+  const double c = std::cos(T_world_ego.yaw_rad);
+  const double s = std::sin(T_world_ego.yaw_rad);
+  const Eigen::Vector2d& v = vehicle.velocity_world_mps;
+  core::Obstacle o;
+  o.id = actor.id;
+  o.box = BoxInEgoFrame(T_world_ego, vehicle, *actor.model);
+  o.velocity_mps = {c * v.x() + s * v.y(), -s * v.x() + c * v.y()};
+  o.confirmed = true;
+  return o;
+}
+
 void GroundTruthObstacles(const std::vector<VehicleState>& vehicles,
                           const std::vector<Actor>& actors, int ego, double range_m,
                           core::Obstacles& out) {
   out.clear();
   const core::Pose2& T_world_ego = vehicles[static_cast<size_t>(ego)].T_world_vehicle;
-  const double c = std::cos(T_world_ego.yaw_rad);
-  const double s = std::sin(T_world_ego.yaw_rad);
   for (size_t i = 0; i < vehicles.size(); ++i) {
     if (static_cast<int>(i) == ego) continue;
     const VehicleState& v = vehicles[i];
     if ((v.T_world_vehicle.translation() - T_world_ego.translation()).norm() > range_m) continue;
-    core::Obstacle o;
-    o.id = actors[i].id;
-    o.box = BoxInEgoFrame(T_world_ego, v, *actors[i].model);
-    // Ground velocity, rotated into the ego's axes (not relative to the ego).
-    o.velocity_mps = {c * v.velocity_world_mps.x() + s * v.velocity_world_mps.y(),
-                      -s * v.velocity_world_mps.x() + c * v.velocity_world_mps.y()};
-    o.confirmed = true;
-    out.push_back(o);
+    out.push_back(GroundTruthObstacle(T_world_ego, v, actors[i]));
   }
 }
 

@@ -15,6 +15,11 @@ void GroundTruthObstacles(const std::vector<VehicleState>& vehicles,
                           const std::vector<Actor>& actors, int ego, double range_m,
                           core::Obstacles& out);
 
+/// One vehicle as the planner's obstacle message: its actor id, its box in the ego frame and its
+/// velocity over the ground in the ego frame's axes (not relative to the ego), confirmed.
+core::Obstacle GroundTruthObstacle(const core::Pose2& T_world_ego, const VehicleState& vehicle,
+                                   const Actor& actor);
+
 /// An actor's box in the ego frame.
 core::OrientedBox BoxInEgoFrame(const core::Pose2& T_world_ego, const VehicleState& vehicle,
                                 const VehicleModel& model);

@@ -1,6 +1,7 @@
 #include "sim/ego/planner_ego.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -130,10 +131,13 @@ double PlannerEgo::SpeedLimitAhead() const {
   return limit;
 }
 
-void PlannerEgo::GeneratePath(const core::Obstacles& obstacles_ego, double stop_line_m) {
+EgoPlan PlannerEgo::Plan(const core::Obstacles& obstacles_ego, double stop_line_m) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
   route_.Waypoints(town_, route_s_m_ - kWaypointsBehindM, kWaypointsAheadM + kWaypointsBehindM,
                    planner_config_.waypoint_spacing_m, waypoints_);
-  speed_limit_mps_ = SpeedLimitAhead();
+  EgoPlan plan;
+  plan.speed_limit_mps = SpeedLimitAhead();
   std::optional<double> stop;
   if (stop_line_m >= 0.0) stop = stop_line_m + 0.5 * model_.length_m;
   if (!random_goals_) {
@@ -142,41 +146,46 @@ void PlannerEgo::GeneratePath(const core::Obstacles& obstacles_ego, double stop_
     const double to_end = route_.goal_s_m - route_s_m_ + planner_config_.stop_offset_m;
     stop = std::min(stop.value_or(INFINITY), to_end);
   }
-  input_.route_world = waypoints_;
-  input_.T_world_ego = state_.T_world_vehicle;
-  input_.ego_speed_mps = state_.speed_mps;
-  input_.speed_limit_mps = speed_limit_mps_;
-  input_.obstacles_ego = obstacles_ego;
-  input_.stop_distance_m = stop;
-  input_.route_search_from = 0;
-  plan_.path = planning::GeneratePath(input_, planner_config_);
+  plan.stop_distance_m = stop;
+  planning::PlannerInput input;
+  input.route_world = waypoints_;
+  input.T_world_ego = state_.T_world_vehicle;
+  input.ego_speed_mps = state_.speed_mps;
+  input.speed_limit_mps = plan.speed_limit_mps;
+  input.obstacles_ego = obstacles_ego;
+  input.stop_distance_m = stop;
+  input.route_search_from = 0;
+  plan.result.path = planning::GeneratePath(input, planner_config_);
+  const auto path_end = Clock::now();
+  plan.result.speed = planning::PlanSpeed(plan.result.path, input, planner_config_);
+  plan.path_generation_ms = std::chrono::duration<double, std::milli>(path_end - start).count();
+  plan.speed_planning_ms =
+      std::chrono::duration<double, std::milli>(Clock::now() - path_end).count();
+  return plan;
 }
 
-void PlannerEgo::PlanSpeed() {
-  plan_.speed = planning::PlanSpeed(plan_.path, input_, planner_config_);
-}
-
-const core::Pose2& PlannerEgo::Drive(double dt_s) {
-  const planning::SpeedResult& speed = plan_.speed;
+const core::Pose2& PlannerEgo::Drive(const EgoPlan& plan, double dt_s) {
+  const planning::SpeedResult& speed = plan.result.speed;
+  const planning::PathResult& path = plan.result.path;
   // The PID's brake is limited to 0.3 in normal driving (CARLA); when stopping short of what
   // blocks the path needs more than a gentle deceleration, brake fully (CARLA's emergency stop).
   double stop_gap = INFINITY;
   if (speed.speed_case != planning::SpeedCase::kFree) {
-    const auto& blocking = plan_.path.collision.blocking;
+    const auto& blocking = path.collision.blocking;
     // Room left before the ego's front bumper is d_buffer from what blocks it.
-    if (plan_.path.collision.blocked()) {
+    if (path.collision.blocked()) {
       stop_gap =
           blocking.distance_along_path_m - 0.5 * model_.length_m - planner_config_.d_buffer_m;
     }
-    if (input_.stop_distance_m) {
-      stop_gap = std::min(stop_gap, *input_.stop_distance_m - planner_config_.stop_offset_m);
+    if (plan.stop_distance_m) {
+      stop_gap = std::min(stop_gap, *plan.stop_distance_m - planner_config_.stop_offset_m);
     }
   }
   const double v = state_.speed_mps;
   const bool emergency = speed.target_speed_mps < v && v > 0.5 &&
                          v * v / (2.0 * std::max(stop_gap, 0.1)) > kEmergencyDecelMps2 &&
                          speed.speed_case != planning::SpeedCase::kFree;
-  command_ = controller_.Step(plan_.path.target_pose_ego, speed.target_speed_mps, v, emergency);
+  command_ = controller_.Step(path.target_pose_ego, speed.target_speed_mps, v, emergency);
   state_ = StepBicycle(state_, model_, command_, bicycle_config_, dt_s);
   return state_.T_world_vehicle;
 }

@@ -4,6 +4,7 @@
 // CARLA-style PID controller and the bicycle vehicle model. It remembers the route, its
 // progress along it, the controller's state and the vehicle's state across ticks.
 
+#include <optional>
 #include <vector>
 
 #include "control/vehicle_controller.h"
@@ -17,29 +18,37 @@
 
 namespace jointsim::sim {
 
+/// The local planner's result for one tick on the state at t, and what it took.
+struct EgoPlan {
+  planning::PlannerResult result;  ///< path (eqs. 9-15, Algorithms 1-2) and speed (eqs. 16-22)
+  /// The stop the plan honoured, from the ego's origin (red light or the route's end); none when
+  /// there is none. Drive brakes fully when stopping short of it needs it.
+  std::optional<double> stop_distance_m;
+  double speed_limit_mps = 0.0;     ///< v_max of this tick (lower limits ahead included)
+  double path_generation_ms = 0.0;  ///< wall time (profile only)
+  double speed_planning_ms = 0.0;
+};
+
 class PlannerEgo {
  public:
   /// Starts on `lane` at arc length s. Throws ScenarioError when the goal is unreachable.
   PlannerEgo(const Scenario& scenario, const Town& town, const VehicleModel& model, int lane,
              double s_m, const std::vector<double>& lane_speed_caps);
 
-  /// Path generation (eqs. 9-15, Algorithms 1-2) on the state at t. stop_line_m: distance from
-  /// the front bumper to a stop line it may not pass, or negative for none.
-  void GeneratePath(const core::Obstacles& obstacles_ego, double stop_line_m);
-  /// Speed planning (eqs. 16-22) for the path just generated.
-  void PlanSpeed();
-  /// Controller and vehicle model over [t, t + dt): the pose to command the body to.
-  const core::Pose2& Drive(double dt_s);
+  /// The local planner on the state at t: path generation (eqs. 9-15, Algorithms 1-2), then
+  /// speed planning (eqs. 16-22). stop_line_m: distance from the front bumper to a stop line it
+  /// may not pass, or negative for none.
+  EgoPlan Plan(const core::Obstacles& obstacles_ego, double stop_line_m);
+  /// Controller and vehicle model over [t, t + dt) toward `plan`: the pose to command the body
+  /// to.
+  const core::Pose2& Drive(const EgoPlan& plan, double dt_s);
   /// After physics: the body's pose (contacts may have moved it), and the route progress.
   void SyncPose(const core::Pose2& T_world_ego);
 
   const BicycleState& state() const { return state_; }
-  const planning::PathResult& path() const { return plan_.path; }
-  const planning::SpeedResult& speed() const { return plan_.speed; }
   const control::ActuatorCommand& command() const { return command_; }
   /// The scenario's planner parameters with the ego's dimensions and the tick filled in.
   const planning::PlannerConfig& planner_config() const { return planner_config_; }
-  double speed_limit_mps() const { return speed_limit_mps_; }
   /// For traffic: the lane the ego is on, then its next route lanes.
   const std::vector<int>& lanes_ahead() const { return lanes_ahead_; }
   int lane() const { return route_.lanes[lane_index_]; }
@@ -78,9 +87,6 @@ class PlannerEgo {
   std::vector<int> lanes_ahead_;
   std::vector<Eigen::Vector2d> waypoints_;
   BicycleState state_;
-  double speed_limit_mps_ = 0.0;
-  planning::PlannerInput input_;
-  planning::PlannerResult plan_;
   control::ActuatorCommand command_;
 };
 

@@ -22,7 +22,7 @@ constexpr size_t kPcdRecordBytes = 4 * 4 + 2 + 4 + 4 + 1;
 
 }  // namespace
 
-std::string EncodePcd(const std::vector<LidarPoint>& points) {
+std::string EncodePcd(std::span<const LidarPoint> points) {
   const std::string n = std::to_string(points.size());
   std::string bytes =
       "# .PCD v0.7 - Point Cloud Data file format (jointsim lidar frame, m)\n"
@@ -54,7 +54,7 @@ std::string EncodePcd(const std::vector<LidarPoint>& points) {
   return bytes;
 }
 
-std::string EncodeKittiBin(const std::vector<LidarPoint>& points) {
+std::string EncodeKittiBin(std::span<const LidarPoint> points) {
   std::string bytes;
   bytes.reserve(points.size() * 16);
   for (const LidarPoint& p : points) {
@@ -66,7 +66,7 @@ std::string EncodeKittiBin(const std::vector<LidarPoint>& points) {
   return bytes;
 }
 
-void SaveCloud(const std::filesystem::path& stem, const std::vector<LidarPoint>& points) {
+void SaveCloud(const std::filesystem::path& stem, std::span<const LidarPoint> points) {
   std::filesystem::path pcd = stem, bin = stem;
   pcd += ".pcd";
   bin += ".bin";

@@ -4,6 +4,7 @@
 // little-endian, each written atomically (temporary file + rename).
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -13,11 +14,11 @@ namespace jointsim::sim {
 
 /// PCD v0.7, DATA binary, fields x y z intensity (float32), ring (uint16), azimuth (float32,
 /// rad), actor_id (int32, -1 static), semantic (uint8, SemanticClass), in that order, packed.
-std::string EncodePcd(const std::vector<LidarPoint>& points);
+std::string EncodePcd(std::span<const LidarPoint> points);
 /// KITTI velodyne layout: per point float32 x, y, z, intensity.
-std::string EncodeKittiBin(const std::vector<LidarPoint>& points);
+std::string EncodeKittiBin(std::span<const LidarPoint> points);
 
 /// Writes <stem>.pcd and <stem>.bin. Throws std::runtime_error naming the path on failure.
-void SaveCloud(const std::filesystem::path& stem, const std::vector<LidarPoint>& points);
+void SaveCloud(const std::filesystem::path& stem, std::span<const LidarPoint> points);
 
 }  // namespace jointsim::sim

@@ -24,17 +24,17 @@ std::string HexHash(uint64_t h) {
 
 }  // namespace
 
-RunMetrics::RunMetrics(const World& world) : clocks_(world.actors().size()) {
+RunMetrics::RunMetrics(const World& world)
+    : actors_(world.actors()), clocks_(world.actors().size()) {
   const size_t ticks = static_cast<size_t>(world.total_ticks());
   for (auto* v : {&following_m_, &headway_s_, &ttc_s_, &abs_accel_, &abs_jerk_}) v->reserve(ticks);
   ego_last_position_ = world.vehicles().front().T_world_vehicle.translation();
   ego_last_speed_ = world.vehicles().front().speed_mps;
 }
 
-void RunMetrics::Record(const World& world) {
-  const double dt = world.scenario().dt_s;
-  const auto& vehicles = world.vehicles();
-  const auto& drivers = world.drivers();
+void RunMetrics::Record(const TickRecord& record, const EgoEvaluation& status) {
+  const double dt = record.dt_s;
+  const auto& vehicles = record.vehicles;
   ++ticks_;
   for (const VehicleState& v : vehicles) {
     hash_.Add(v.T_world_vehicle.x_m);
@@ -42,7 +42,7 @@ void RunMetrics::Record(const World& world) {
     hash_.Add(v.T_world_vehicle.yaw_rad);
     hash_.Add(v.speed_mps);
   }
-  for (const ContactEvent& c : world.new_contacts()) contacts_.push_back(c);
+  for (const ContactEvent& c : record.contacts) contacts_.push_back(c);
 
   for (size_t i = 0; i < vehicles.size(); ++i) {
     VehicleClock& clock = clocks_[i];
@@ -51,7 +51,7 @@ void RunMetrics::Record(const World& world) {
       continue;
     }
     clock.stopped_any_s += dt;
-    if (!drivers[i].held_by_red) clock.stopped_s += dt;
+    if (!record.held_by_red[i]) clock.stopped_s += dt;
     max_stopped_any_s_ = std::max(max_stopped_any_s_, clock.stopped_any_s);
     if (clock.stopped_s > max_stopped_s_) {
       max_stopped_s_ = clock.stopped_s;
@@ -65,17 +65,16 @@ void RunMetrics::Record(const World& world) {
     }
   }
   for (size_t i = 0; i < vehicles.size(); ++i) {
-    if (world.actors()[i].role != ActorRole::kNpc) continue;
+    if (actors_[i].role != ActorRole::kNpc) continue;
     npc_speed_sum_ += vehicles[i].speed_mps;
     ++npc_speed_samples_;
   }
 
   const VehicleState& ego = vehicles.front();
-  const EgoStatus& status = world.ego_status();
   ego_distance_m_ += (ego.T_world_vehicle.translation() - ego_last_position_).norm();
   ego_last_position_ = ego.T_world_vehicle.translation();
   if (ego.speed_mps < kStoppedSpeedMps) ego_time_stopped_s_ += dt;
-  ++ego_ticks_by_case_[static_cast<int>(status.speed_case)];
+  ++ego_ticks_by_case_[static_cast<int>(record.ego.speed_case)];
   red_light_violations_ += status.entered_on_red ? 1 : 0;
   if (status.held_by_red) ego_time_held_by_red_s_ += dt;
   if (status.blocking_actor >= 0)
@@ -84,13 +83,12 @@ void RunMetrics::Record(const World& world) {
   missed_blocking_ticks_ += status.missed_blocking ? 1 : 0;
   // Clearance: the least distance between the ego's footprint and any other vehicle's.
   const core::OrientedBox ego_box{ego.T_world_vehicle.translation(), ego.T_world_vehicle.yaw_rad,
-                                  world.actors()[0].model->length_m,
-                                  world.actors()[0].model->width_m};
+                                  actors_[0].model->length_m, actors_[0].model->width_m};
   for (size_t i = 1; i < vehicles.size(); ++i) {
     const double centre_distance =
         (vehicles[i].T_world_vehicle.translation() - ego_box.centre).norm();
     if (centre_distance - 10.0 > min_clearance_m_) continue;  // no vehicle is longer than 2 x 5 m
-    const VehicleModel& m = *world.actors()[i].model;
+    const VehicleModel& m = *actors_[i].model;
     const core::OrientedBox box{vehicles[i].T_world_vehicle.translation(),
                                 vehicles[i].T_world_vehicle.yaw_rad, m.length_m, m.width_m};
     const double clearance = core::BoxDistance(ego_box, box);

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "core/hash.h"
+#include "sim/metrics/ego_evaluation.h"
+#include "sim/tick_record.h"
 #include "sim/world.h"
 
 namespace jointsim::sim {
@@ -15,8 +17,8 @@ class RunMetrics {
  public:
   explicit RunMetrics(const World& world);
 
-  /// Reads the world after a Step.
-  void Record(const World& world);
+  /// Reads the record of a Step and its ego evaluation.
+  void Record(const TickRecord& record, const EgoEvaluation& ego);
 
   uint64_t state_hash() const { return hash_.value(); }
   nlohmann::ordered_json ToJson(const World& world) const;
@@ -27,6 +29,7 @@ class RunMetrics {
     double stopped_any_s = 0.0;  ///< current stop, all of it
   };
 
+  std::vector<Actor> actors_;
   core::Fnv1a64 hash_;
   std::vector<ContactEvent> contacts_;
   std::vector<VehicleClock> clocks_;

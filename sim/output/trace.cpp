@@ -1,44 +1,65 @@
 #include "sim/output/trace.h"
 
-#include <cstdio>
+#include <array>
 
 namespace jointsim::sim {
+namespace {
+
+constexpr double kHeadwayMinSpeedMps = 1.0;  // METRICS.md: headway only while moving
+constexpr double kTtcMinClosingMps = 0.1;    // ... TTC only while closing in
+
+using Column = CsvColumn<TraceRow>;
+const std::array<Column, 13> kColumns = {{
+    {"time_s", [](const TraceRow& r, std::string& o) { AppendFixed(o, r.time_s, 2); }},
+    {"ego_x_m", [](const TraceRow& r, std::string& o) { AppendFixed(o, r.ego_x_m, 4); }},
+    {"ego_y_m", [](const TraceRow& r, std::string& o) { AppendFixed(o, r.ego_y_m, 4); }},
+    {"ego_yaw_rad", [](const TraceRow& r, std::string& o) { AppendFixed(o, r.ego_yaw_rad, 5); }},
+    {"ego_speed_mps",
+     [](const TraceRow& r, std::string& o) { AppendFixed(o, r.ego_speed_mps, 4); }},
+    {"target_speed_mps",
+     [](const TraceRow& r, std::string& o) { AppendFixed(o, r.target_speed_mps, 4); }},
+    {"speed_case", [](const TraceRow& r, std::string& o) { o += EgoCaseName(r.speed_case); }},
+    {"lead_id", [](const TraceRow& r, std::string& o) { AppendInt(o, r.lead_id, true); }},
+    {"lead_speed_mps",
+     [](const TraceRow& r, std::string& o) { AppendFixed(o, r.lead_speed_mps, 4); }},
+    {"following_distance_m",
+     [](const TraceRow& r, std::string& o) { AppendFixed(o, r.following_distance_m, 4); }},
+    {"time_headway_s",
+     [](const TraceRow& r, std::string& o) { AppendFixed(o, r.time_headway_s, 4); }},
+    {"ttc_s", [](const TraceRow& r, std::string& o) { AppendFixed(o, r.ttc_s, 4); }},
+    {"collision", [](const TraceRow& r, std::string& o) { AppendInt(o, r.collision ? 1 : 0); }},
+}};
+
+}  // namespace
+
+std::span<const CsvColumn<TraceRow>> TraceColumns() { return kColumns; }
+
+TraceRow MakeTraceRow(const TickRecord& record, const EgoEvaluation& ego) {
+  const VehicleState& v = record.vehicles.front();
+  TraceRow row;
+  row.time_s = static_cast<double>(record.tick + 1) * record.dt_s;
+  row.ego_x_m = v.T_world_vehicle.x_m;
+  row.ego_y_m = v.T_world_vehicle.y_m;
+  row.ego_yaw_rad = v.T_world_vehicle.yaw_rad;
+  row.ego_speed_mps = v.speed_mps;
+  row.target_speed_mps = record.ego.target_speed_mps;
+  row.speed_case = record.ego.speed_case;
+  for (const ContactEvent& c : record.contacts) row.collision = row.collision || c.actor_a == 0;
+  if (ego.lead_actor < 0) return row;
+  row.lead_id = ego.lead_actor;
+  row.lead_speed_mps = ego.lead_speed_mps;
+  row.following_distance_m = ego.gap_m;
+  const double closing = v.speed_mps - ego.lead_speed_mps;
+  if (v.speed_mps > kHeadwayMinSpeedMps) row.time_headway_s = ego.gap_m / v.speed_mps;
+  if (closing > kTtcMinClosingMps) row.ttc_s = ego.gap_m / closing;
+  return row;
+}
 
 TraceWriter::TraceWriter(int64_t ticks) {
   csv_.reserve(static_cast<size_t>(ticks + 1) * 160);
-  csv_ += Header();
+  csv_ += CsvHeader(TraceColumns());
 }
 
-const char* TraceWriter::Header() {
-  return "time_s,ego_x_m,ego_y_m,ego_yaw_rad,ego_speed_mps,target_speed_mps,speed_case,lead_id,"
-         "lead_speed_mps,following_distance_m,time_headway_s,ttc_s,collision\n";
-}
-
-void TraceWriter::Append(const World& world) {
-  const VehicleState& ego = world.vehicles().front();
-  const EgoStatus& st = world.ego_status();
-  bool collision = false;
-  for (const ContactEvent& c : world.new_contacts()) collision = collision || c.actor_a == 0;
-
-  char row[320];
-  const auto rest = [&](int n) { return sizeof row - static_cast<size_t>(n); };
-  int n =
-      std::snprintf(row, sizeof row, "%.2f,%.4f,%.4f,%.5f,%.4f,%.4f,%s,", world.time_s(),
-                    ego.T_world_vehicle.x_m, ego.T_world_vehicle.y_m, ego.T_world_vehicle.yaw_rad,
-                    ego.speed_mps, st.target_speed_mps, EgoCaseName(st.speed_case));
-  if (st.lead_actor >= 0) {
-    const double closing = ego.speed_mps - st.lead_speed_mps;
-    n += std::snprintf(row + n, rest(n), "%d,%.4f,%.4f,", st.lead_actor, st.lead_speed_mps,
-                       st.gap_m);
-    n += ego.speed_mps > 1.0 ? std::snprintf(row + n, rest(n), "%.4f,", st.gap_m / ego.speed_mps)
-                             : std::snprintf(row + n, rest(n), ",");
-    n += closing > 0.1 ? std::snprintf(row + n, rest(n), "%.4f,", st.gap_m / closing)
-                       : std::snprintf(row + n, rest(n), ",");
-  } else {
-    n += std::snprintf(row + n, rest(n), ",,,,,");
-  }
-  std::snprintf(row + n, rest(n), "%d\n", collision ? 1 : 0);
-  csv_ += row;
-}
+void TraceWriter::Append(const TraceRow& row) { AppendCsvRow(TraceColumns(), row, csv_); }
 
 }  // namespace jointsim::sim

@@ -58,21 +58,22 @@ std::string FindOnPath(const std::string& name) {
   return "";
 }
 
-std::unique_ptr<FrameRecorder> FrameRecorder::ForRun(World& world, bool force_on,
+std::unique_ptr<FrameRecorder> FrameRecorder::ForRun(const World& world,
+                                                     core::StageProfiler& profiler, bool force_on,
                                                      const std::filesystem::path& out_dir) {
   RenderConfig config = world.scenario().render;
   if (!config.enabled && !force_on) return nullptr;
   config.enabled = true;
-  return std::make_unique<FrameRecorder>(world, config, out_dir);
+  return std::make_unique<FrameRecorder>(world, profiler, config, out_dir);
 }
 
-FrameRecorder::FrameRecorder(World& world, const RenderConfig& config,
-                             const std::filesystem::path& out_dir)
+FrameRecorder::FrameRecorder(const World& world, core::StageProfiler& profiler,
+                             const RenderConfig& config, const std::filesystem::path& out_dir)
     : config_(config),
       dt_s_(world.scenario().dt_s),
       dir_(out_dir / "frames"),
       renderer_(world.town(), LoadVehicleMeshes(VehicleModels()), config),
-      profiler_(world.profiler()) {
+      profiler_(profiler) {
   for (const RenderView view : config_.views)
     view_stages_.push_back(profiler_.AddStage(std::string("render.") + RenderViewName(view)));
   png_stage_ = profiler_.AddStage("render.png");
@@ -87,10 +88,10 @@ std::filesystem::path FrameRecorder::FramePath(RenderView view, int64_t tick) co
   return dir_ / name;
 }
 
-void FrameRecorder::Record(const World& world) {
-  const int64_t tick = world.tick() - 1;  // the tick just stepped
+void FrameRecorder::Record(const World& world, const TickRecord& record, const EgoEvaluation& ego) {
+  const int64_t tick = record.tick;
   if (tick < 0 || tick % config_.every_ticks != 0) return;
-  FillSceneFrame(world, &frame_);
+  FillSceneFrame(world, record, ego, &frame_);
   for (size_t i = 0; i < config_.views.size(); ++i) {
     const Image* image = nullptr;
     {

@@ -18,21 +18,25 @@
 namespace jointsim::sim {
 
 class World;
+struct TickRecord;     // sim/tick_record.h
+struct EgoEvaluation;  // sim/metrics/ego_evaluation.h
 
 class FrameRecorder {
  public:
   /// The recorder of a run when rendering is on (the scenario's `render:` block, or
   /// force_on from --render), else nullptr. Builds the renderer (throws std::runtime_error when
   /// OSMesa fails) and then clears this run's views' old frames from <out_dir>/frames.
-  static std::unique_ptr<FrameRecorder> ForRun(World& world, bool force_on,
-                                               const std::filesystem::path& out_dir);
+  /// The render stages' times go to `profiler` (the run's, beside the tick's stages).
+  static std::unique_ptr<FrameRecorder> ForRun(const World& world, core::StageProfiler& profiler,
+                                               bool force_on, const std::filesystem::path& out_dir);
 
-  FrameRecorder(World& world, const RenderConfig& config, const std::filesystem::path& out_dir);
+  FrameRecorder(const World& world, core::StageProfiler& profiler, const RenderConfig& config,
+                const std::filesystem::path& out_dir);
   FrameRecorder(const FrameRecorder&) = delete;
   FrameRecorder& operator=(const FrameRecorder&) = delete;
 
   /// After World::Step: draws and writes the frames when the tick just stepped is selected.
-  void Record(const World& world);
+  void Record(const World& world, const TickRecord& record, const EgoEvaluation& ego);
   /// Encodes <view>.mp4 from the frames written (when config.video and ffmpeg is on the PATH).
   /// A failure is a warning on stderr, not an error. Prints where the frames are unless quiet.
   void Finish(bool quiet);

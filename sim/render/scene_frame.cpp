@@ -1,6 +1,7 @@
 #include "sim/render/scene_frame.h"
 
-#include "sim/sensing/sensing.h"
+#include "sim/metrics/ego_evaluation.h"
+#include "sim/tick_record.h"
 #include "sim/world.h"
 
 namespace jointsim::sim {
@@ -22,11 +23,12 @@ void FillSignals(const Town& town, double t_s, std::vector<FrameSignal>* signals
 
 }  // namespace
 
-void FillSceneFrame(const World& world, SceneFrame* frame) {
+void FillSceneFrame(const World& world, const TickRecord& record, const EgoEvaluation& ego,
+                    SceneFrame* frame) {
   // The state the tick's sensing and planning saw (before its physics step).
-  const std::vector<VehicleState>& vehicles = world.sensed_vehicles();
-  frame->tick = world.tick() - 1;
-  frame->time_s = static_cast<double>(frame->tick) * world.scenario().dt_s;
+  const std::vector<VehicleState>& vehicles = record.vehicles_sensed;
+  frame->tick = record.tick;
+  frame->time_s = record.time_s;
   frame->T_world_ego = vehicles.front().T_world_vehicle;
   frame->vehicles.clear();
   for (size_t i = 0; i < vehicles.size(); ++i) {
@@ -34,18 +36,16 @@ void FillSceneFrame(const World& world, SceneFrame* frame) {
     frame->vehicles.push_back(
         {actor.id, actor.role == ActorRole::kEgo, actor.model, vehicles[i].T_world_vehicle});
   }
-  const LidarSensing* sensing = world.sensing();
-  frame->cloud =
-      sensing ? std::span<const LidarPoint>(sensing->cloud()) : std::span<const LidarPoint>();
-  frame->perceived = world.perceived() ? std::span<const core::Obstacle>(*world.perceived())
-                                       : std::span<const core::Obstacle>();
-  frame->planner_obstacles = world.obstacles();
+  frame->cloud = record.cloud;
+  frame->perceived = record.has_perception ? std::span<const core::Obstacle>(record.perceived)
+                                           : std::span<const core::Obstacle>();
+  frame->planner_obstacles = record.obstacles;
   frame->t_est_s = world.scenario().planner.t_est_s;
   frame->blocking_obstacle = -1;
   frame->path_ego = {};
   frame->collision_free_path_ego = {};
-  if (const PlannerEgo* ego = world.planner_ego()) {
-    const planning::PathResult& path = ego->path();
+  if (record.planned) {
+    const planning::PathResult& path = record.plan.result.path;
     frame->path_ego = path.path_ego;
     frame->collision_free_path_ego = path.collision.collision_free_path_ego;
     frame->blocking_obstacle = path.collision.blocking.index;
@@ -53,15 +53,14 @@ void FillSceneFrame(const World& world, SceneFrame* frame) {
   }
   FillSignals(world.town(), frame->time_s, &frame->signals);
 
-  const EgoStatus& status = world.ego_status();
   FrameStatus& s = frame->status;
   s.ego_speed_mps = vehicles.front().speed_mps;
-  s.target_speed_mps = status.target_speed_mps;
-  s.speed_case = EgoCaseName(status.speed_case);
-  s.gap_m = status.lead_actor >= 0 ? status.gap_m : NAN;
-  s.blocking_gap_m = status.blocking_actor >= 0 ? status.blocking_gap_m : NAN;
-  s.held_by_red = status.held_by_red;
-  s.tracks = world.perceived() ? static_cast<int>(world.perceived()->size()) : -1;
+  s.target_speed_mps = record.ego.target_speed_mps;
+  s.speed_case = EgoCaseName(record.ego.speed_case);
+  s.gap_m = ego.lead_actor >= 0 ? ego.gap_m : NAN;
+  s.blocking_gap_m = ego.blocking_actor >= 0 ? ego.blocking_gap_m : NAN;
+  s.held_by_red = ego.held_by_red;
+  s.tracks = record.has_perception ? static_cast<int>(record.perceived.size()) : -1;
 }
 
 }  // namespace jointsim::sim

@@ -20,6 +20,8 @@
 namespace jointsim::sim {
 
 class World;
+struct TickRecord;     // sim/tick_record.h
+struct EgoEvaluation;  // sim/metrics/ego_evaluation.h
 
 struct FrameVehicle {
   int actor_id = -1;
@@ -67,9 +69,10 @@ struct SceneFrame {
   FrameStatus status;
 };
 
-/// The frame of the tick the world just stepped through (World::Step leaves the vehicles one
-/// tick on; the frame shows them as sensed, with that tick's cloud and plan). Spans point into
-/// the world: the frame is valid until the next Step. Vectors keep their capacity.
-void FillSceneFrame(const World& world, SceneFrame* frame);
+/// The frame of the tick a record describes (the vehicles as sensed, with that tick's cloud and
+/// plan; the world gives the town, the actors' models and the scenario). Spans point into the
+/// record: the frame is valid until the next Step. Vectors keep their capacity.
+void FillSceneFrame(const World& world, const TickRecord& record, const EgoEvaluation& ego,
+                    SceneFrame* frame);
 
 }  // namespace jointsim::sim

@@ -1,5 +1,4 @@
 target_sources(jointsim_sim PRIVATE
   sensing.cpp
   save_clouds.cpp
-  world_sensing.cpp
 )

@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "sim/lidar/lidar.h"
+#include "sim/metrics/ego_evaluation.h"
 #include "sim/render/renderer.h"
 #include "sim/render/scene_frame.h"
 #include "tests/lidar/lidar_scenes.h"
@@ -30,10 +31,11 @@ struct BenchScene {
     lidar.Scan(*town.scene, town.T_world_ego(), 0, 1, &cloud);
     // The world's frame of its last tick, with this cloud and its ground-truth obstacles drawn
     // as the perceived boxes too (a lidar run's red boxes cost the same).
-    FillSceneFrame(*town.world, &frame);
+    FillSceneFrame(*town.world, *town.last,
+                   EgoEvaluator(EgoEvaluationContextOf(*town.world)).Evaluate(*town.last), &frame);
     frame.T_world_ego = town.T_world_ego();
     frame.cloud = cloud;
-    frame.perceived = town.world->obstacles();
+    frame.perceived = town.last->obstacles;
     frame.status.tracks = static_cast<int>(frame.perceived.size());
   }
 };

@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "sim/output/run_profile.h"
 #include "sim/world.h"
 #include "tests/sim/traffic_scenario.h"
 
@@ -16,12 +17,13 @@ Scenario BenchScenario(const std::string& town) {
 
 void BM_TrafficAndPhysicsTick(benchmark::State& state, const std::string& town) {
   World world(BenchScenario(town));
+  RunProfile profile(1 << 20, false, false);
   for (int i = 0; i < 1200; ++i) world.Step();  // 60 s of warm-up
   for (auto _ : state) {
-    world.Step();
+    profile.Record(world.Step().profile);
   }
   state.counters["vehicles"] = static_cast<double>(world.vehicles().size());
-  const auto stats = world.profiler().Stats();
+  const auto stats = profile.profiler().Stats();
   for (const auto& s : stats) {
     if (s.name == "traffic" || s.name == "physics")
       state.counters[s.name + "_us"] = s.mean_ms * 1e3;

@@ -56,6 +56,7 @@ inline Town TownOf(std::vector<TriangleMesh> meshes) {
 struct TrafficScene {
   std::unique_ptr<World> world;
   std::unique_ptr<LidarScene> scene;
+  const TickRecord* last = nullptr;  ///< the warm-up's last Step (valid until the next Step)
 
   void PlaceVehicles() {
     const auto& actors = world->actors();
@@ -79,7 +80,7 @@ inline TrafficScene MakeTrafficScene(const std::string& town = "town01", int veh
   TrafficScene t;
   t.world =
       std::make_unique<World>(testing::TrafficScenario("lidar_traffic", town, vehicles, seed, 1e6));
-  for (int i = 0; i < warmup_ticks; ++i) t.world->Step();
+  for (int i = 0; i < warmup_ticks; ++i) t.last = &t.world->Step();
   t.scene = std::make_unique<LidarScene>(t.world->town(), LoadVehicleMeshes(VehicleModels()));
   t.PlaceVehicles();
   return t;

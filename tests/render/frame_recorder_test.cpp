@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/metrics/ego_evaluation.h"
 #include "sim/world.h"
 #include "tests/sim/traffic_scenario.h"
 
@@ -42,13 +43,15 @@ TEST_F(FrameRecorderTest, WritesTheSelectedTicksOfEveryView) {
   std::ofstream(stale) << "old";
   const auto other = dir_ / "frames" / "notes.txt";
   std::ofstream(other) << "kept";
-  const auto recorder = FrameRecorder::ForRun(world, false, dir_);
+  core::StageProfiler profiler;
+  EgoEvaluator evaluator(EgoEvaluationContextOf(world));
+  const auto recorder = FrameRecorder::ForRun(world, profiler, false, dir_);
   ASSERT_NE(recorder, nullptr);
   EXPECT_FALSE(std::filesystem::exists(stale));  // an earlier run's frame
   EXPECT_TRUE(std::filesystem::exists(other));
   for (int k = 0; k < 5; ++k) {
-    world.Step();
-    recorder->Record(world);
+    const TickRecord& record = world.Step();
+    recorder->Record(world, record, evaluator.Evaluate(record));
   }
   EXPECT_EQ(recorder->frame_ticks(), (std::vector<int64_t>{0, 2, 4}));
   for (const int64_t tick : {0, 2, 4}) {
@@ -63,7 +66,7 @@ TEST_F(FrameRecorderTest, WritesTheSelectedTicksOfEveryView) {
     EXPECT_GT(std::filesystem::file_size(dir_ / "frames" / "chase.mp4"), 0u);
   }
   bool timed = false;
-  for (const auto& s : world.profiler().Stats()) {
+  for (const auto& s : profiler.Stats()) {
     if (s.name == "render.bev") timed = s.samples == 3;
   }
   EXPECT_TRUE(timed);
@@ -73,9 +76,10 @@ TEST_F(FrameRecorderTest, OffWithoutABlockUnlessForced) {
   Scenario sc = SmallRender();
   sc.render.enabled = false;
   World world(sc);
-  EXPECT_EQ(FrameRecorder::ForRun(world, false, dir_), nullptr);
+  core::StageProfiler profiler;
+  EXPECT_EQ(FrameRecorder::ForRun(world, profiler, false, dir_), nullptr);
   EXPECT_FALSE(std::filesystem::exists(dir_ / "frames"));
-  EXPECT_NE(FrameRecorder::ForRun(world, true, dir_), nullptr);
+  EXPECT_NE(FrameRecorder::ForRun(world, profiler, true, dir_), nullptr);
 }
 
 TEST(FrameRecorder, VideoRateAndPathLookup) {

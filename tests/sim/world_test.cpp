@@ -18,9 +18,10 @@ Scenario TrafficScenario(const std::string& town, int vehicles, uint64_t seed) {
 uint64_t RunHash(const Scenario& sc) {
   World world(sc);
   RunMetrics metrics(world);
+  EgoEvaluator evaluator(EgoEvaluationContextOf(world));
   while (!world.done()) {
-    world.Step();
-    metrics.Record(world);
+    const TickRecord& record = world.Step();
+    metrics.Record(record, evaluator.Evaluate(record));
   }
   return metrics.state_hash();
 }

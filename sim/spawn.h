@@ -1,0 +1,44 @@
+#pragma once
+// Where the vehicles of a scenario start (DESIGN.md "Scenario"): places along the town's road
+// lanes, the ego's place, the scripted actors' places and the NPCs' places on the seeded
+// shuffle. Free functions of the scenario and the town; World adds the vehicles they name.
+// Each throws ScenarioError naming the key when the town cannot hold what the scenario asks.
+
+#include <utility>
+#include <vector>
+
+#include "sim/ego/planner_ego.h"
+#include "sim/scenario/scenario.h"
+#include "sim/town/town.h"
+#include "sim/traffic/traffic.h"
+
+namespace jointsim::sim {
+
+/// A place on a lane: where a vehicle spawns.
+struct SpawnSlot {
+  int lane_id = -1;
+  double s_m = 0.0;
+};
+
+/// Places along every road lane, spawn_gap_m apart, away from the lanes' ends (in lane order).
+std::vector<SpawnSlot> SpawnSlots(const Town& town, double spawn_gap_m);
+
+/// The slots in the scenario seed's Fisher-Yates order. Throws when fewer than the NPCs plus the
+/// ego fit.
+std::vector<SpawnSlot> ShuffledSpawnSlots(const Scenario& scenario, const Town& town);
+
+/// The ego's place: ego.spawn_lane / spawn_s_m when given, else the first shuffled slot.
+SpawnSlot EgoSpawnSlot(const Scenario& scenario, const Town& town,
+                       const std::vector<SpawnSlot>& shuffled);
+
+/// The first traffic.vehicles shuffled slots that keep spawn_gap_m from every taken place.
+std::vector<SpawnSlot> NpcSpawnSlots(const Scenario& scenario,
+                                     const std::vector<SpawnSlot>& shuffled,
+                                     const std::vector<SpawnSlot>& taken);
+
+/// Scripted actor `index`: `ahead_of_ego_m` along the planner ego's route (on the lane beside
+/// it for side left/right), or at its lane and s_m, checked against the town.
+SpawnSlot ScriptedActorSlot(const Scenario& scenario, const Town& town, const Traffic& traffic,
+                            const PlannerEgo* planner_ego, size_t index);
+
+}  // namespace jointsim::sim
