@@ -22,31 +22,31 @@ void Pipeline::Reset() {
   frame_index_ = 0;
 }
 
-core::Obstacles Pipeline::Process(const core::PointCloud& cloud_ego, double ego_speed_mps,
+PerceptionFrame Pipeline::Process(const core::PointCloud& cloud_ego, double ego_speed_mps,
                                   double ego_yaw_rate_radps, double dt_s) {
   const Clock::time_point frame_start = Clock::now();
   Clock::time_point t = frame_start;
-  counts_ = PerceptionCounts{};
-  counts_.input_points = static_cast<int>(cloud_ego.size());
+  PerceptionFrame frame;
+  frame.counts.input_points = static_cast<int>(cloud_ego.size());
 
   // 1. Region of interest and voxel down-sampling.
   CropRegionOfInterest(cloud_ego, config_.roi, roi_);
   VoxelDownsample(roi_, config_.voxel, voxel_ws_, voxels_);
-  counts_.roi_points = static_cast<int>(roi_.size());
-  counts_.voxel_points = static_cast<int>(voxels_.size());
-  times_.ms[kStageRoiVoxel] = MsSince(t);
+  frame.counts.roi_points = static_cast<int>(roi_.size());
+  frame.counts.voxel_points = static_cast<int>(voxels_.size());
+  frame.times.ms[kStageRoiVoxel] = MsSince(t);
 
   // 2. Ground removal (RANSAC keyed by the frame index).
   plane_ = FitGroundPlane(voxels_, config_.ground, frame_index_, ground_ws_);
   RemoveGround(voxels_, plane_, config_.ground, non_ground_);
-  counts_.ground_found = plane_.found;
-  counts_.non_ground_points = static_cast<int>(non_ground_.size());
-  times_.ms[kStageGround] = MsSince(t);
+  frame.counts.ground_found = plane_.found;
+  frame.counts.non_ground_points = static_cast<int>(non_ground_.size());
+  frame.times.ms[kStageGround] = MsSince(t);
 
   // 3. DBSCAN.
   Dbscan(non_ground_, config_.dbscan, dbscan_ws_, clusters_);
-  counts_.clusters = clusters_.size();
-  times_.ms[kStageClustering] = MsSince(t);
+  frame.counts.clusters = clusters_.size();
+  frame.times.ms[kStageClustering] = MsSince(t);
 
   // 4. L-shape fitting. The classifier's box-free rules run first (timed with the classifier):
   //    they only skip clusters whose box it would reject anyway, such as walls.
@@ -61,23 +61,27 @@ core::Obstacles Pipeline::Process(const core::PointCloud& cloud_ego, double ego_
     if (candidate)
       fits_.push_back(FitLShape(non_ground_, indices, count, config_.lshape, lshape_ws_));
   }
-  times_.ms[kStageLShape] = MsSince(t) - prefilter_ms;
+  frame.times.ms[kStageLShape] = MsSince(t) - prefilter_ms;
 
   // 5. Rule-based classifier.
   SelectVehicles(fits_, config_.classifier, config_.lshape, detections_);
-  counts_.detections = static_cast<int>(detections_.size());
-  times_.ms[kStageClassifier] = MsSince(t) + prefilter_ms;
+  frame.counts.detections = static_cast<int>(detections_.size());
+  frame.times.ms[kStageClassifier] = MsSince(t) + prefilter_ms;
 
   // 6. Tracking.
-  core::Obstacles obstacles = tracker_.Update(detections_, ego_speed_mps, ego_yaw_rate_radps, dt_s);
-  counts_.tracks = static_cast<int>(tracker_.tracks().size());
-  counts_.confirmed_tracks = static_cast<int>(obstacles.size());
-  times_.ms[kStageTracking] = MsSince(t);
+  frame.obstacles = tracker_.Update(detections_, ego_speed_mps, ego_yaw_rate_radps, dt_s);
+  frame.counts.tracks = static_cast<int>(tracker_.tracks().size());
+  frame.counts.confirmed_tracks = static_cast<int>(frame.obstacles.size());
+  frame.times.ms[kStageTracking] = MsSince(t);
 
-  times_.ms[kStageTotal] =
+  frame.times.ms[kStageTotal] =
       std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
   ++frame_index_;
-  return obstacles;
+  frame.ground = plane_;
+  frame.non_ground_points = non_ground_;
+  frame.clusters = &clusters_;
+  frame.detections = detections_;
+  return frame;
 }
 
 }  // namespace jointsim::perception

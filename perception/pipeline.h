@@ -8,6 +8,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -64,6 +65,18 @@ struct PerceptionCounts {
   bool ground_found = false;
 };
 
+/// One frame's result: the obstacles and everything found on the way to them. The spans and the
+/// clusters view the pipeline's buffers, so they are valid until the next Process.
+struct PerceptionFrame {
+  core::Obstacles obstacles;  ///< the confirmed tracks in the current ego frame
+  PerceptionCounts counts;    ///< sizes at each stage (deterministic)
+  PerceptionTimes times;      ///< wall time of each stage (never reaches deterministic output)
+  GroundPlane ground;
+  std::span<const Eigen::Vector3f> non_ground_points;
+  const Clusters* clusters = nullptr;  ///< DBSCAN's clusters over non_ground_points
+  std::span<const BoxFit> detections;  ///< boxes the classifier kept, before tracking
+};
+
 class Pipeline {
  public:
   explicit Pipeline(const PipelineConfig& config = {});
@@ -71,17 +84,11 @@ class Pipeline {
   Pipeline& operator=(const Pipeline&) = delete;
 
   /// One lidar frame: the cloud in the ego frame, the ego's speed and yaw rate now, and the time
-  /// since the previous frame. Returns the confirmed tracks in the current ego frame.
-  core::Obstacles Process(const core::PointCloud& cloud_ego, double ego_speed_mps,
+  /// since the previous frame.
+  PerceptionFrame Process(const core::PointCloud& cloud_ego, double ego_speed_mps,
                           double ego_yaw_rate_radps, double dt_s);
 
-  const PerceptionTimes& last_times() const { return times_; }
-  const PerceptionCounts& last_counts() const { return counts_; }
-  /// The last frame's intermediate results, for tests and visualisation.
-  const Points3f& non_ground_points() const { return non_ground_; }
-  const Clusters& clusters() const { return clusters_; }
-  const std::vector<BoxFit>& detections() const { return detections_; }
-  const GroundPlane& ground_plane() const { return plane_; }
+  /// The tracks remembered across frames.
   const Tracker& tracker() const { return tracker_; }
   uint64_t frame_index() const { return frame_index_; }
   void Reset();
@@ -90,8 +97,6 @@ class Pipeline {
   PipelineConfig config_;
   Tracker tracker_;
   uint64_t frame_index_ = 0;  ///< keys the RANSAC generator
-  PerceptionTimes times_;
-  PerceptionCounts counts_;
   // Buffers reused between frames.
   Points3f roi_, voxels_, non_ground_;
   VoxelWorkspace voxel_ws_;

@@ -165,7 +165,10 @@ void World::Sense() {
             : YawRateFromHeadings(sensed_ego_yaw_rad_, T_world_ego.yaw_rad, scenario_.dt_s);
     const double speed_mps =
         planner_ego_ ? planner_ego_->state().speed_mps : vehicles_.front().speed_mps;
-    record_.perceived = sensing_->Perceive(speed_mps, yaw_rate_radps, scenario_.dt_s);
+    const LidarSensing::Perceived perceived =
+        sensing_->Perceive(speed_mps, yaw_rate_radps, scenario_.dt_s);
+    record_.perceived = perceived.delayed_obstacles;
+    record_.profile.perception_stage_ms = perceived.frame.times.ms;
     record_.has_perception = true;
     if (PerceivesWithLidar()) record_.obstacles = record_.perceived;  // capacity reused
   }
@@ -175,7 +178,6 @@ void World::Sense() {
   }
   profile.perception_ms = MillisecondsSince(start);
   sensed_ego_yaw_rad_ = T_world_ego.yaw_rad;
-  if (sensing_) profile.perception_stage_ms = sensing_->perception_times().ms;
 }
 
 void World::PlanEgo() {

@@ -80,17 +80,17 @@ const LidarScanStats& LidarSensing::Scan(const core::Pose2& T_world_ego, int64_t
   return stats_;
 }
 
-const core::Obstacles& LidarSensing::Perceive(double ego_speed_mps, double ego_yaw_rate_radps,
-                                              double dt_s) {
+LidarSensing::Perceived LidarSensing::Perceive(double ego_speed_mps, double ego_yaw_rate_radps,
+                                               double dt_s) {
   ToPerceptionCloud(cloud_, cloud_ego_);
   const size_t slots = outputs_.size();
-  outputs_[static_cast<size_t>(frames_) % slots] =
-      pipeline_.Process(cloud_ego_, ego_speed_mps, ego_yaw_rate_radps, dt_s);
+  frame_ = pipeline_.Process(cloud_ego_, ego_speed_mps, ego_yaw_rate_radps, dt_s);
+  outputs_[static_cast<size_t>(frames_) % slots] = frame_.obstacles;
   ++frames_;
   // DESIGN.md: latency_ticks hands the planner the output of an earlier tick (deterministically
   // modelling the paper's asynchronous perception node).
-  if (frames_ <= latency_ticks_) return none_;
-  return outputs_[static_cast<size_t>(frames_ - 1 - latency_ticks_) % slots];
+  if (frames_ <= latency_ticks_) return {frame_, none_};
+  return {frame_, outputs_[static_cast<size_t>(frames_ - 1 - latency_ticks_) % slots]};
 }
 
 }  // namespace jointsim::sim

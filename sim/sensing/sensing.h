@@ -52,15 +52,20 @@ class LidarSensing {
   void UpdateScene(const std::vector<VehicleState>& vehicles, const std::vector<Actor>& actors);
   /// One revolution from the ego's pose at `tick`; the cloud is cloud().
   const LidarScanStats& Scan(const core::Pose2& T_world_ego, int64_t tick);
-  /// Perception on the last scan. Returns the confirmed tracks (ego frame) of the frame
-  /// `latency_ticks` scans ago (none yet for the first ones).
-  const core::Obstacles& Perceive(double ego_speed_mps, double ego_yaw_rate_radps, double dt_s);
+  /// What Perceive hands on: the pipeline's result for this scan, and the confirmed tracks (ego
+  /// frame) of the frame `latency_ticks` scans ago (none yet for the first ones) for the planner.
+  /// Both valid until the next Perceive.
+  struct Perceived {
+    const perception::PerceptionFrame& frame;
+    const core::Obstacles& delayed_obstacles;
+  };
+  /// Perception on the last scan.
+  Perceived Perceive(double ego_speed_mps, double ego_yaw_rate_radps, double dt_s);
 
   const std::vector<LidarPoint>& cloud() const { return cloud_; }
   int64_t cloud_tick() const { return cloud_tick_; }  ///< -1 before the first scan
   const LidarScanStats& scan_stats() const { return stats_; }
   const perception::Pipeline& pipeline() const { return pipeline_; }
-  const perception::PerceptionTimes& perception_times() const { return pipeline_.last_times(); }
   const Lidar& lidar() const { return lidar_; }
 
  private:
@@ -77,6 +82,7 @@ class LidarSensing {
   /// Ring of latency_ticks + 1 outputs; frame f is written to slot f mod size.
   std::vector<core::Obstacles> outputs_;
   core::Obstacles none_;
+  perception::PerceptionFrame frame_;
 };
 
 }  // namespace jointsim::sim

@@ -99,12 +99,12 @@ void RunPipeline(benchmark::State& state, const Frames& frames) {
   double detections = 0.0, confirmed = 0.0, voxels = 0.0, non_ground = 0.0, clusters = 0.0;
   size_t k = 0;
   for (auto _ : state) {
-    const core::Obstacles obstacles =
+    const PerceptionFrame frame =
         pipeline.Process(frames.clouds[k], frames.speeds_mps[k], frames.yaw_rates_radps[k], kDt);
-    benchmark::DoNotOptimize(obstacles.data());
+    benchmark::DoNotOptimize(frame.obstacles.data());
     for (int s = 0; s < kStageCount; ++s)
-      series[static_cast<size_t>(s)].push_back(pipeline.last_times().ms[static_cast<size_t>(s)]);
-    const PerceptionCounts& n = pipeline.last_counts();
+      series[static_cast<size_t>(s)].push_back(frame.times.ms[static_cast<size_t>(s)]);
+    const PerceptionCounts& n = frame.counts;
     detections += n.detections;
     confirmed += n.confirmed_tracks;
     voxels += n.voxel_points;

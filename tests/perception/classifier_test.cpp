@@ -52,9 +52,9 @@ TEST(Classifier, EachRule) {
 // Detections of the front end (stages 1-5) for one scan of the scene.
 std::vector<BoxFit> DetectionsOf(const test::Scene& scene) {
   Pipeline pipeline;
-  pipeline.Process(test::ScanScene(scene, core::Pose2{}, 0.0, test::LidarSpec{}, 3), 0.0, 0.0,
-                   0.05);
-  return pipeline.detections();
+  const PerceptionFrame frame = pipeline.Process(
+      test::ScanScene(scene, core::Pose2{}, 0.0, test::LidarSpec{}, 3), 0.0, 0.0, 0.05);
+  return {frame.detections.begin(), frame.detections.end()};
 }
 
 TEST(Classifier, RejectsScannedWallsFencesPolesAndTrees) {

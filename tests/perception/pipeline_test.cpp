@@ -63,11 +63,14 @@ TEST(Pipeline, TownStreetWithinTwentyMetres) {
   lidar.dropout = 0.1;
   Pipeline pipeline;
   Score score;
+  PerceptionCounts last_counts;
   for (int frame = 0; frame < 60; ++frame) {
     const double t = frame * kDt;
     const core::PointCloud cloud =
         test::ScanScene(scene, EgoPose(frame), t, lidar, static_cast<uint64_t>(frame));
-    const core::Obstacles out = pipeline.Process(cloud, kEgoSpeed, 0.0, kDt);
+    const PerceptionFrame result = pipeline.Process(cloud, kEgoSpeed, 0.0, kDt);
+    const core::Obstacles& out = result.obstacles;
+    last_counts = result.counts;
     for (const core::Obstacle& o : out) {
       EXPECT_TRUE(o.confirmed);
       EXPECT_TRUE(std::isfinite(o.velocity_mps.x()) && std::isfinite(o.box.centre.x()));
@@ -89,7 +92,7 @@ TEST(Pipeline, TownStreetWithinTwentyMetres) {
   EXPECT_GE(precision, 0.95);
   EXPECT_LT(score.yaw_err_deg / score.matched, 1.5);
   EXPECT_LT(score.speed_err / score.matched, 0.4);
-  const PerceptionCounts& n = pipeline.last_counts();
+  const PerceptionCounts& n = last_counts;
   EXPECT_GT(n.input_points, 30000);
   EXPECT_LT(n.input_points, 66000);
   EXPECT_TRUE(n.ground_found);
@@ -101,8 +104,10 @@ TEST(Pipeline, SameInputSameBytes) {
   for (int frame = 0; frame < 12; ++frame) {
     const core::PointCloud cloud = test::ScanScene(scene, EgoPose(frame), frame * kDt,
                                                    test::LidarSpec{}, static_cast<uint64_t>(frame));
-    const core::Obstacles oa = a.Process(cloud, kEgoSpeed, 0.02, kDt);
-    const core::Obstacles ob = b.Process(cloud, kEgoSpeed, 0.02, kDt);
+    const PerceptionFrame fa = a.Process(cloud, kEgoSpeed, 0.02, kDt);
+    const PerceptionFrame fb = b.Process(cloud, kEgoSpeed, 0.02, kDt);
+    const core::Obstacles& oa = fa.obstacles;
+    const core::Obstacles& ob = fb.obstacles;
     ASSERT_EQ(oa.size(), ob.size());
     for (size_t i = 0; i < oa.size(); ++i) {
       EXPECT_EQ(oa[i].id, ob[i].id);
@@ -111,15 +116,16 @@ TEST(Pipeline, SameInputSameBytes) {
       EXPECT_EQ(oa[i].box.yaw_rad, ob[i].box.yaw_rad);
       EXPECT_EQ(oa[i].velocity_mps, ob[i].velocity_mps);
     }
-    EXPECT_EQ(a.ground_plane().normal, b.ground_plane().normal);
+    EXPECT_EQ(fa.ground.normal, fb.ground.normal);
   }
 }
 
 TEST(Pipeline, StageNamesAndTimes) {
   Pipeline pipeline;
-  pipeline.Process(test::ScanScene(test::MakeTownScene(1), EgoPose(0), 0.0, test::LidarSpec{}, 0),
-                   0.0, 0.0, kDt);
-  const PerceptionTimes& times = pipeline.last_times();
+  const PerceptionFrame frame = pipeline.Process(
+      test::ScanScene(test::MakeTownScene(1), EgoPose(0), 0.0, test::LidarSpec{}, 0), 0.0, 0.0,
+      kDt);
+  const PerceptionTimes& times = frame.times;
   double sum = 0.0;
   for (int s = 0; s < kStageTotal; ++s) {
     EXPECT_GE(times.ms[static_cast<size_t>(s)], 0.0)

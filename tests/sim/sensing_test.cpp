@@ -82,7 +82,7 @@ std::vector<LeadTrackError> FollowSedan(double dy_lead) {
     const LidarScanStats& stats = sensing.Scan(cars.vehicles[0].T_world_vehicle, tick);
     EXPECT_GT(stats.points, 10000) << "tick " << tick;
     EXPECT_EQ(sensing.cloud_tick(), tick);
-    const core::Obstacles& obstacles = sensing.Perceive(v_ego, 0.0, kDt);
+    const core::Obstacles& obstacles = sensing.Perceive(v_ego, 0.0, kDt).delayed_obstacles;
     LeadTrackError e;
     e.obstacles = obstacles.size();
     if (!obstacles.empty()) {
@@ -168,13 +168,13 @@ TEST(LidarSensing, EveryVehicleModelIsDetectedWithItsHeading) {
           vehicles[1] = {{p.x(), p.y(), deg * core::kPi / 180.0}, {0.0, 0.0}, 0.0};
           sensing.UpdateScene(vehicles, actors);
           sensing.Scan(vehicles[0].T_world_vehicle, tick++);
-          sensing.Perceive(0.0, 0.0, kDt);
+          const auto perceived = sensing.Perceive(0.0, 0.0, kDt);
           const core::OrientedBox truth =
               BoxInEgoFrame(vehicles[0].T_world_vehicle, vehicles[1], model);
           const std::string where = model.name + " range " + std::to_string(range) + " bearing " +
                                     std::to_string(bearing) + " heading " + std::to_string(deg);
           int near = 0;
-          for (const perception::BoxFit& d : sensing.pipeline().detections()) {
+          for (const perception::BoxFit& d : perceived.frame.detections) {
             if ((d.box.centre - truth.centre).norm() > 3.0) continue;
             ++near;
             double e = std::fmod(std::abs(d.box.yaw_rad - truth.yaw_rad), core::kPi);
@@ -214,12 +214,12 @@ TEST(LidarSensing, SeesACarQueuedBehindAnotherOverItsRoof) {
   vehicles[2] = {{100.0 - 13.5, kLaneY, 0.0}, {0.0, 0.0}, 0.0};
   sensing.UpdateScene(vehicles, actors);
   sensing.Scan(vehicles[0].T_world_vehicle, 0);
-  sensing.Perceive(0.0, 0.0, kDt);
+  const auto perceived = sensing.Perceive(0.0, 0.0, kDt);
   for (size_t i = 1; i < 3; ++i) {
     const core::OrientedBox truth =
         BoxInEgoFrame(vehicles[0].T_world_vehicle, vehicles[i], *actors[i].model);
     int near = 0;
-    for (const perception::BoxFit& d : sensing.pipeline().detections()) {
+    for (const perception::BoxFit& d : perceived.frame.detections) {
       if ((d.box.centre - truth.centre).norm() > 3.0) continue;
       ++near;
       EXPECT_EQ(d.occluded, i == 2) << "vehicle " << i;
@@ -302,8 +302,8 @@ TEST(LidarSensing, LatencyHandsOverAnEarlierFrame) {
       s->UpdateScene(cars.vehicles, cars.actors);
       s->Scan(cars.vehicles[0].T_world_vehicle, tick);
     }
-    direct_outputs.push_back(direct.Perceive(0.0, 0.0, kDt));
-    const core::Obstacles& late = delayed.Perceive(0.0, 0.0, kDt);
+    direct_outputs.push_back(direct.Perceive(0.0, 0.0, kDt).delayed_obstacles);
+    const core::Obstacles& late = delayed.Perceive(0.0, 0.0, kDt).delayed_obstacles;
     if (tick < 3) {
       EXPECT_TRUE(late.empty());
       continue;
