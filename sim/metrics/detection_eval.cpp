@@ -8,6 +8,7 @@
 
 #include "core/pose2.h"
 #include "sim/metrics/bev_iou.h"
+#include "sim/metrics/detection_csv.h"
 
 namespace jointsim::sim {
 namespace {
@@ -36,6 +37,41 @@ nlohmann::ordered_json MeanStd(const std::vector<double>& x) {
   return {{"mean", mean}, {"std", std::sqrt(var / n)}};
 }
 
+void SetPrediction(const core::Obstacle& p, double range_m, DetectionCsvRow& row) {
+  row.pred_id = p.id;
+  row.pred_box = p.box;
+  row.pred_speed_mps = p.speed_mps();
+  row.pred_range_m = range_m;
+  row.pred_velocity_mps = p.velocity_mps;
+}
+
+DetectionCsvRow GroundTruthRow(int64_t frame, double time_s, const GroundTruthView& g,
+                               double range_m) {
+  DetectionCsvRow row;
+  row.frame = frame;
+  row.time_s = time_s;
+  row.range_m = range_m;
+  row.gt_id = g.actor;
+  row.visible = g.points > 0 ? 1 : 0;
+  row.gt_points = g.points;
+  row.gt_speed_mps = g.speed_mps();
+  row.gt_box = g.box;
+  row.gt_velocity_mps = g.velocity_mps;
+  return row;
+}
+
+// The matched prediction and the pair's errors (METRICS.md: IoU, E_theta, E_v, heading error
+// for moving ground truth, velocity-vector error).
+void AddPairErrors(const GroundTruthView& g, const core::Obstacle& p, bool moving,
+                   double pred_range_m, DetectionCsvRow& row) {
+  SetPrediction(p, pred_range_m, row);
+  row.iou = BevIoU(g.box, p.box);
+  row.yaw_err_deg = OrientationErrorDeg(p.box.yaw_rad, g.box.yaw_rad);
+  row.speed_err_mps = std::abs(p.speed_mps() - g.speed_mps());
+  if (moving) row.heading_err_deg = HeadingErrorDeg(p.box.yaw_rad, g.box.yaw_rad);
+  row.velocity_err_mps = (p.velocity_mps - g.velocity_mps).norm();
+}
+
 }  // namespace
 
 const std::vector<DetectionRowSpec>& DetectionRows() {
@@ -48,11 +84,7 @@ const std::vector<DetectionRowSpec>& DetectionRows() {
 
 DetectionEvaluator::DetectionEvaluator(const Eigen::Vector2d& lidar_xy_ego)
     : lidar_xy_(lidar_xy_ego), rows_(DetectionRows().size()) {
-  csv_ =
-      "frame,time_s,gt_id,range_m,visible,gt_points,gt_speed_mps,gt_x_m,gt_y_m,gt_yaw_rad,"
-      "gt_length_m,gt_width_m,pred_id,pred_x_m,pred_y_m,pred_yaw_rad,pred_length_m,pred_width_m,"
-      "pred_speed_mps,iou,yaw_err_deg,speed_err_mps,pred_range_m,gt_vx_mps,gt_vy_mps,pred_vx_mps,"
-      "pred_vy_mps,heading_err_deg,velocity_err_mps\n";
+  csv_ = CsvHeader(DetectionCsvColumns());
 }
 
 void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
@@ -90,7 +122,6 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
       pred_match[static_cast<size_t>(match_[static_cast<size_t>(r)])] = r;
   }
 
-  char line[768];
   const auto& specs = DetectionRows();
   for (size_t i = 0; i < truth.size(); ++i) {
     const GroundTruthView& g = truth[i];
@@ -101,12 +132,9 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
     const int col = row >= 0 ? match_[static_cast<size_t>(row)] : -1;
     const core::Obstacle* p =
         col >= 0 ? &predictions[pred_index_[static_cast<size_t>(col)]] : nullptr;
-    const double iou = p ? BevIoU(g.box, p->box) : 0.0;
-    const double yaw_err = p ? OrientationErrorDeg(p->box.yaw_rad, g.box.yaw_rad) : 0.0;
-    const double speed_err = p ? std::abs(p->speed_mps() - g.speed_mps()) : 0.0;
+    DetectionCsvRow csv_row = GroundTruthRow(frame, time_s, g, r_gt);
     const bool moving = g.speed_mps() > kDynamicSpeedMps;
-    const double heading_err = p ? HeadingErrorDeg(p->box.yaw_rad, g.box.yaw_rad) : 0.0;
-    const double velocity_err = p ? (p->velocity_mps - g.velocity_mps).norm() : 0.0;
+    if (p) AddPairErrors(g, *p, moving, range(p->box), csv_row);
     for (size_t k = 0; k < specs.size(); ++k) {
       if (r_gt > specs[k].range_m || (specs[k].dynamic && !moving)) continue;
       RowStats& s = rows_[k];
@@ -115,36 +143,13 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
       ++s.gt;
       if (!p) continue;
       ++s.tp;
-      s.iou_sum += iou;
-      s.yaw_err_deg.push_back(yaw_err);
-      s.speed_err_mps.push_back(speed_err);
-      s.velocity_err_mps.push_back(velocity_err);
-      if (moving) s.heading_err_deg.push_back(heading_err);
+      s.iou_sum += csv_row.iou;
+      s.yaw_err_deg.push_back(csv_row.yaw_err_deg);
+      s.speed_err_mps.push_back(csv_row.speed_err_mps);
+      s.velocity_err_mps.push_back(csv_row.velocity_err_mps);
+      if (moving) s.heading_err_deg.push_back(csv_row.heading_err_deg);
     }
-    int n =
-        std::snprintf(line, sizeof line, "%lld,%.2f,%d,%.4f,%d,%d,%.4f,%.4f,%.4f,%.5f,%.3f,%.3f,",
-                      static_cast<long long>(frame), time_s, g.actor, r_gt, g.points > 0 ? 1 : 0,
-                      g.points, g.speed_mps(), g.box.centre.x(), g.box.centre.y(), g.box.yaw_rad,
-                      g.box.length_m, g.box.width_m);
-    if (p) {
-      std::snprintf(line + n, sizeof line - static_cast<size_t>(n),
-                    "%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.4f,%.9f,%.9f,%.9f,%.9f,%.6f,%.6f,%.6f,%.6f,",
-                    p->id, p->box.centre.x(), p->box.centre.y(), p->box.yaw_rad, p->box.length_m,
-                    p->box.width_m, p->speed_mps(), iou, yaw_err, speed_err, range(p->box),
-                    g.velocity_mps.x(), g.velocity_mps.y(), p->velocity_mps.x(),
-                    p->velocity_mps.y());
-      n = static_cast<int>(std::strlen(line));
-      if (moving) {
-        std::snprintf(line + n, sizeof line - static_cast<size_t>(n), "%.9f,%.9f\n", heading_err,
-                      velocity_err);
-      } else {
-        std::snprintf(line + n, sizeof line - static_cast<size_t>(n), ",%.9f\n", velocity_err);
-      }
-    } else {
-      std::snprintf(line + n, sizeof line - static_cast<size_t>(n), ",,,,,,,,,,,%.6f,%.6f,,,,\n",
-                    g.velocity_mps.x(), g.velocity_mps.y());
-    }
-    csv_ += line;
+    AppendCsvRow(DetectionCsvColumns(), csv_row, csv_);
   }
   UpdateTracking(truth, predictions);
   // Predictions no ground truth was matched to: false positives in every row that holds them.
@@ -159,13 +164,12 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
       if (!matched_here) ++rows_[k].fp;
     }
     if (r >= 0) continue;
-    std::snprintf(
-        line, sizeof line,
-        "%lld,%.2f,,%.9f,,,,,,,,,%d,%.4f,%.4f,%.5f,%.3f,%.3f,%.4f,,,,%.9f,,,%.6f,%.6f,,\n",
-        static_cast<long long>(frame), time_s, r_p, p.id, p.box.centre.x(), p.box.centre.y(),
-        p.box.yaw_rad, p.box.length_m, p.box.width_m, p.speed_mps(), r_p, p.velocity_mps.x(),
-        p.velocity_mps.y());
-    csv_ += line;
+    DetectionCsvRow csv_row;
+    csv_row.frame = frame;
+    csv_row.time_s = time_s;
+    csv_row.range_m = r_p;
+    SetPrediction(p, r_p, csv_row);
+    AppendCsvRow(DetectionCsvColumns(), csv_row, csv_);
   }
 }
 
