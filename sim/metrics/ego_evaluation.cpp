@@ -8,6 +8,12 @@
 #include "sim/world.h"
 
 namespace jointsim::sim {
+namespace {
+
+constexpr double kHeadwayMinSpeedMps = 1.0;  // METRICS.md: headway only while moving
+constexpr double kTtcMinClosingMps = 0.1;    // ... TTC only while closing in
+
+}  // namespace
 
 EgoEvaluationContext EgoEvaluationContextOf(const World& world) {
   EgoEvaluationContext context;
@@ -90,6 +96,12 @@ EgoEvaluation EgoEvaluator::Evaluate(const TickRecord& record) {
     e.lead_actor = record.ego.idm_lead_actor;
     e.lead_speed_mps = sensed[static_cast<size_t>(e.lead_actor)].speed_mps;
     e.gap_m = record.ego.idm_lead_gap_m;
+  }
+  if (e.lead_actor >= 0) {
+    const double ego_speed_mps = record.vehicles.front().speed_mps;
+    const double closing_mps = ego_speed_mps - e.lead_speed_mps;
+    if (ego_speed_mps > kHeadwayMinSpeedMps) e.time_headway_s = e.gap_m / ego_speed_mps;
+    if (closing_mps > kTtcMinClosingMps) e.ttc_s = e.gap_m / closing_mps;
   }
   e.held_by_red = !record.held_by_red.empty() && record.held_by_red.front() != 0;
   e.entered_on_red =

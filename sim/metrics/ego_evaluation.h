@@ -4,6 +4,7 @@
 // gap to it, the lead it follows, phantom and missed blockings with lidar perception, and red
 // lights entered. Reads TickRecords only, so it is tested on records built by hand.
 
+#include <cmath>
 #include <vector>
 
 #include "core/obstacle.h"
@@ -20,6 +21,10 @@ struct EgoEvaluation {
   /// Following distance from ground truth: along the ego's path from its front bumper to the
   /// lead's rear bumper. Only meaningful when lead_actor >= 0.
   double gap_m = 0.0;
+  /// Following only: gap over the ego's speed after the tick while it moves faster than 1 m/s,
+  /// and gap over the closing speed while closing faster than 0.1 m/s; NaN otherwise.
+  double time_headway_s = NAN;
+  double ttc_s = NAN;
   /// The vehicle that blocks the planned path (any speed case), and the ground-truth gap to it
   /// along the path, bumper to bumper; -1 when nothing blocks (or for the idm ego).
   int blocking_actor = -1;

@@ -9,8 +9,9 @@ namespace jointsim::sim {
 namespace {
 
 constexpr double kStoppedSpeedMps = 0.1;
-constexpr double kDeadlockLimitS = 90.0;  // the foundation issue's "no deadlock" bound
-constexpr int kHistogramBins = 60;        // 1 m bins, the last one open
+constexpr double kDeadlockLimitS = 90.0;    // the foundation issue's "no deadlock" bound
+constexpr int kHistogramBins = 60;          // 1 m bins, the last one open
+constexpr double kClearanceCutoffM = 10.0;  // no vehicle is longer than 2 x 5 m
 
 nlohmann::ordered_json FiniteOrNull(double x) {
   return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
@@ -24,26 +25,47 @@ std::string HexHash(uint64_t h) {
 
 }  // namespace
 
+RunFacts RunFactsOf(const World& world) {
+  RunFacts facts;
+  facts.scenario = &world.scenario();
+  if (const PlannerEgo* planner = world.planner_ego()) {
+    facts.planner = true;
+    facts.random_goals = planner->random_goals();
+    facts.route_driven_m = planner->route_driven_m();
+    facts.route_length_m = planner->route_length_m();
+    facts.goals_reached = planner->goals_reached();
+  }
+  facts.events_failed = world.events_failed();
+  return facts;
+}
+
 RunMetrics::RunMetrics(const World& world)
-    : actors_(world.actors()), clocks_(world.actors().size()) {
-  const size_t ticks = static_cast<size_t>(world.total_ticks());
-  for (auto* v : {&following_m_, &headway_s_, &ttc_s_, &abs_accel_, &abs_jerk_}) v->reserve(ticks);
-  ego_last_position_ = world.vehicles().front().T_world_vehicle.translation();
-  ego_last_speed_ = world.vehicles().front().speed_mps;
+    : RunMetrics(world.actors(), world.vehicles().front(), world.total_ticks()) {}
+
+RunMetrics::RunMetrics(std::vector<Actor> actors, const VehicleState& ego_start, int64_t ticks)
+    : actors_(std::move(actors)), clocks_(actors_.size()) {
+  for (auto* v : {&following_m_, &headway_s_, &ttc_s_, &abs_accel_, &abs_jerk_})
+    v->reserve(static_cast<size_t>(ticks));
+  ego_last_position_ = ego_start.T_world_vehicle.translation();
+  ego_last_speed_ = ego_start.speed_mps;
 }
 
 void RunMetrics::Record(const TickRecord& record, const EgoEvaluation& status) {
-  const double dt = record.dt_s;
-  const auto& vehicles = record.vehicles;
   ++ticks_;
-  for (const VehicleState& v : vehicles) {
+  for (const VehicleState& v : record.vehicles) {
     hash_.Add(v.T_world_vehicle.x_m);
     hash_.Add(v.T_world_vehicle.y_m);
     hash_.Add(v.T_world_vehicle.yaw_rad);
     hash_.Add(v.speed_mps);
   }
   for (const ContactEvent& c : record.contacts) contacts_.push_back(c);
+  RecordStops(record);
+  RecordEgo(record, status);
+}
 
+void RunMetrics::RecordStops(const TickRecord& record) {
+  const double dt = record.dt_s;
+  const auto& vehicles = record.vehicles;
   for (size_t i = 0; i < vehicles.size(); ++i) {
     VehicleClock& clock = clocks_[i];
     if (vehicles[i].speed_mps >= kStoppedSpeedMps) {
@@ -69,8 +91,11 @@ void RunMetrics::Record(const TickRecord& record, const EgoEvaluation& status) {
     npc_speed_sum_ += vehicles[i].speed_mps;
     ++npc_speed_samples_;
   }
+}
 
-  const VehicleState& ego = vehicles.front();
+void RunMetrics::RecordEgo(const TickRecord& record, const EgoEvaluation& status) {
+  const double dt = record.dt_s;
+  const VehicleState& ego = record.vehicles.front();
   ego_distance_m_ += (ego.T_world_vehicle.translation() - ego_last_position_).norm();
   ego_last_position_ = ego.T_world_vehicle.translation();
   if (ego.speed_mps < kStoppedSpeedMps) ego_time_stopped_s_ += dt;
@@ -81,13 +106,28 @@ void RunMetrics::Record(const TickRecord& record, const EgoEvaluation& status) {
     min_blocking_gap_m_ = std::min(min_blocking_gap_m_, status.blocking_gap_m);
   phantom_blocking_ticks_ += status.phantom_blocking ? 1 : 0;
   missed_blocking_ticks_ += status.missed_blocking ? 1 : 0;
-  // Clearance: the least distance between the ego's footprint and any other vehicle's.
+  RecordClearance(record.vehicles);
+  if (status.lead_actor >= 0) {
+    following_m_.push_back(status.gap_m);
+    if (!std::isnan(status.time_headway_s)) headway_s_.push_back(status.time_headway_s);
+    if (!std::isnan(status.ttc_s)) ttc_s_.push_back(status.ttc_s);
+  }
+  const double accel = (ego.speed_mps - ego_last_speed_) / dt;
+  abs_accel_.push_back(std::abs(accel));
+  if (ticks_ > 1) abs_jerk_.push_back(std::abs(accel - ego_last_accel_) / dt);
+  ego_last_speed_ = ego.speed_mps;
+  ego_last_accel_ = accel;
+}
+
+// Clearance: the least distance between the ego's footprint and any other vehicle's.
+void RunMetrics::RecordClearance(const std::vector<VehicleState>& vehicles) {
+  const VehicleState& ego = vehicles.front();
   const core::OrientedBox ego_box{ego.T_world_vehicle.translation(), ego.T_world_vehicle.yaw_rad,
                                   actors_[0].model->length_m, actors_[0].model->width_m};
   for (size_t i = 1; i < vehicles.size(); ++i) {
     const double centre_distance =
         (vehicles[i].T_world_vehicle.translation() - ego_box.centre).norm();
-    if (centre_distance - 10.0 > min_clearance_m_) continue;  // no vehicle is longer than 2 x 5 m
+    if (centre_distance - kClearanceCutoffM > min_clearance_m_) continue;
     const VehicleModel& m = *actors_[i].model;
     const core::OrientedBox box{vehicles[i].T_world_vehicle.translation(),
                                 vehicles[i].T_world_vehicle.yaw_rad, m.length_m, m.width_m};
@@ -97,33 +137,10 @@ void RunMetrics::Record(const TickRecord& record, const EgoEvaluation& status) {
       min_clearance_actor_ = static_cast<int>(i);
     }
   }
-  if (status.lead_actor >= 0) {
-    const double gap = status.gap_m;
-    following_m_.push_back(gap);
-    if (ego.speed_mps > 1.0) headway_s_.push_back(gap / ego.speed_mps);
-    const double closing = ego.speed_mps - status.lead_speed_mps;
-    if (closing > 0.1) ttc_s_.push_back(gap / closing);
-  }
-  const double accel = (ego.speed_mps - ego_last_speed_) / dt;
-  abs_accel_.push_back(std::abs(accel));
-  if (ticks_ > 1) abs_jerk_.push_back(std::abs(accel - ego_last_accel_) / dt);
-  ego_last_speed_ = ego.speed_mps;
-  ego_last_accel_ = accel;
 }
 
-nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
+nlohmann::ordered_json RunMetrics::CollisionsJson() const {
   using Json = nlohmann::ordered_json;
-  const Scenario& sc = world.scenario();
-  Json j;
-  j["scenario"] = sc.name;
-  j["seed"] = sc.seed;
-  j["town"] = sc.town.preset;
-  j["dt_s"] = sc.dt_s;
-  j["ticks"] = ticks_;
-  j["simulated_s"] = static_cast<double>(ticks_) * sc.dt_s;
-  j["npc_vehicles"] = sc.traffic.vehicles;
-  j["state_hash"] = HexHash(hash_.value());
-
   Json collisions;
   int ego_vehicle = 0, ego_static = 0, npc_npc = 0, npc_static = 0;
   Json events = Json::array();
@@ -143,17 +160,23 @@ nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
   collisions["npc_npc"] = npc_npc;
   collisions["npc_static"] = npc_static;
   collisions["events"] = events;
-  j["collisions"] = collisions;
+  return collisions;
+}
 
-  Json traffic;
+nlohmann::ordered_json RunMetrics::TrafficJson() const {
+  nlohmann::ordered_json traffic;
   traffic["npc_mean_speed_mps"] =
       FiniteOrNull(npc_speed_sum_ / static_cast<double>(npc_speed_samples_));  // 0/0: null
   traffic["max_stopped_outside_red_s"] = max_stopped_s_;
   traffic["max_stopped_outside_red_actor"] = max_stopped_actor_;
   traffic["max_stopped_any_s"] = max_stopped_any_s_;
   traffic["vehicles_stopped_over_90s"] = stopped_over_90s_.size();
-  j["traffic"] = traffic;
+  return traffic;
+}
 
+nlohmann::ordered_json RunMetrics::EgoJson(const RunFacts& facts) const {
+  using Json = nlohmann::ordered_json;
+  const Scenario& sc = *facts.scenario;
   Json ego;
   ego["model"] = sc.ego.model;
   ego["driver"] = sc.ego.driver;
@@ -168,14 +191,13 @@ nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
   ego["ticks_by_case"] = by_case;
   ego["red_light_violations"] = red_light_violations_;
   Json route;
-  if (const PlannerEgo* planner = world.planner_ego()) {
-    route["kind"] = planner->random_goals() ? "random goals" : "fixed goal";
-    route["driven_m"] = planner->route_driven_m();
-    route["goals_reached"] = planner->goals_reached();
-    route["completion_pct"] =
-        planner->random_goals()
-            ? Json(nullptr)
-            : Json(100.0 * planner->route_driven_m() / planner->route_length_m());
+  if (facts.planner) {
+    route["kind"] = facts.random_goals ? "random goals" : "fixed goal";
+    route["driven_m"] = facts.route_driven_m;
+    route["goals_reached"] = facts.goals_reached;
+    route["completion_pct"] = facts.random_goals
+                                  ? Json(nullptr)
+                                  : Json(100.0 * facts.route_driven_m / facts.route_length_m);
   } else {
     route["kind"] = "lane following (idm)";
     route["driven_m"] = ego_distance_m_;
@@ -184,17 +206,37 @@ nlohmann::ordered_json RunMetrics::ToJson(const World& world) const {
   }
   ego["route"] = route;
   ego["time_held_by_red_s"] = ego_time_held_by_red_s_;
-  Json safety;
+  return ego;
+}
+
+nlohmann::ordered_json RunMetrics::SafetyJson(const RunFacts& facts) const {
+  nlohmann::ordered_json safety;
   safety["min_gap_m"] = FiniteOrNull(min_blocking_gap_m_);
   safety["min_clearance_m"] = FiniteOrNull(min_clearance_m_);
   safety["min_clearance_actor"] = min_clearance_actor_;
   safety["phantom_blocking_ticks"] = phantom_blocking_ticks_;
   safety["missed_blocking_ticks"] = missed_blocking_ticks_;
-  safety["d_buffer_m"] = sc.planner.d_buffer_m;
-  safety["events_failed"] = world.events_failed();
-  j["safety"] = safety;
-  j["ego"] = ego;
+  safety["d_buffer_m"] = facts.scenario->planner.d_buffer_m;
+  safety["events_failed"] = facts.events_failed;
+  return safety;
+}
 
+nlohmann::ordered_json RunMetrics::ToJson(const RunFacts& facts) const {
+  using Json = nlohmann::ordered_json;
+  const Scenario& sc = *facts.scenario;
+  Json j;
+  j["scenario"] = sc.name;
+  j["seed"] = sc.seed;
+  j["town"] = sc.town.preset;
+  j["dt_s"] = sc.dt_s;
+  j["ticks"] = ticks_;
+  j["simulated_s"] = static_cast<double>(ticks_) * sc.dt_s;
+  j["npc_vehicles"] = sc.traffic.vehicles;
+  j["state_hash"] = HexHash(hash_.value());
+  j["collisions"] = CollisionsJson();
+  j["traffic"] = TrafficJson();
+  j["safety"] = SafetyJson(facts);
+  j["ego"] = EgoJson(facts);
   Json following = Summary(following_m_, "m");
   following["histogram_1m"] = Histogram(following_m_, 1.0, kHistogramBins);
   j["following_distance"] = following;

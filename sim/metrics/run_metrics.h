@@ -13,15 +13,32 @@
 
 namespace jointsim::sim {
 
+/// What metrics.json says about a run besides what the records give: the scenario and the
+/// route's figures at the end.
+struct RunFacts {
+  const Scenario* scenario = nullptr;
+  bool planner = false;  ///< the ego is planner-driven (else idm)
+  bool random_goals = true;
+  double route_driven_m = 0.0;
+  double route_length_m = 0.0;
+  int goals_reached = 0;
+  int events_failed = 0;  ///< events that could not be carried out
+};
+RunFacts RunFactsOf(const World& world);
+
 class RunMetrics {
  public:
   explicit RunMetrics(const World& world);
+  /// actors: index == actor id (0 the ego); ego_start: the ego's state before the first tick;
+  /// ticks: the run's length, to reserve the series.
+  RunMetrics(std::vector<Actor> actors, const VehicleState& ego_start, int64_t ticks);
 
   /// Reads the record of a Step and its ego evaluation.
   void Record(const TickRecord& record, const EgoEvaluation& ego);
 
   uint64_t state_hash() const { return hash_.value(); }
-  nlohmann::ordered_json ToJson(const World& world) const;
+  nlohmann::ordered_json ToJson(const RunFacts& facts) const;
+  nlohmann::ordered_json ToJson(const World& world) const { return ToJson(RunFactsOf(world)); }
 
  private:
   struct VehicleClock {
@@ -30,6 +47,14 @@ class RunMetrics {
   };
 
   std::vector<Actor> actors_;
+  void RecordStops(const TickRecord& record);
+  void RecordEgo(const TickRecord& record, const EgoEvaluation& status);
+  void RecordClearance(const std::vector<VehicleState>& vehicles);
+  nlohmann::ordered_json CollisionsJson() const;
+  nlohmann::ordered_json TrafficJson() const;
+  nlohmann::ordered_json EgoJson(const RunFacts& facts) const;
+  nlohmann::ordered_json SafetyJson(const RunFacts& facts) const;
+
   core::Fnv1a64 hash_;
   std::vector<ContactEvent> contacts_;
   std::vector<VehicleClock> clocks_;

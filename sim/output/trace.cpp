@@ -5,9 +5,6 @@
 namespace jointsim::sim {
 namespace {
 
-constexpr double kHeadwayMinSpeedMps = 1.0;  // METRICS.md: headway only while moving
-constexpr double kTtcMinClosingMps = 0.1;    // ... TTC only while closing in
-
 using Column = CsvColumn<TraceRow>;
 const std::array<Column, 13> kColumns = {{
     {"time_s", [](const TraceRow& r, std::string& o) { AppendFixed(o, r.time_s, 2); }},
@@ -49,9 +46,8 @@ TraceRow MakeTraceRow(const TickRecord& record, const EgoEvaluation& ego) {
   row.lead_id = ego.lead_actor;
   row.lead_speed_mps = ego.lead_speed_mps;
   row.following_distance_m = ego.gap_m;
-  const double closing = v.speed_mps - ego.lead_speed_mps;
-  if (v.speed_mps > kHeadwayMinSpeedMps) row.time_headway_s = ego.gap_m / v.speed_mps;
-  if (closing > kTtcMinClosingMps) row.ttc_s = ego.gap_m / closing;
+  row.time_headway_s = ego.time_headway_s;
+  row.ttc_s = ego.ttc_s;
   return row;
 }
 

@@ -63,13 +63,17 @@ TEST(Csv, TraceRowFromARecord) {
   e.lead_actor = 3;
   e.lead_speed_mps = 8.0;
   e.gap_m = 20.0;
+  e.time_headway_s = 2.0;
   const TraceRow row = MakeTraceRow(record, e);
   EXPECT_DOUBLE_EQ(row.time_s, 0.5);  // the end of tick 9
+  EXPECT_EQ(row.lead_id, 3);
+  EXPECT_DOUBLE_EQ(row.following_distance_m, 20.0);
   EXPECT_DOUBLE_EQ(row.time_headway_s, 2.0);
-  EXPECT_DOUBLE_EQ(row.ttc_s, 10.0);
+  EXPECT_TRUE(std::isnan(row.ttc_s));
   EXPECT_TRUE(row.collision);
-  e.lead_speed_mps = 12.0;  // opening: no TTC
-  EXPECT_TRUE(std::isnan(MakeTraceRow(record, e).ttc_s));
+  e.lead_actor = -1;  // not following: no lead cells
+  EXPECT_EQ(MakeTraceRow(record, e).lead_id, -1);
+  EXPECT_TRUE(std::isnan(MakeTraceRow(record, e).following_distance_m));
 }
 
 TEST(Csv, DetectionHeaderAndRowsAgree) {

@@ -84,6 +84,14 @@ TEST_F(EgoEvaluationTest, GroundTruthBlockerIsThePlannersAndALeadWhenFollowing) 
   EXPECT_DOUBLE_EQ(e.lead_speed_mps, 5.0);
   EXPECT_FALSE(e.phantom_blocking);
   EXPECT_FALSE(e.missed_blocking);
+  EXPECT_TRUE(std::isnan(e.time_headway_s));  // the ego stands still: no headway
+  EXPECT_TRUE(std::isnan(e.ttc_s));           // ... and is not closing in
+
+  record_.vehicles[0].speed_mps = 10.0;  // after the tick: closing at 5 m/s
+  const EgoEvaluation moving = evaluator.Evaluate(record_);
+  EXPECT_NEAR(moving.time_headway_s, expected_gap / 10.0, kTol);
+  EXPECT_NEAR(moving.ttc_s, expected_gap / 5.0, kTol);
+  record_.vehicles[0].speed_mps = 0.0;
 
   record_.ego.speed_case = EgoCase::kObstacle;  // blocked, but not following it
   const EgoEvaluation blocked = evaluator.Evaluate(record_);
