@@ -22,7 +22,7 @@ add_subdirectory(route)
 add_subdirectory(ego)
 add_subdirectory(sensing)
 add_subdirectory(render)
-target_sources(jointsim_sim PRIVATE world.cpp spawn.cpp run.cpp)
+target_sources(jointsim_sim PRIVATE world.cpp spawn.cpp run.cpp run_outputs.cpp)
 target_compile_definitions(jointsim_sim PRIVATE
   JOINTSIM_BUILD_INFO="jointsim ${PROJECT_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 
