@@ -68,7 +68,7 @@ def run_row(out_dir, state_run, axes):
 
 def runs_columns(axes):
     return (["id", "scenario", *axes, "seed", "exit_status", "status", "state_hash", "wall_s"]
-            + [f.key for f in figures.HEADLINE] + ["failed_bounds", "command"])
+            + [f.key for f in figures.HEADLINE] + ["failed_bounds"])
 
 
 def collect(out_dir, state):
