@@ -26,10 +26,13 @@ def locate(run, message, sweep):
     match = KEY_IN_MESSAGE.search(text)
     if match:
         key, detail = match.groups()
-        origins = [o for o in run.overrides if covers(o.path, key)]
+        # The override that set the key, else one under it (expect.<figure>.max for the
+        # figure's key).
+        origins = ([o for o in run.overrides if covers(o.path, key)]
+                   or [o for o in run.overrides if covers(key, o.path)])
         if origins:
             origin = max(origins, key=lambda o: len(o.path))
-            return f"{origin.mark}: key '{origin.key}': {detail} (run {run.id})"
+            return f"{origin.mark}: key '{origin.key}': {detail} (run '{run.id}')"
     return f"{sweep.scenario_mark}: key '{'scenarios' if sweep.suite else 'scenario'}': " \
            f"{os.path.relpath(run.scenario)} does not validate: {text}"
 

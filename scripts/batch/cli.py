@@ -8,7 +8,7 @@ import sys
 import yaml
 
 from batch import aggregate, atomic, baseline, checks, engine_local, engine_slurm, jobs
-from batch import junit, report
+from batch import junit, marked_yaml, report
 from batch.expand import expand, run_line
 from batch.marked_yaml import Mark, SweepError
 from batch.sweepfile import ENGINES, Override, load_sweep, repo_root, suite_sweep
@@ -47,12 +47,12 @@ def default_jointsim(root):
 
 
 def load_target(target, root):
-    is_sweep = os.path.isfile(target)
-    if is_sweep:
-        with open(target, encoding="utf-8") as f:
-            head = yaml.safe_load(f) if target.endswith((".yaml", ".yml")) else None
-        is_sweep = isinstance(head, dict) and ("scenario" in head or "scenarios" in head)
-    return load_sweep(target, root) if is_sweep else suite_sweep(target, root)
+    """A sweep file (it names its scenario or scenarios), else a suite of scenario files."""
+    if os.path.isfile(target):
+        head = marked_yaml.load(target)
+        if not isinstance(head, dict) or "scenario" in head or "scenarios" in head:
+            return load_sweep(target, root)
+    return suite_sweep(target, root)
 
 
 def apply_cli(sweep, args):

@@ -279,7 +279,7 @@ def _read_baseline(doc, sweep):
     if "dir" in baseline:
         sweep.baseline_dir = resolve(sweep.root, _string(baseline, "dir"))
         sweep.baseline_mark = mark_of(baseline, "dir")
-    tolerance = baseline.get("tolerance", {})
+    tolerance = baseline.get("tolerance", MarkedMap(baseline.mark))
     if not isinstance(tolerance, MarkedMap):
         fail(mark_of(baseline, "tolerance"), "baseline.tolerance", "expected a map figure: value")
     for key, value in tolerance.items():
