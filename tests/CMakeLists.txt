@@ -20,6 +20,7 @@ foreach(source ${JOINTSIM_TEST_SOURCES})
 endforeach()
 
 add_subdirectory(scenarios)
+add_subdirectory(batch)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -1,0 +1,55 @@
+"""Resume: a sweep killed midway, run again into the same folder, runs only what is missing
+(counted from the second joblog) and leaves the finished runs' outputs untouched."""
+
+import glob
+import os
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import support
+
+SWEEP_FILE = "tests/sweeps/grid_2x2.yaml"  # 8 runs of 2 s
+
+
+def finished(out):
+    return sorted(glob.glob(os.path.join(out, "runs", "*", "metrics.json")))
+
+
+class ResumeTest(unittest.TestCase):
+    def test_kill_and_resume(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            argv = [support.SWEEP, SWEEP_FILE, "--jobs", "2", "--out", tmp,
+                    "--jointsim", support.JOINTSIM]
+            first = subprocess.Popen(argv, cwd=support.ROOT, start_new_session=True,
+                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                     env=dict(os.environ, CI="true"))
+            deadline = time.monotonic() + 240
+            while len(finished(tmp)) < 3 and first.poll() is None and time.monotonic() < deadline:
+                time.sleep(0.2)
+            self.assertIsNone(first.poll(), "the sweep ended before it could be killed")
+            os.killpg(first.pid, signal.SIGKILL)  # the sweep, parallel and its runs
+            first.wait()
+            time.sleep(0.5)
+            done = {p: os.path.getmtime(p) for p in finished(tmp)}
+            self.assertGreaterEqual(len(done), 3)
+            self.assertLess(len(done), 8)
+
+            second = support.sweep(SWEEP_FILE, "--jobs", "2", "--out", tmp)
+            self.assertEqual(second.returncode, 0, second.stderr)
+            executed = support.read_csv(os.path.join(tmp, "joblog.tsv"))
+            self.assertEqual(len(executed), 8 - len(done), second.stdout)
+            self.assertIn(f"{len(done)} finished", second.stdout)
+            self.assertEqual(len(finished(tmp)), 8)
+            for path, mtime in done.items():
+                self.assertEqual(os.path.getmtime(path), mtime, f"{path} was rerun")
+
+            third = support.sweep(SWEEP_FILE, "--jobs", "2", "--out", tmp)
+            self.assertEqual(third.returncode, 0, third.stderr)
+            self.assertIn("0 to run (8 finished)", third.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main()
