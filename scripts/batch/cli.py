@@ -3,6 +3,7 @@ regressed against the baseline, 2 bad input (and then nothing is written)."""
 
 import argparse
 import os
+import signal
 import sys
 
 import yaml
@@ -153,7 +154,12 @@ def run_sweep(args):
     return finish(out_dir, jobs.read_json(os.path.join(out_dir, "sweep.json")), sweep.baseline_dir)
 
 
+def interrupted(signum, frame):
+    raise KeyboardInterrupt  # the engine stops its runs (parallel kills its jobs) and exits
+
+
 def main(argv=None):
+    signal.signal(signal.SIGTERM, interrupted)
     try:
         args = parse_args(sys.argv[1:] if argv is None else argv)
         return collect(args) if args.collect else run_sweep(args)

@@ -30,9 +30,8 @@ class ResumeTest(unittest.TestCase):
             while len(finished(tmp)) < 3 and first.poll() is None and time.monotonic() < deadline:
                 time.sleep(0.2)
             self.assertIsNone(first.poll(), "the sweep ended before it could be killed")
-            os.killpg(first.pid, signal.SIGKILL)  # the sweep, parallel and its runs
-            first.wait()
-            time.sleep(0.5)
+            os.kill(first.pid, signal.SIGTERM)  # the sweep stops parallel, which kills its runs
+            self.assertEqual(first.wait(timeout=60), 130)
             done = {p: os.path.getmtime(p) for p in finished(tmp)}
             self.assertGreaterEqual(len(done), 3)
             self.assertLess(len(done), 8)

@@ -16,9 +16,9 @@ JOINTSIM = os.path.abspath(sys.argv.pop(1)) if len(sys.argv) > 1 and not sys.arg
     else os.path.join(ROOT, "build", "sim", "jointsim")
 
 
-def sweep(*args, **kwargs):
+def sweep(*args, env=None, **kwargs):
     """scripts/sweep with this jointsim, from the repository root; CompletedProcess."""
-    env = dict(os.environ, CI="true")
+    env = dict(env or os.environ, CI="true")
     return subprocess.run([SWEEP, *args, "--jointsim", JOINTSIM], cwd=ROOT, env=env,
                           capture_output=True, text=True, check=False, **kwargs)
 
