@@ -57,7 +57,7 @@ def run_row(out_dir, state_run, axes):
         status = "pass" if exit_status == 0 else "bound_failed"
     row = {"id": state_run["id"], "scenario": os.path.basename(state_run["scenario"]),
            **{a: state_run["axes"].get(a) for a in axes},
-           "seed": state_run["seed"] if state_run["seed"] is not None else (metrics or {}).get("seed"),
+           "seed": (metrics or {}).get("seed") if state_run["seed"] is None else state_run["seed"],
            "exit_status": exit_status, "status": status,
            "state_hash": (metrics or {}).get("state_hash"), "wall_s": record.get("wall_s"),
            "failed_bounds": "; ".join(bounds), "command": state_run["line"]}

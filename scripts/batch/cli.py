@@ -101,7 +101,8 @@ def finish(out_dir, state, baseline_dir):
 
 
 def print_outcome(out_dir, rows, aggregate_failures, regressions):
-    counts = {s: sum(1 for r in rows if r["status"] == s) for s in ("pass", "bound_failed", "failed")}
+    counts = {s: sum(1 for r in rows if r["status"] == s)
+              for s in ("pass", "bound_failed", "failed")}
     for row in rows:
         if row["status"] != "pass":
             why = row["failed_bounds"] or f"exit status {row['exit_status']}"
@@ -143,9 +144,9 @@ def run_sweep(args):
           f"({len(runs) - len(pending)} finished), engine {sweep.engine}, {job_count} jobs x "
           f"{threads} threads, into {out_dir}")
     if sweep.engine == "slurm":
-        job_id = engine_slurm.run(out_dir, pending, sweep.name, threads,
-                                  args.max_parallel or sweep.slurm_max_parallel or job_count, sweep.slurm_partition, root,
-                                  wait=not args.no_wait)
+        max_parallel = args.max_parallel or sweep.slurm_max_parallel or job_count
+        job_id = engine_slurm.run(out_dir, pending, sweep.name, threads, max_parallel,
+                                  sweep.slurm_partition, root, wait=not args.no_wait)
         if args.no_wait:
             print(f"submitted: {job_id}; aggregate with scripts/sweep --collect {out_dir}")
             return EXIT_OK

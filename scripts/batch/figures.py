@@ -49,7 +49,8 @@ WALL_TIME_COLUMNS = ("wall_s",) + tuple(f.key for f in HEADLINE if f.key.startsw
 
 def lookup(metrics, timings, key):
     """The figure's value as a float, or None when the run does not have it."""
-    source, path = (timings, key[len("timings."):]) if key.startswith("timings.") else (metrics, key)
+    in_timings = key.startswith("timings.")
+    source, path = (timings, key[len("timings."):]) if in_timings else (metrics, key)
     value = source
     for part in path.split("."):
         if not isinstance(value, dict) or part not in value:

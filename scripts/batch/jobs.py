@@ -67,6 +67,10 @@ def prepare(sweep, runs, jointsim, out_dir, threads):
     os.makedirs(os.path.join(out_dir, "runs"), exist_ok=True)
     os.makedirs(os.path.join(out_dir, "logs"), exist_ok=True)
     ingest_joblog(out_dir)
+    # Recorded; a stale joblog would otherwise be read against the new job list.
+    if os.path.exists(os.path.join(out_dir, "joblog.tsv")):
+        os.replace(os.path.join(out_dir, "joblog.tsv"),
+                   os.path.join(out_dir, "logs", "joblog.previous.tsv"))
     state = sweep_state(sweep, runs, jointsim, out_dir, threads)
     atomic.write_json(os.path.join(out_dir, "sweep.json"), state)
     pending = [(r, s) for r, s in zip(runs, state["runs"]) if not is_finished(out_dir, r)]
@@ -75,8 +79,10 @@ def prepare(sweep, runs, jointsim, out_dir, threads):
         shutil.rmtree(directory, ignore_errors=True)  # no stale outputs of an earlier run
         os.makedirs(directory)
         atomic.write_json(os.path.join(directory, "params.json"), params_of(run))
-    atomic.write_text(os.path.join(out_dir, "jobs.txt"), "".join(s["line"] + "\n" for _, s in pending))
-    atomic.write_text(os.path.join(out_dir, "job_ids.txt"), "".join(r.id + "\n" for r, _ in pending))
+    atomic.write_text(os.path.join(out_dir, "jobs.txt"),
+                      "".join(s["line"] + "\n" for _, s in pending))
+    atomic.write_text(os.path.join(out_dir, "job_ids.txt"),
+                      "".join(r.id + "\n" for r, _ in pending))
     return [s for _, s in pending]
 
 

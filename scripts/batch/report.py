@@ -25,6 +25,10 @@ def sort_key(value):
     return (0, float(value), "") if isinstance(value, (int, float)) else (1, 0.0, str(value))
 
 
+def nan_if_none(value):
+    return float("nan") if value is None else value
+
+
 def plot_axis(out_dir, summary, axes, axis):
     import matplotlib
     matplotlib.use("Agg")
@@ -39,7 +43,8 @@ def plot_axis(out_dir, summary, axes, axis):
     lines = {}
     for point in summary:
         label = ", ".join(f"{o.rsplit('.', 1)[-1]}={point[o]}" for o in others)
-        label = f"{point['scenario']} {label}".strip() if len({p['scenario'] for p in summary}) > 1 else label
+        if len({p["scenario"] for p in summary}) > 1:
+            label = f"{point['scenario']} {label}".strip()
         lines.setdefault(label, []).append(point)
     for index, figure in enumerate(plotted):
         ax = grid[index // COLUMNS_PER_ROW][index % COLUMNS_PER_ROW]
@@ -49,10 +54,9 @@ def plot_axis(out_dir, summary, axes, axis):
             mean = [p[f"{figure.key}.mean"] for p in points]
             if all(m is None for m in mean):
                 continue
-            nan = float("nan")
-            low = [nan if p[f"{figure.key}.ci95_low"] is None else p[f"{figure.key}.ci95_low"] for p in points]
-            high = [nan if p[f"{figure.key}.ci95_high"] is None else p[f"{figure.key}.ci95_high"] for p in points]
-            mean = [nan if m is None else m for m in mean]
+            low = [nan_if_none(p[f"{figure.key}.ci95_low"]) for p in points]
+            high = [nan_if_none(p[f"{figure.key}.ci95_high"]) for p in points]
+            mean = [nan_if_none(m) for m in mean]
             (line,) = ax.plot(x, mean, marker="o", label=label or None)
             ax.fill_between(x, low, high, color=line.get_color(), alpha=0.2)
         ax.set_title(figure.label, fontsize=9)
@@ -125,7 +129,8 @@ def problems_section(rows, aggregate_failures, regressions):
     if aggregate_failures:
         parts.append("<h2>Failed aggregate bounds</h2>" + table(
             ["point", "figure", "bound", "limit", "value"],
-            [[esc(a), esc(b), esc(c), number(d), number(e)] for a, b, c, d, e in aggregate_failures]))
+            [[esc(a), esc(b), esc(c), number(d), number(e)]
+             for a, b, c, d, e in aggregate_failures]))
     failed = [[esc(r["id"]), esc(r["exit_status"]), f"<code>{esc(r['command'])}</code>"]
               for r in rows if r["status"] == "failed"]
     if failed:
@@ -159,7 +164,8 @@ def write(out_dir, state, rows, summary, aggregate_failures, regressions, compar
     body.append(problems_section(rows, aggregate_failures, regressions))
     body.append(baseline_section(comparison))
     body.append("<h2>Grid points (mean [95 % CI])</h2>" + points_table(summary, axes))
-    body += [f'<h2>Against {esc(a)}</h2><img src="{axis_png_name(a)}" alt="{esc(a)}">' for a in axes]
+    body += [f'<h2>Against {esc(a)}</h2><img src="{axis_png_name(a)}" alt="{esc(a)}">'
+             for a in axes]
     style = ("body{font-family:sans-serif;margin:2em} table{border-collapse:collapse}"
              "td,th{border:1px solid #ccc;padding:2px 6px;font-size:13px} img{max-width:100%}")
     atomic.write_text(os.path.join(out_dir, "report.html"),
