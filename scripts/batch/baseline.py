@@ -1,6 +1,6 @@
 """A sweep against a previous one's runs.csv, run by run (matched by id).
 
-"identical" when the state hashes match; else the change of every deterministic headline
+"identical" when the state hashes and every figure match; else the change of every deterministic headline
 figure, and a regression when a figure moved beyond its tolerance in its bad direction.
 """
 
@@ -35,6 +35,11 @@ def as_float(text):
         return None
 
 
+def same(before, after):
+    """state_hash covers the vehicles only: perception figures can change without it."""
+    return before == after or (before is None and after is None)
+
+
 def is_regression(figure, old, new, tolerance):
     if old is None or new is None or not figure.better:
         return False
@@ -50,7 +55,8 @@ def compare(rows, baseline_rows, tolerance):
         if old is None:
             table.append({"id": row["id"], "verdict": "new"})
             continue
-        if row["state_hash"] and row["state_hash"] == old.get("state_hash"):
+        if row["state_hash"] and row["state_hash"] == old.get("state_hash") and all(
+                same(as_float(old.get(f.key)), row[f.key]) for f in figures.DETERMINISTIC):
             table.append({"id": row["id"], "verdict": "identical"})
             continue
         entry = {"id": row["id"], "verdict": "changed"}
