@@ -23,18 +23,16 @@ struct Grid {
   }
 };
 
-// Counting sort of the points into cells (x fastest, then y, then z), coordinates copied into
-// cell order; the neighbour offsets whose cells can hold points within eps.
-Grid BuildGrid(const Points3f& points, const DbscanConfig& config, DbscanWorkspace& ws) {
-  Grid grid;
+// The grid's cell size and extent over the points: cells of slightly below eps / sqrt(d), so
+// that float rounding never separates a cell's points by more than eps, doubled while the grid
+// would have more than max_grid_cells cells. Returns the cell size (m).
+double SizeGrid(const Points3f& points, const DbscanConfig& config, Grid& grid) {
   Eigen::Vector3f lo = points[0], hi = points[0];
   for (const Eigen::Vector3f& p : points) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
   if (!config.use_z) lo.z() = hi.z() = 0.0f;
-  // Slightly below eps / sqrt(d), so that float rounding never separates a cell's points by
-  // more than eps.
   const double dims = config.use_z ? 3.0 : 2.0;
   double cell = config.eps_m / std::sqrt(dims) * (1.0 - 1e-4);
   const auto cells_for = [&](double c) {
@@ -52,7 +50,13 @@ Grid BuildGrid(const Points3f& points, const DbscanConfig& config, DbscanWorkspa
   grid.nx = static_cast<int>((hi.x() - lo.x()) / cell) + 1;
   grid.ny = static_cast<int>((hi.y() - lo.y()) / cell) + 1;
   grid.nz = static_cast<int>((hi.z() - lo.z()) / cell) + 1;
+  return cell;
+}
 
+// Counting sort of the points into cells (x fastest, then y, then z), coordinates copied into
+// cell order.
+void SortIntoCells(const Points3f& points, const DbscanConfig& config, const Grid& grid,
+                   DbscanWorkspace& ws) {
   const size_t n = points.size();
   const size_t cells =
       static_cast<size_t>(grid.nx) * static_cast<size_t>(grid.ny) * static_cast<size_t>(grid.nz);
@@ -81,8 +85,10 @@ Grid BuildGrid(const Points3f& points, const DbscanConfig& config, DbscanWorkspa
     ws.ys[k] = points[i].y();
     ws.zs[k] = config.use_z ? points[i].z() : 0.0f;
   }
+}
 
-  // Offsets to every cell whose nearest point can be within eps (with a margin for rounding).
+// Offsets to every cell whose nearest point can be within eps (with a margin for rounding).
+void NeighbourOffsets(const DbscanConfig& config, double cell, DbscanWorkspace& ws) {
   const int reach = static_cast<int>(std::ceil(config.eps_m / cell));
   const int reach_z = config.use_z ? reach : 0;
   const double limit2 = config.eps_m * config.eps_m * (1.0 + 1e-3);
@@ -97,6 +103,13 @@ Grid BuildGrid(const Points3f& points, const DbscanConfig& config, DbscanWorkspa
       }
     }
   }
+}
+
+Grid BuildGrid(const Points3f& points, const DbscanConfig& config, DbscanWorkspace& ws) {
+  Grid grid;
+  const double cell = SizeGrid(points, config, grid);
+  SortIntoCells(points, config, grid, ws);
+  NeighbourOffsets(config, cell, ws);
   return grid;
 }
 

@@ -60,7 +60,9 @@ std::filesystem::path VehicleMeshPath(const std::string& model_name) {
   return AssetDirectory() / "vehicles" / (model_name + ".obj");
 }
 
-VehicleMesh LoadVehicleMesh(const std::filesystem::path& path) {
+namespace {
+
+tinyobj::ObjReader ReadObj(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) Fail(path, "no such file");
   tinyobj::ObjReaderConfig config;
@@ -70,6 +72,69 @@ VehicleMesh LoadVehicleMesh(const std::filesystem::path& path) {
   if (!reader.ParseFromFile(path.string(), config)) {
     Fail(path, "cannot parse OBJ: " + (reader.Error().empty() ? "unknown error" : reader.Error()));
   }
+  return reader;
+}
+
+// One OBJ object's faces as triangles of vertex indices, checked.
+std::vector<std::array<uint32_t, 3>> ObjectTriangles(const std::filesystem::path& path,
+                                                     const tinyobj::shape_t& shape,
+                                                     uint32_t vertex_count) {
+  const auto& indices = shape.mesh.indices;
+  std::vector<std::array<uint32_t, 3>> triangles;
+  for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+    if (shape.mesh.num_face_vertices[f] != 3)
+      Fail(path, "object '" + shape.name + "': not triangles");
+    std::array<uint32_t, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      const int v = indices[3 * f + static_cast<size_t>(k)].vertex_index;
+      if (v < 0 || static_cast<uint32_t>(v) >= vertex_count) {
+        Fail(path, "object '" + shape.name + "': vertex index out of range");
+      }
+      t[static_cast<size_t>(k)] = static_cast<uint32_t>(v);
+    }
+    triangles.push_back(t);
+  }
+  if (!IsClosed(triangles)) {
+    Fail(path, "object '" + shape.name + "' is not a closed, consistently oriented surface");
+  }
+  return triangles;
+}
+
+// The extents a vehicle's dimensions come from.
+struct MeshExtents {
+  Extent all, no_mirrors, front_wheels, rear_wheels;
+  bool has_body = false;
+};
+
+// The model's dimensions from its extents, to the micrometre (the files' precision: float
+// parsing noise does not reach the table).
+void SetDimensions(const std::filesystem::path& path, const MeshExtents& e, VehicleMesh& mesh) {
+  if (!e.has_body) Fail(path, "no object named 'body'");
+  if (!std::isfinite(e.front_wheels.lo.x()) || !std::isfinite(e.rear_wheels.lo.x())) {
+    Fail(path, "needs wheel_front_* and wheel_rear_* objects");
+  }
+  const Eigen::Vector3d size = e.no_mirrors.hi - e.no_mirrors.lo;
+  const Eigen::Vector3d centre = e.no_mirrors.centre();
+  if (std::abs(centre.x()) > kPlacementToleranceM || std::abs(centre.y()) > kPlacementToleranceM ||
+      std::abs(e.no_mirrors.lo.z()) > kPlacementToleranceM) {
+    std::ostringstream msg;
+    msg << "not in the body frame: footprint centre (" << centre.x() << ", " << centre.y()
+        << ") and lowest point z = " << e.no_mirrors.lo.z() << ", want (0, 0) and 0";
+    Fail(path, msg.str());
+  }
+  const auto micrometres = [](double m) { return std::round(m * 1e6) / 1e6; };
+  mesh.length_m = micrometres(size.x());
+  mesh.width_m = micrometres(size.y());
+  mesh.height_m = micrometres(e.no_mirrors.hi.z());
+  mesh.width_with_mirrors_m = micrometres(e.all.hi.y() - e.all.lo.y());
+  mesh.wheelbase_m = micrometres(e.front_wheels.centre().x() - e.rear_wheels.centre().x());
+  if (!(mesh.wheelbase_m > 0.0)) Fail(path, "front wheels are not ahead of the rear wheels");
+}
+
+}  // namespace
+
+VehicleMesh LoadVehicleMesh(const std::filesystem::path& path) {
+  const tinyobj::ObjReader reader = ReadObj(path);
   const std::vector<float>& xyz = reader.GetAttrib().vertices;
   const auto vertex_count = static_cast<uint32_t>(xyz.size() / 3);
   VehicleMesh mesh;
@@ -80,62 +145,23 @@ VehicleMesh LoadVehicleMesh(const std::filesystem::path& path) {
     if (!p.allFinite()) Fail(path, "vertex " + std::to_string(i + 1) + " is not finite");
     mesh.vertices.push_back(p);
   }
-
-  Extent all, no_mirrors, front_wheels, rear_wheels;
-  bool has_body = false;
+  MeshExtents e;
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-    const auto& indices = shape.mesh.indices;
-    if (indices.empty()) continue;
-    std::vector<std::array<uint32_t, 3>> triangles;
-    for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
-      if (shape.mesh.num_face_vertices[f] != 3)
-        Fail(path, "object '" + shape.name + "': not triangles");
-      std::array<uint32_t, 3> t{};
-      for (int k = 0; k < 3; ++k) {
-        const int v = indices[3 * f + static_cast<size_t>(k)].vertex_index;
-        if (v < 0 || static_cast<uint32_t>(v) >= vertex_count) {
-          Fail(path, "object '" + shape.name + "': vertex index out of range");
-        }
-        t[static_cast<size_t>(k)] = static_cast<uint32_t>(v);
-      }
-      triangles.push_back(t);
-    }
-    if (!IsClosed(triangles)) {
-      Fail(path, "object '" + shape.name + "' is not a closed, consistently oriented surface");
-    }
+    if (shape.mesh.indices.empty()) continue;
+    const auto triangles = ObjectTriangles(path, shape, vertex_count);
     const bool mirror = StartsWith(shape.name, "mirror");
-    has_body = has_body || shape.name == "body";
+    e.has_body = e.has_body || shape.name == "body";
     for (const auto& t : triangles) {
       for (const uint32_t v : t) {
-        all.Add(mesh.vertices[v]);
-        if (!mirror) no_mirrors.Add(mesh.vertices[v]);
-        if (StartsWith(shape.name, "wheel_front")) front_wheels.Add(mesh.vertices[v]);
-        if (StartsWith(shape.name, "wheel_rear")) rear_wheels.Add(mesh.vertices[v]);
+        e.all.Add(mesh.vertices[v]);
+        if (!mirror) e.no_mirrors.Add(mesh.vertices[v]);
+        if (StartsWith(shape.name, "wheel_front")) e.front_wheels.Add(mesh.vertices[v]);
+        if (StartsWith(shape.name, "wheel_rear")) e.rear_wheels.Add(mesh.vertices[v]);
       }
     }
     mesh.triangles.insert(mesh.triangles.end(), triangles.begin(), triangles.end());
   }
-  if (!has_body) Fail(path, "no object named 'body'");
-  if (!std::isfinite(front_wheels.lo.x()) || !std::isfinite(rear_wheels.lo.x())) {
-    Fail(path, "needs wheel_front_* and wheel_rear_* objects");
-  }
-  const Eigen::Vector3d size = no_mirrors.hi - no_mirrors.lo;
-  const Eigen::Vector3d centre = no_mirrors.centre();
-  if (std::abs(centre.x()) > kPlacementToleranceM || std::abs(centre.y()) > kPlacementToleranceM ||
-      std::abs(no_mirrors.lo.z()) > kPlacementToleranceM) {
-    std::ostringstream msg;
-    msg << "not in the body frame: footprint centre (" << centre.x() << ", " << centre.y()
-        << ") and lowest point z = " << no_mirrors.lo.z() << ", want (0, 0) and 0";
-    Fail(path, msg.str());
-  }
-  // To the micrometre, the files' precision: float parsing noise does not reach the table.
-  const auto micrometres = [](double m) { return std::round(m * 1e6) / 1e6; };
-  mesh.length_m = micrometres(size.x());
-  mesh.width_m = micrometres(size.y());
-  mesh.height_m = micrometres(no_mirrors.hi.z());
-  mesh.width_with_mirrors_m = micrometres(all.hi.y() - all.lo.y());
-  mesh.wheelbase_m = micrometres(front_wheels.centre().x() - rear_wheels.centre().x());
-  if (!(mesh.wheelbase_m > 0.0)) Fail(path, "front wheels are not ahead of the rear wheels");
+  SetDimensions(path, e, mesh);
   return mesh;
 }
 
