@@ -91,7 +91,7 @@ void World::SpawnActors() {
   }
   // The ego first (id 0), then the scripted actors, then the NPCs on the shuffled slots that
   // keep spawn_gap_m from all of them.
-  const bool planner = ego.driver == "planner";
+  const bool planner = ego.driver == EgoDriver::kPlanner;
   const VehicleModel* ego_model = FindVehicleModel(ego.model);
   AddVehicle(ActorRole::kEgo, ego_model, ego_slot.lane_id, ego_slot.s_m, ego.initial_speed_mps,
              ego.speed_factor, planner, false);
@@ -154,11 +154,12 @@ std::vector<SpawnSlot> World::SpawnScriptedActors() {
                                 "the ego's route is not on a road lane " +
                                     std::to_string(a.ahead_of_ego_m) + " m ahead");
       }
-      if (a.side != "none") {
-        const int beside = traffic_.NeighbourLane(lane, a.side == "left" ? 1 : -1);
+      if (a.side != LaneSide::kNone) {
+        const int beside = traffic_.NeighbourLane(lane, a.side == LaneSide::kLeft ? 1 : -1);
         if (beside < 0) {
           throw MakeScenarioError(scenario_, key + ".side",
-                                  "lane " + std::to_string(lane) + " has no lane to its " + a.side);
+                                  "lane " + std::to_string(lane) + " has no lane to its " +
+                                      std::string(NameOf(a.side)));
         }
         const auto& line = town_.lanes[static_cast<size_t>(lane)].centre;
         s = town_.lanes[static_cast<size_t>(beside)].centre.Project(line.PointAt(s)).s_m;
@@ -184,12 +185,18 @@ void World::ApplyEvents(double t_s) {
   for (; next_event_ < events.size() && events[next_event_].at_s <= t_s + 1e-9; ++next_event_) {
     const EventConfig& e = events[next_event_];
     const int id = actor_ids_.at(e.actor);
-    if (e.action == "set_speed") {
-      traffic_.SetSpeedScript(id, {e.speed_mps, e.accel_mps2, e.decel_mps2});
-    } else if (e.action == "brake") {
-      traffic_.SetSpeedScript(id, {0.0, e.accel_mps2, e.decel_mps2});
-    } else if (!traffic_.StartLaneChange(id, e.side == "left" ? 1 : -1, e.duration_s)) {
-      ++events_failed_;  // no lane beside the actor at that moment
+    switch (e.action) {
+      case EventAction::kSetSpeed:
+        traffic_.SetSpeedScript(id, {e.speed_mps, e.accel_mps2, e.decel_mps2});
+        break;
+      case EventAction::kBrake:
+        traffic_.SetSpeedScript(id, {0.0, e.accel_mps2, e.decel_mps2});
+        break;
+      case EventAction::kChangeLane:
+        if (!traffic_.StartLaneChange(id, e.side == LaneSide::kLeft ? 1 : -1, e.duration_s)) {
+          ++events_failed_;  // no lane beside the actor at that moment
+        }
+        break;
     }
   }
 }
@@ -204,17 +211,12 @@ void World::ReadPhysics() {
 }
 
 const char* EgoCaseName(EgoCase c) {
-  switch (c) {
-    case EgoCase::kFree:
-      return "free";
-    case EgoCase::kObstacle:
-      return "obstacle";
-    case EgoCase::kFollowing:
-      return "following";
-    case EgoCase::kStop:
-      return "stop";
-  }
-  return "?";
+  static constexpr std::array<EnumName<EgoCase>, kEgoCaseCount> kNames = {
+      {{EgoCase::kFree, "free"},
+       {EgoCase::kObstacle, "obstacle"},
+       {EgoCase::kFollowing, "following"},
+       {EgoCase::kStop, "stop"}}};
+  return EnumNameOf(kNames, c).data();  // the names are literals: NUL-terminated
 }
 
 int World::ego_lane() const {

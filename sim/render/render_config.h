@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario/enum_names.h"
+
 namespace jointsim::sim {
 
 enum class RenderView : uint8_t {
@@ -13,14 +15,19 @@ enum class RenderView : uint8_t {
   kChase,  ///< perspective camera behind and above the ego
 };
 /// "bev", "chase": the name in `render.views` and in the frame files.
+inline constexpr std::array<EnumName<RenderView>, 2> kRenderViewNames = {
+    {{RenderView::kBev, "bev"}, {RenderView::kChase, "chase"}}};
 constexpr const char* RenderViewName(RenderView view) {
-  return view == RenderView::kBev ? "bev" : "chase";
+  return EnumNameOf(kRenderViewNames, view).data();  // literals: NUL-terminated
 }
 
 enum class PointColouring : uint8_t {
   kHeight,  ///< by height above the ground (a blue-to-red ramp)
   kLabel,   ///< by the semantic class the ray hit (ground truth)
 };
+/// The names in `render.points`.
+inline constexpr std::array<EnumName<PointColouring>, 2> kPointColouringNames = {
+    {{PointColouring::kHeight, "height"}, {PointColouring::kLabel, "label"}}};
 
 /// Bird's-eye view: ego frame x forward is up in the image, y left is left.
 struct BevViewConfig {

@@ -14,9 +14,60 @@
 #include "planning/planner_config.h"
 #include "sim/lidar/lidar_config.h"
 #include "sim/render/render_config.h"
+#include "sim/scenario/enum_names.h"
 #include "sim/town/town.h"
 
 namespace jointsim::sim {
+
+// The scenario's choices, parsed to these enums at load; each table gives the YAML names.
+
+enum class EgoDriver : uint8_t {
+  kPlanner,  ///< the paper's local planner + PID
+  kIdm,      ///< the NPCs' Intelligent Driver Model on the ego's lanes
+};
+inline constexpr std::array<EnumName<EgoDriver>, 2> kEgoDriverNames = {
+    {{EgoDriver::kPlanner, "planner"}, {EgoDriver::kIdm, "idm"}}};
+
+enum class PerceptionSource : uint8_t {
+  kGroundTruth,  ///< every vehicle within sensing_range_m
+  kLidar,        ///< the confirmed tracks of the perception pipeline on the lidar cloud
+};
+inline constexpr std::array<EnumName<PerceptionSource>, 2> kPerceptionSourceNames = {
+    {{PerceptionSource::kGroundTruth, "ground_truth"}, {PerceptionSource::kLidar, "lidar"}}};
+
+enum class EventAction : uint8_t {
+  kSetSpeed,    ///< a new target speed
+  kBrake,       ///< to a stop
+  kChangeLane,  ///< to the lane beside
+};
+inline constexpr std::array<EnumName<EventAction>, 3> kEventActionNames = {
+    {{EventAction::kSetSpeed, "set_speed"},
+     {EventAction::kBrake, "brake"},
+     {EventAction::kChangeLane, "change_lane"}}};
+
+/// A lane beside another, seen in its direction of travel.
+enum class LaneSide : uint8_t { kNone, kLeft, kRight };
+inline constexpr std::array<EnumName<LaneSide>, 3> kLaneSideNames = {
+    {{LaneSide::kNone, "none"}, {LaneSide::kLeft, "left"}, {LaneSide::kRight, "right"}}};
+/// A lane change goes somewhere: the sides without "none".
+inline constexpr std::array<EnumName<LaneSide>, 2> kLaneChangeSideNames = {
+    {{LaneSide::kLeft, "left"}, {LaneSide::kRight, "right"}}};
+
+constexpr std::string_view NameOf(EgoDriver value) { return EnumNameOf(kEgoDriverNames, value); }
+constexpr std::string_view NameOf(PerceptionSource value) {
+  return EnumNameOf(kPerceptionSourceNames, value);
+}
+constexpr std::string_view NameOf(EventAction value) {
+  return EnumNameOf(kEventActionNames, value);
+}
+constexpr std::string_view NameOf(LaneSide value) { return EnumNameOf(kLaneSideNames, value); }
+
+/// nlohmann::json writes the driver by its name (metrics.json's "ego.driver"), found by ADL;
+/// a template so that this header needs no JSON include.
+template <typename Json>
+void to_json(Json& json, EgoDriver value) {
+  json = std::string(NameOf(value));
+}
 
 /// Intelligent Driver Model parameters (Treiber et al. 2000).
 struct IdmConfig {
@@ -39,9 +90,9 @@ struct TrafficConfig {
 
 struct EgoConfig {
   std::string model = "sedan";
-  std::string driver = "planner";  ///< planner (the paper's local planner + PID) or idm
-  int spawn_lane = -1;             ///< road lane id; -1: chosen from the seed
-  double spawn_s_m = -1.0;         ///< arc length on that lane; -1: chosen (middle of the lane)
+  EgoDriver driver = EgoDriver::kPlanner;
+  int spawn_lane = -1;      ///< road lane id; -1: chosen from the seed
+  double spawn_s_m = -1.0;  ///< arc length on that lane; -1: chosen (middle of the lane)
   double initial_speed_mps = 0.0;
   double speed_factor = 1.0;  ///< idm driver: desired speed = factor × posted limit
   /// planner driver: the route's goal. -1: random goals chained for as long as the run lasts.
@@ -53,7 +104,7 @@ struct EgoConfig {
 struct PerceptionConfig {
   /// ground_truth: every vehicle within sensing_range_m; lidar: the confirmed tracks of the
   /// perception pipeline on the lidar cloud (the lidar's parameters are Scenario::lidar).
-  std::string source = "ground_truth";
+  PerceptionSource source = PerceptionSource::kGroundTruth;
   double sensing_range_m = 60.0;  ///< ground truth: vehicles whose centre is this close
   /// lidar: the planner receives the perception output of this many ticks earlier (0: the
   /// current tick's), a deterministic model of the paper's asynchronous nodes.
@@ -68,7 +119,7 @@ struct ActorConfig {
   /// Placed ahead_of_ego_m along the ego's route (centre to centre), on the lane beside the
   /// route's when side is "left"/"right"; or, with lane >= 0, at s_m on that lane.
   double ahead_of_ego_m = -1.0;
-  std::string side = "none";  ///< none, left, right
+  LaneSide side = LaneSide::kNone;
   int lane = -1;
   double s_m = 0.0;
   double speed_mps = 0.0;         ///< initial and held speed until an event changes it
@@ -80,12 +131,12 @@ struct ActorConfig {
 struct EventConfig {
   double at_s = 0.0;
   std::string actor;
-  std::string action;         ///< set_speed, brake, change_lane
-  double speed_mps = 0.0;     ///< set_speed: the new target
-  double accel_mps2 = 1.5;    ///< set_speed: toward a higher speed
-  double decel_mps2 = 3.0;    ///< set_speed / brake: toward a lower speed (brake: to a stop)
-  std::string side = "left";  ///< change_lane
-  double duration_s = 3.0;    ///< change_lane
+  EventAction action = EventAction::kSetSpeed;
+  double speed_mps = 0.0;           ///< set_speed: the new target
+  double accel_mps2 = 1.5;          ///< set_speed: toward a higher speed
+  double decel_mps2 = 3.0;          ///< set_speed / brake: toward a lower speed (brake: to a stop)
+  LaneSide side = LaneSide::kLeft;  ///< change_lane: left or right
+  double duration_s = 3.0;          ///< change_lane
   int line = 0;
 };
 
@@ -125,7 +176,7 @@ struct Scenario {
   /// --save-clouds); otherwise no lidar scene is built at all.
   LidarConfig lidar;
   bool lidar_block = false;  ///< the file (or an override) has a `lidar:` key
-  bool UsesLidar() const { return lidar_block || perception.source == "lidar"; }
+  bool UsesLidar() const { return lidar_block || perception.source == PerceptionSource::kLidar; }
   /// The local planner's parameters (the ego's size and dt are taken from the ego model and
   /// the scenario's dt_s, not from here).
   planning::PlannerConfig planner;

@@ -13,22 +13,11 @@ const std::vector<std::string> kActorKeys = {"name", "model", "ahead_of_ego_m", 
                                              "lane", "s_m",   "speed_mps",      "ignore_junctions"};
 const std::vector<std::string> kEventKeys = {"at_s",       "actor",      "action", "speed_mps",
                                              "accel_mps2", "decel_mps2", "side",   "duration_s"};
-const std::vector<std::string> kActions = {"set_speed", "brake", "change_lane"};
-const std::vector<std::string> kSides = {"none", "left", "right"};
 
 void RequireList(const ReadContext& context, const Field& field) {
   if (!field.value.IsSequence() && !field.value.IsNull()) {
     Fail(context, field, "expected a list of maps, got " + Describe(field.value));
   }
-}
-
-std::string ReadChoice(const ReadContext& context, const Field& f,
-                       const std::vector<std::string>& allowed) {
-  const std::string value = ReadString(context, f);
-  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
-    Fail(context, f, "unknown value '" + value + "' (allowed: " + JoinNames(allowed) + ")");
-  }
-  return value;
 }
 
 double ReadNonNegative(const ReadContext& context, const Field& f) {
@@ -54,7 +43,7 @@ ActorConfig ReadActor(const ReadContext& context, const Field& list, size_t inde
   }
   if (const Field* f = fields.Find("ahead_of_ego_m"))
     actor.ahead_of_ego_m = ReadNonNegative(context, *f);
-  if (const Field* f = fields.Find("side")) actor.side = ReadChoice(context, *f, kSides);
+  if (const Field* f = fields.Find("side")) actor.side = ReadEnum(context, *f, kLaneSideNames);
   if (const Field* f = fields.Find("lane")) {
     actor.lane = ReadInt(context, *f);
     Require(context, *f, actor.lane >= 0, "must be a lane id >= 0");
@@ -86,7 +75,7 @@ EventConfig ReadEvent(const ReadContext& context, const Field& list, size_t inde
   const bool known = std::any_of(actors.begin(), actors.end(),
                                  [&](const ActorConfig& a) { return a.name == event.actor; });
   if (!known) Fail(context, *actor, "no actor named '" + event.actor + "'");
-  event.action = ReadChoice(context, *action, kActions);
+  event.action = ReadEnum(context, *action, kEventActionNames);
   if (const Field* f = fields.Find("speed_mps")) event.speed_mps = ReadNonNegative(context, *f);
   if (const Field* f = fields.Find("accel_mps2")) {
     event.accel_mps2 = ReadDouble(context, *f);
@@ -96,12 +85,13 @@ EventConfig ReadEvent(const ReadContext& context, const Field& list, size_t inde
     event.decel_mps2 = ReadDouble(context, *f);
     Require(context, *f, event.decel_mps2 > 0.0 && event.decel_mps2 <= 10.0, "must be in (0, 10]");
   }
-  if (const Field* f = fields.Find("side")) event.side = ReadChoice(context, *f, {"left", "right"});
+  if (const Field* f = fields.Find("side"))
+    event.side = ReadEnum(context, *f, kLaneChangeSideNames);
   if (const Field* f = fields.Find("duration_s")) {
     event.duration_s = ReadDouble(context, *f);
     Require(context, *f, event.duration_s > 0.0, "must be > 0");
   }
-  if (event.action == "set_speed" && !fields.Find("speed_mps")) {
+  if (event.action == EventAction::kSetSpeed && !fields.Find("speed_mps")) {
     Fail(context, path, node.Mark(), "set_speed needs speed_mps");
   }
   return event;

@@ -266,12 +266,7 @@ void ReadPerception(const ReadContext& context, const Field& field, PerceptionCo
                                 {"source", "sensing_range_m", "latency_ticks", "roi", "voxel",
                                  "ground", "dbscan", "lshape", "classifier", "tracker"});
   if (const Field* f = fields.Find("source")) {
-    perception.source = ReadString(context, *f);
-    const std::vector<std::string> sources = {"ground_truth", "lidar"};
-    if (perception.source != "ground_truth" && perception.source != "lidar") {
-      Fail(context, *f,
-           "unknown source '" + perception.source + "' (allowed: " + JoinNames(sources) + ")");
-    }
+    perception.source = ReadEnum(context, *f, kPerceptionSourceNames, "source");
   }
   if (const Field* f = fields.Find("sensing_range_m")) {
     perception.sensing_range_m = ReadDouble(context, *f);

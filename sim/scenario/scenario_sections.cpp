@@ -17,9 +17,8 @@ const std::vector<std::string> kTrafficKeys = {
 const std::vector<std::string> kIdmKeys = {"time_headway_s", "min_gap_m", "max_accel_mps2",
                                            "comfort_decel_mps2", "exponent"};
 const std::vector<std::string> kEgoKeys = {
-    "model",        "driver",       "spawn_lane", "spawn_s_m", "initial_speed_mps",
-    "speed_factor", "goal_lane",    "goal_s_m"};
-const std::vector<std::string> kEgoDrivers = {"planner", "idm"};
+    "model",        "driver",    "spawn_lane", "spawn_s_m", "initial_speed_mps",
+    "speed_factor", "goal_lane", "goal_s_m"};
 const std::vector<std::string> kOutputKeys = {"dir", "trace"};
 const std::vector<std::string> kBoundKeys = {"min", "max"};
 
@@ -166,11 +165,7 @@ void ReadEgo(const ReadContext& context, const Field& field, EgoConfig& ego) {
     CheckVehicleModel(context, f->path, f->mark, ego.model);
   }
   if (const Field* f = fields.Find("driver")) {
-    ego.driver = ReadString(context, *f);
-    if (!Contains(kEgoDrivers, ego.driver)) {
-      Fail(context, *f,
-           "unknown driver '" + ego.driver + "' (allowed: " + JoinNames(kEgoDrivers) + ")");
-    }
+    ego.driver = ReadEnum(context, *f, kEgoDriverNames, "driver");
   }
   ReadEgoSpawn(context, fields, ego);
   if (const Field* f = fields.Find("initial_speed_mps")) {
@@ -235,7 +230,8 @@ void ReadScenario(const ReadContext& context, const YAML::Node& root, Scenario& 
   if (const Field* f = top.Find("traffic")) ReadTraffic(context, *f, scenario.traffic);
   if (const Field* f = top.Find("ego")) ReadEgo(context, *f, scenario.ego);
   if (const Field* f = top.Find("actors")) ReadActors(context, *f, scenario.actors);
-  if (const Field* f = top.Find("events")) ReadEvents(context, *f, scenario.actors, scenario.events);
+  if (const Field* f = top.Find("events"))
+    ReadEvents(context, *f, scenario.actors, scenario.events);
   if (const Field* f = top.Find("perception")) ReadPerception(context, *f, scenario.perception);
   if (const Field* f = top.Find("lidar")) {
     ReadLidar(context, *f, scenario.lidar);

@@ -79,4 +79,14 @@ bool ReadBool(const ReadContext& context, const Field& field);
 std::string ReadString(const ReadContext& context, const Field& field);
 std::vector<ListItem> ReadStringList(const ReadContext& context, const Field& field);
 
+/// Reads a name from table; anything else fails "unknown NOUN 'X' (allowed: a, b)".
+template <typename Enum, size_t N>
+Enum ReadEnum(const ReadContext& context, const Field& field,
+              const std::array<EnumName<Enum>, N>& table, const std::string& noun = "value") {
+  const std::string name = ReadString(context, field);
+  if (const std::optional<Enum> value = ParseEnum(table, name)) return *value;
+  Fail(context, field,
+       "unknown " + noun + " '" + name + "' (allowed: " + JoinNames(EnumNames(table)) + ")");
+}
+
 }  // namespace jointsim::sim::detail

@@ -13,7 +13,9 @@ namespace jointsim::sim {
 
 World::~World() = default;
 
-bool World::PerceivesWithLidar() const { return scenario_.perception.source == "lidar"; }
+bool World::PerceivesWithLidar() const {
+  return scenario_.perception.source == PerceptionSource::kLidar;
+}
 
 void World::SetUpSensing(int threads) {
   // Without a lidar (no `lidar:` block, ground-truth perception) no Embree scene is built.

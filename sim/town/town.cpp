@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/scenario/enum_names.h"
 #include "sim/town/geometry.h"
 #include "sim/town/presets.h"
 #include "sim/town/road_network.h"
@@ -33,27 +34,17 @@ void AddGround(MeshSet* meshes, Town* town) {
 }  // namespace
 
 const char* SemanticClassName(SemanticClass c) {
-  switch (c) {
-    case SemanticClass::kNone:
-      return "none";
-    case SemanticClass::kGround:
-      return "ground";
-    case SemanticClass::kRoad:
-      return "road";
-    case SemanticClass::kSidewalk:
-      return "sidewalk";
-    case SemanticClass::kBuilding:
-      return "building";
-    case SemanticClass::kFence:
-      return "fence";
-    case SemanticClass::kPole:
-      return "pole";
-    case SemanticClass::kVegetation:
-      return "vegetation";
-    case SemanticClass::kVehicle:
-      return "vehicle";
-  }
-  return "unknown";
+  static constexpr std::array<EnumName<SemanticClass>, 9> kNames = {
+      {{SemanticClass::kNone, "none"},
+       {SemanticClass::kGround, "ground"},
+       {SemanticClass::kRoad, "road"},
+       {SemanticClass::kSidewalk, "sidewalk"},
+       {SemanticClass::kBuilding, "building"},
+       {SemanticClass::kFence, "fence"},
+       {SemanticClass::kPole, "pole"},
+       {SemanticClass::kVegetation, "vegetation"},
+       {SemanticClass::kVehicle, "vehicle"}}};
+  return EnumNameOf(kNames, c).data();  // the names are literals: NUL-terminated
 }
 
 SignalState TrafficLight::StateFor(int incoming_lane_id, double t_s) const {

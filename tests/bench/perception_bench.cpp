@@ -70,7 +70,7 @@ const Frames& TownFrames() {
 const Frames& Town01LidarFrames() {
   static const Frames frames = [] {
     sim::Scenario sc = sim::testing::TrafficScenario("perception_bench", "town01", 50, 7, 15.0);
-    sc.perception.source = "lidar";
+    sc.perception.source = sim::PerceptionSource::kLidar;
     sim::World world(sc, 2);
     Frames f;
     while (!world.done()) {

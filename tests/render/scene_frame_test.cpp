@@ -14,7 +14,7 @@ namespace {
 
 TEST(SceneFrame, ShowsTheTickAsSensedAndPlanned) {
   Scenario sc = testing::TrafficScenario("scene_frame", "town01", 10, 5, 5.0);
-  sc.perception.source = "lidar";
+  sc.perception.source = PerceptionSource::kLidar;
   World world(sc);
   SceneFrame frame;
   for (int k = 0; k < 3; ++k) world.Step();

@@ -124,7 +124,7 @@ TEST_F(ScenarioTest, ReadsEveryField) {
   EXPECT_EQ(s.traffic.idm.comfort_decel_mps2, 2.2);
   EXPECT_EQ(s.traffic.idm.exponent, 3.5);
   EXPECT_EQ(s.ego.model, "suv");
-  EXPECT_EQ(s.ego.driver, "idm");
+  EXPECT_EQ(s.ego.driver, EgoDriver::kIdm);
   EXPECT_EQ(s.ego.spawn_lane, 3);
   EXPECT_EQ(s.ego.spawn_s_m, 40.5);
   EXPECT_EQ(s.ego.initial_speed_mps, 5.5);
@@ -232,7 +232,7 @@ TEST_F(ScenarioTest, MissingFile) {
 TEST_F(ScenarioTest, LidarAndPerceptionKeys) {
   const Scenario plain = Load("name: x\n");
   EXPECT_FALSE(plain.UsesLidar());  // no lidar block, ground truth: no lidar scene at all
-  EXPECT_EQ(plain.perception.source, "ground_truth");
+  EXPECT_EQ(plain.perception.source, PerceptionSource::kGroundTruth);
 
   const Scenario defaults = Load("name: x\nlidar:\n");
   EXPECT_TRUE(defaults.lidar_block);
@@ -264,7 +264,7 @@ lidar:
   intensity_dropoff: {enabled: true, limit: 0.7, zero_intensity_drop: 0.5}
   attenuation_per_m: 0.006
 )yaml");
-  EXPECT_FALSE(s.lidar_block && s.perception.source != "lidar");
+  EXPECT_FALSE(s.lidar_block && s.perception.source != PerceptionSource::kLidar);
   EXPECT_TRUE(s.UsesLidar());
   EXPECT_EQ(s.perception.latency_ticks, 2);
   EXPECT_EQ(s.perception.pipeline.voxel.voxel_size_m, 0.2);
@@ -480,7 +480,7 @@ control:
   lateral: {kp: 2.0}
   max_brake: 0.5
 )");
-  EXPECT_EQ(s.ego.driver, "planner");  // the default
+  EXPECT_EQ(s.ego.driver, EgoDriver::kPlanner);  // the default
   EXPECT_EQ(s.ego.goal_lane, 12);
   EXPECT_EQ(s.ego.goal_s_m, 30.0);
   EXPECT_EQ(s.perception.sensing_range_m, 80.0);

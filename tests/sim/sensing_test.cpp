@@ -25,7 +25,7 @@ Scenario StraightLidarScenario() {
   sc.name = "sensing_test";
   sc.seed = 5;
   sc.town.preset = "straight";
-  sc.perception.source = "lidar";
+  sc.perception.source = PerceptionSource::kLidar;
   return sc;
 }
 
