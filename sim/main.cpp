@@ -44,9 +44,17 @@ int main(int argc, char** argv) {
                   "Write the lidar cloud of these ticks to <out>/clouds/frame_NNNNNN.{pcd,bin}: "
                   "'all' or a comma list of ticks and ranges, e.g. 0,100,200-210");
 
+  bool print_config = false;
+  bool print_reference = false;
   CLI::App* validate = app.add_subcommand("validate", "Check a scenario without running it");
-  validate->add_option("FILE", file, "Scenario YAML file")->required();
+  validate->add_option("FILE", file, "Scenario YAML file (required unless --print-reference)");
   validate->add_option("--set", overrides, "Override a scenario value: key.path=value");
+  validate->add_flag("--print-config", print_config,
+                     "Print the resolved scenario (defaults, file, --set) as YAML that validate "
+                     "and run accept");
+  validate->add_flag("--print-reference", print_reference,
+                     "Print every scenario key with its type, default and range (Markdown: "
+                     "docs/scenario_reference.md)");
 
   try {
     app.parse(argc, argv);
@@ -59,13 +67,23 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
+  if (validate->parsed() && print_reference) {
+    std::fputs(ScenarioReference().c_str(), stdout);
+    return 0;
+  }
+  if (file.empty()) return Fail("validate: FILE is required (or --print-reference)");
+
   try {
     if (run->parsed() && !save_clouds.empty())
       options.save_clouds = ParseTickSelection(save_clouds);
     const Scenario scenario = LoadScenario(file, overrides);
     if (validate->parsed()) {
       ValidateScenario(scenario);
-      std::printf("%s: ok\n", file.c_str());
+      if (print_config) {
+        std::fputs(ScenarioToYaml(scenario).c_str(), stdout);
+      } else {
+        std::printf("%s: ok\n", file.c_str());
+      }
       return 0;
     }
     return RunScenario(scenario, options);

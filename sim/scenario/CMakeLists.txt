@@ -1,5 +1,11 @@
-target_sources(jointsim_sim PRIVATE scenario_modules.cpp scenario_actors.cpp
+target_sources(jointsim_sim PRIVATE
+  scenario_actors.cpp
   scenario_loader.cpp
   scenario_overrides.cpp
   scenario_sections.cpp
+  schema_modules.cpp
+  schema_perception.cpp
+  schema_print.cpp
+  schema_read.cpp
+  schema_scenario.cpp
   yaml_reader.cpp)

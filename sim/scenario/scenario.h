@@ -210,4 +210,11 @@ ScenarioError MakeScenarioError(const Scenario& scenario, const std::string& key
 /// out-of-range values; never returns a half-filled scenario.
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
+/// The resolved scenario (defaults, file and overrides) as YAML that LoadScenario reads back to
+/// the same scenario: `jointsim validate FILE --print-config`.
+std::string ScenarioToYaml(const Scenario& scenario);
+
+/// docs/scenario_reference.md: every key with its type, default, valid values and unit.
+std::string ScenarioReference();
+
 }  // namespace jointsim::sim

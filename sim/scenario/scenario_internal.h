@@ -1,7 +1,7 @@
 #pragma once
 // The two stages of LoadScenario after parsing (private to sim/scenario):
 // `--set key.path=value` overrides applied to the YAML tree (scenario_overrides.cpp), then the
-// tree converted into a checked Scenario, one reader per section (scenario_sections.cpp).
+// tree converted into a checked Scenario by the field lists of schema.h.
 
 #include <yaml-cpp/yaml.h>
 
@@ -32,22 +32,18 @@ void ApplyOverride(YAML::Node root, const Override& override_value);
 /// The origins a ReadContext needs to name overrides in errors.
 std::vector<OverrideOrigin> OverrideOrigins(const std::vector<Override>& overrides);
 
-/// Reads every section of root (a map, overrides applied) into scenario: keys, types and
-/// ranges checked, marks recorded in context.marks.
+/// Reads every section of root (a map, overrides applied) into scenario by the schema
+/// (schema.h): keys, types and ranges checked, marks recorded in context.marks.
 void ReadScenario(const ReadContext& context, const YAML::Node& root, Scenario& scenario);
 
-/// Scripted actors and their events (scenario_actors.cpp); events need the actors read first.
-void ReadActors(const ReadContext& context, const Field& field, std::vector<ActorConfig>& actors);
-void ReadEvents(const ReadContext& context, const Field& field, const std::vector<ActorConfig>& actors,
-                std::vector<EventConfig>& events);
-
-/// The module sections (scenario_modules.cpp).
-void ReadPerception(const ReadContext& context, const Field& field, PerceptionConfig& perception);
-void ReadLidar(const ReadContext& context, const Field& field, LidarConfig& lidar);
-void ReadPlanner(const ReadContext& context, const Field& field, planning::PlannerConfig& planner);
-void ReadControl(const ReadContext& context, const Field& field, control::ControllerConfig& control);
-/// The `render:` section (scenario_render.cpp); a block turns rendering on unless it says
-/// `enabled: false`.
-void ReadRender(const ReadContext& context, const Field& field, RenderConfig& render);
+/// The list-valued top-level keys, read and written on the Scenario (owner) by hand: actors
+/// and events item by item with the ActorSchema and EventSchema lists (scenario_actors.cpp),
+/// expect as a map of metric names (scenario_sections.cpp).
+void ReadActorList(const ReadContext& context, const Field& field, void* scenario);
+void ReadEventList(const ReadContext& context, const Field& field, void* scenario);
+void ReadExpectMap(const ReadContext& context, const Field& field, void* scenario);
+void WriteActorList(YAML::Emitter& out, const void* scenario);
+void WriteEventList(YAML::Emitter& out, const void* scenario);
+void WriteExpectMap(YAML::Emitter& out, const void* scenario);
 
 }  // namespace jointsim::sim::detail

@@ -80,7 +80,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   scenario.source_path = path;
   const detail::ReadContext context{path, detail::OverrideOrigins(parsed), &scenario.marks};
   detail::ReadScenario(context, root, scenario);
-  for (const auto& origin : context.overrides) scenario.override_origins[origin.path] = origin.label;
+  for (const auto& origin : context.overrides)
+    scenario.override_origins[origin.path] = origin.label;
   return scenario;
 }
 

@@ -1,0 +1,240 @@
+// Field lists of the `perception:` section: where the planner's obstacles come from, and the
+// stages of the lidar perception pipeline (perception/*.h), one sub-section each.
+
+#include "sim/scenario/scenario.h"
+#include "sim/scenario/schema.h"
+#include "sim/scenario/yaml_reader.h"
+
+namespace jointsim::sim::schema {
+namespace {
+
+using namespace perception;
+
+constexpr std::array<EnumName<LShapeCriterion>, 2> kLShapeCriterionNames = {
+    {{LShapeCriterion::kVariance, "variance"}, {LShapeCriterion::kCloseness, "closeness"}}};
+
+void CheckRoi(const detail::ReadContext& context, const detail::Field& section,
+              const detail::Fields&, const void* owner) {
+  const auto& r = *static_cast<const RoiConfig*>(owner);
+  if (r.z_min_m >= r.z_max_m) detail::Fail(context, section, "z_min_m must be below z_max_m");
+}
+
+const Schema& RoiSchema() {
+  static const Schema schema = WithCheck(
+      MakeSchema<RoiConfig>(
+          "perception::RoiConfig",
+          {Bool("circular", &RoiConfig::circular,
+                "true: a disc of radius_m around the ego; false: the rectangle below"),
+           Number("radius_m", &RoiConfig::radius_m, Positive(), "disc radius, m (circular only)"),
+           Number("x_min_m", &RoiConfig::x_min_m, In(-500, 0), "rectangle: behind the ego, m"),
+           Number("x_max_m", &RoiConfig::x_max_m, In(0, 500), "rectangle: ahead of the ego, m"),
+           Number("y_half_width_m", &RoiConfig::y_half_width_m, In(0, 500),
+                  "rectangle: to each side, m"),
+           Number("z_min_m", &RoiConfig::z_min_m, In(-10, 10),
+                  "lowest point kept (ego frame), m; below z_max_m"),
+           Number("z_max_m", &RoiConfig::z_max_m, In(-10, 10), "highest point kept (ego frame), m"),
+           Number("ego_half_length_m", &RoiConfig::ego_half_length_m, NonNegative(),
+                  "the ego's own body cut out: half length, m"),
+           Number("ego_half_width_m", &RoiConfig::ego_half_width_m, NonNegative(),
+                  "the ego's own body cut out: half width, m")}),
+      CheckRoi);
+  return schema;
+}
+
+const Schema& VoxelSchema() {
+  static const Schema schema = MakeSchema<VoxelConfig>(
+      "perception::VoxelConfig",
+      {Number("voxel_size_m", &VoxelConfig::voxel_size_m, In(0.01, 5.0), "voxel cube edge, m")});
+  return schema;
+}
+
+const Schema& GroundSchema() {
+  static const Schema schema = MakeSchema<GroundConfig>(
+      "perception::GroundConfig",
+      {Integer("max_iterations", &GroundConfig::max_iterations, In(1, 100000),
+               "RANSAC hypotheses per frame"),
+       Number("inlier_distance_m", &GroundConfig::inlier_distance_m, Positive(),
+              "band around the plane counted as ground, m"),
+       Number("refine_distance_m", &GroundConfig::refine_distance_m, Positive(),
+              "band of the final least-squares fit, m"),
+       Number("max_normal_tilt_deg", &GroundConfig::max_normal_tilt_deg, In(0, 90),
+              "steeper plane hypotheses are not ground, deg"),
+       Number("candidate_max_z_m", &GroundConfig::candidate_max_z_m, In(-10, 10),
+              "only points this low (ego frame) are sampled, m"),
+       Integer("score_sample_size", &GroundConfig::score_sample_size, In(3, 1 << 24),
+               "hypotheses are scored on this many candidate points"),
+       Internal("seed", &GroundConfig::seed, "the scenario's seed")});
+  return schema;
+}
+
+const Schema& DbscanSchema() {
+  static const Schema schema = MakeSchema<DbscanConfig>(
+      "perception::DbscanConfig",
+      {Number("eps_m", &DbscanConfig::eps_m, In(0.01, 10.0), "neighbourhood radius, m"),
+       Integer("min_points", &DbscanConfig::min_points, In(1, 100000),
+               "neighbours within eps_m (the point included) of a core point"),
+       Bool("use_z", &DbscanConfig::use_z, "true: 3-D distance; false: bird's-eye view"),
+       Integer("max_grid_cells", &DbscanConfig::max_grid_cells, In(1, 1 << 26),
+               "grid cells at most (cells grow beyond)")});
+  return schema;
+}
+
+const Schema& LShapeSchema() {
+  using L = LShapeConfig;
+  static const Schema schema = MakeSchema<L>(
+      "perception::LShapeConfig",
+      {Choice("criterion", &L::criterion, kLShapeCriterionNames,
+              "heading score of Zhang et al. 2017: closeness (Alg. 3) or variance (Alg. 4)",
+              "criterion"),
+       Bool("use_convex_hull", &L::use_convex_hull, "score only the points near the hull"),
+       Number("heading_max_z_m", &L::heading_max_z_m, In(-10, 10),
+              "the heading is searched on points at most this high (ego frame), m"),
+       Number("heading_min_depth_m", &L::heading_min_depth_m, NonNegative(),
+              "no points that low: the cluster's lowest this many metres are used, m"),
+       Integer("heading_min_points", &L::heading_min_points, In(0, 1 << 20),
+               "fewer low points than this: all points are used"),
+       Number("hull_band_m", &L::hull_band_m, NonNegative(),
+              "points this far inside the hull count as on it, m"),
+       Number("coarse_step_deg", &L::coarse_step_deg, In(0.01, 45),
+              "heading search over [0, 90) in these steps, deg"),
+       Number("fine_step_deg", &L::fine_step_deg, In(0.001, 45),
+              "then +- one coarse step around the best in these, deg"),
+       Integer("max_scored_points", &L::max_scored_points, In(3, 1 << 20),
+               "more band points are thinned by an even stride"),
+       Number("closeness_d0_m", &L::closeness_d0_m, Positive(), "closeness criterion's d0, m"),
+       Number("refine_band_m", &L::refine_band_m, NonNegative(),
+              "band points this near an edge refine it by least squares (0: off), m"),
+       Number("refine_max_step_deg", &L::refine_max_step_deg, In(0, 45),
+              "the refinement turns the heading at most this far, deg"),
+       Internal("sensor_xy_ego", &L::sensor_xy_ego, "lidar.mount_x_m and lidar.mount_y_m"),
+       Number("min_length_m", &L::min_length_m, NonNegative(),
+              "boxes are completed to at least this length, m"),
+       Number("min_width_m", &L::min_width_m, NonNegative(),
+              "boxes are completed to at least this width, m"),
+       Number("end_on_max_length_m", &L::end_on_max_length_m, NonNegative(),
+              "both sides at most this long: a vehicle seen end-on, m")});
+  return schema;
+}
+
+const Schema& ClassifierSchema() {
+  using C = ClassifierConfig;
+  static const Schema schema = MakeSchema<C>(
+      "perception::ClassifierConfig",
+      {Integer("min_points", &C::min_points, In(0, 1 << 24), "fewest points of a vehicle"),
+       Integer("max_points", &C::max_points, In(1, 1 << 24), "most points of a vehicle"),
+       Number("min_length_m", &C::min_length_m, NonNegative(), "longer side at least, m"),
+       Number("max_length_m", &C::max_length_m, Positive(), "longer side at most, m"),
+       Number("max_width_m", &C::max_width_m, Positive(), "shorter side at most, m"),
+       Number("max_area_m2", &C::max_area_m2, Positive(), "box area at most, m^2"),
+       Number("max_aspect_ratio", &C::max_aspect_ratio, Positive(),
+              "width / length at most, from square_min_length_m up"),
+       Number("square_min_length_m", &C::square_min_length_m, NonNegative(),
+              "length from which max_aspect_ratio applies, m"),
+       Number("max_top_m", &C::max_top_m, In(-10, 10), "cluster top at most (ego z), m"),
+       Number("min_top_m", &C::min_top_m, In(-10, 10), "cluster top at least (ego z), m"),
+       Number("max_bottom_m", &C::max_bottom_m, In(-10, 10), "cluster bottom at most (ego z), m"),
+       Number("long_min_length_m", &C::long_min_length_m, Positive(),
+              "longer clusters must look like a truck, m"),
+       Number("long_max_area_m2", &C::long_max_area_m2, Positive(), "truck: area at most, m^2"),
+       Number("long_min_width_m", &C::long_min_width_m, NonNegative(), "truck: width at least, m"),
+       Number("long_min_top_m", &C::long_min_top_m, In(-10, 10), "truck: top at least, m"),
+       Number("long_max_bottom_m", &C::long_max_bottom_m, In(-10, 10), "truck: bottom at most, m"),
+       Number("wall_min_length_m", &C::wall_min_length_m, Positive(),
+              "wall: a thin cluster at least this long, m"),
+       Number("wall_max_width_m", &C::wall_max_width_m, NonNegative(), "wall: width at most, m"),
+       Number("wall_min_top_m", &C::wall_min_top_m, In(-10, 10), "wall: top at least, m"),
+       Number("occluded_max_bottom_m", &C::occluded_max_bottom_m, In(-10, 10),
+              "seen over a nearer vehicle: bottom at most, m"),
+       Number("occluded_min_width_m", &C::occluded_min_width_m, NonNegative(),
+              "seen over a nearer vehicle: width at least, m"),
+       Number("occluded_min_overlap", &C::occluded_min_overlap, In(0, 1),
+              "share of the azimuth span behind a nearer detection, 1")});
+  return schema;
+}
+
+const Schema& UkfSchema() {
+  static const Schema schema =
+      MakeSchema<UkfConfig>("perception::UkfConfig",
+                            {Number("accel_noise_mps2", &UkfConfig::accel_noise_mps2, Positive(),
+                                    "UKF: std of the longitudinal acceleration, m/s^2"),
+                             Number("yaw_accel_noise_radps2", &UkfConfig::yaw_accel_noise_radps2,
+                                    Positive(), "UKF: std of the yaw acceleration, rad/s^2"),
+                             Number("lambda", &UkfConfig::lambda, InOpenClosed(-5, 100),
+                                    "UKF: sigma-point spread (0 keeps every weight positive), 1")});
+  return schema;
+}
+
+const Schema& TrackerSchema() {
+  using T = TrackerConfig;
+  static const Schema schema = MakeSchema<T>(
+      "perception::TrackerConfig",
+      {Inline("ukf", &T::ukf, UkfSchema()),
+       Number("gate_m", &T::gate_m, Positive(), "max centre distance of an association, m"),
+       Integer("confirm_hits", &T::confirm_hits, In(1, 1000),
+               "hits before a track goes to the planner"),
+       Integer("max_misses_tentative", &T::max_misses_tentative, In(0, 1000),
+               "misses in a row a tentative track survives"),
+       Integer("max_misses_confirmed", &T::max_misses_confirmed, In(0, 1000),
+               "misses in a row a confirmed track survives"),
+       Number("birth_exclusion_m", &T::birth_exclusion_m, NonNegative(),
+              "no new track this close to an existing one, m"),
+       Number("position_std_m", &T::position_std_m, Positive(), "measured box centre std, m"),
+       Number("yaw_std_static_rad", &T::yaw_std_static_rad, Positive(),
+              "box yaw std of a static track, rad"),
+       Number("yaw_std_moving_rad", &T::yaw_std_moving_rad, Positive(),
+              "box yaw std of a moving track, rad"),
+       Number("yaw_std_occluded_rad", &T::yaw_std_occluded_rad, Positive(),
+              "box yaw std of a vehicle seen over another, rad"),
+       Number("max_yaw_innovation_rad", &T::max_yaw_innovation_rad, Positive(),
+              "box yaw further off (mod pi) is not used, rad"),
+       Integer("yaw_reseed_updates", &T::yaw_reseed_updates, In(1, 1000),
+               "... unless this many updates in a row say so: the heading restarts"),
+       Number("reseed_min_length_m", &T::reseed_min_length_m, NonNegative(),
+              "only boxes of clusters this long reseed the heading, m"),
+       Number("moving_speed_mps", &T::moving_speed_mps, NonNegative(),
+              "faster tracks are moving, m/s"),
+       Number("init_speed_std_mps", &T::init_speed_std_mps, Positive(), "speed std at birth, m/s"),
+       Number("init_yaw_std_rad", &T::init_yaw_std_rad, Positive(), "yaw std at birth, rad"),
+       Number("init_yaw_rate_std_radps", &T::init_yaw_rate_std_radps, Positive(),
+              "yaw rate std at birth, rad/s"),
+       Number("max_length_m", &T::max_length_m, Positive(), "track length at most, m"),
+       Number("max_width_m", &T::max_width_m, Positive(), "track width at most, m"),
+       Number("size_gain_grow", &T::size_gain_grow, In(0, 1),
+              "gain toward a larger measured extent, 1"),
+       Number("size_gain_shrink", &T::size_gain_shrink, In(0, 1),
+              "gain toward a smaller measured extent, 1")});
+  return schema;
+}
+
+const Schema& PipelineSchema() {
+  using P = PipelineConfig;
+  static const Schema schema = MakeSchema<P>(
+      "perception::PipelineConfig",
+      {Section("roi", &P::roi, RoiSchema(), "region of interest around the ego"),
+       Section("voxel", &P::voxel, VoxelSchema(), "voxel down-sampling"),
+       Section("ground", &P::ground, GroundSchema(), "RANSAC ground removal"),
+       Section("dbscan", &P::dbscan, DbscanSchema(), "DBSCAN clustering"),
+       Section("lshape", &P::lshape, LShapeSchema(), "L-shape box fitting"),
+       Section("classifier", &P::classifier, ClassifierSchema(), "rule-based classifier"),
+       Section("tracker", &P::tracker, TrackerSchema(), "UKF tracking by detection")});
+  return schema;
+}
+
+}  // namespace
+
+const Schema& PerceptionSchema() {
+  using P = PerceptionConfig;
+  static const Schema schema = MakeSchema<P>(
+      "PerceptionConfig",
+      {Choice("source", &P::source, kPerceptionSourceNames,
+              "the planner's obstacles: ground truth, or lidar perception's confirmed tracks",
+              "source"),
+       Number("sensing_range_m", &P::sensing_range_m, InOpenClosed(0, 500),
+              "ground truth: vehicles whose centre is this close, m"),
+       Integer("latency_ticks", &P::latency_ticks, In(0, 1000),
+               "lidar: the planner gets the perception output of this many ticks earlier"),
+       Inline("pipeline", &P::pipeline, PipelineSchema())});
+  return schema;
+}
+
+}  // namespace jointsim::sim::schema

@@ -1,0 +1,254 @@
+// Field lists of the scenario itself: the top-level keys, town, traffic (IDM), ego, actors,
+// events and output. `actors`, `events` and `expect` are lists read by scenario_actors.cpp and
+// scenario_sections.cpp; everything else is read by its list alone.
+
+#include "sim/scenario/scenario_internal.h"
+#include "sim/scenario/schema.h"
+#include "sim/town/town.h"
+#include "sim/vehicle/vehicle_model.h"
+
+namespace jointsim::sim::schema {
+namespace {
+
+using detail::Fail;
+using detail::Field;
+using detail::Fields;
+using detail::ReadContext;
+
+std::vector<std::string> VehicleModelNames() {
+  std::vector<std::string> names;
+  for (const auto& model : VehicleModels()) names.push_back(model.name);
+  return names;
+}
+
+const Schema& TownSchema() {
+  static const Schema schema = [] {
+    Schema s = MakeSchema<TownConfig>(
+        "TownConfig", {String("preset", &TownConfig::preset, "procedural town preset")
+                           .Known(TownPresetNames, "town preset")
+                           .Example("ring")});
+    s.shorthand_key = "preset";
+    return s;
+  }();
+  return schema;
+}
+
+const Schema& IdmSchema() {
+  using I = IdmConfig;
+  static const Schema schema = MakeSchema<I>(
+      "IdmConfig",
+      {Number("time_headway_s", &I::time_headway_s, Positive(), "T, desired time headway, s"),
+       Number("min_gap_m", &I::min_gap_m, Positive(), "s0, bumper gap at standstill, m"),
+       Number("max_accel_mps2", &I::max_accel_mps2, Positive(), "a, maximum acceleration, m/s^2"),
+       Number("comfort_decel_mps2", &I::comfort_decel_mps2, Positive(),
+              "b, comfortable deceleration, m/s^2"),
+       Number("exponent", &I::exponent, Positive(), "delta, acceleration exponent, 1")});
+  return schema;
+}
+
+void ReadModels(const ReadContext& context, const Field& field, void* owner) {
+  auto& models = static_cast<TrafficConfig*>(owner)->models;
+  const std::vector<detail::ListItem> items = detail::ReadStringList(context, field);
+  if (items.empty()) Fail(context, field, "models must list at least one vehicle model");
+  const std::vector<std::string> known = VehicleModelNames();
+  models.clear();
+  for (const auto& item : items) {
+    if (!FindVehicleModel(item.value)) {
+      Fail(context, field.path, item.mark,
+           "unknown vehicle model '" + item.value + "' (known: " + detail::JoinNames(known) + ")");
+    }
+    models.push_back(item.value);
+  }
+}
+
+void WriteModels(YAML::Emitter& out, const void* owner) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (const auto& model : static_cast<const TrafficConfig*>(owner)->models) out << model;
+  out << YAML::EndSeq;
+}
+
+void CheckSpeedFactorOrder(const ReadContext& context, const Field&, const Fields& fields,
+                           const void* owner) {
+  const auto& traffic = *static_cast<const TrafficConfig*>(owner);
+  const Field* min = fields.Find("speed_factor_min");
+  const Field* max = fields.Find("speed_factor_max");
+  if ((!min && !max) || traffic.speed_factor_min <= traffic.speed_factor_max) return;
+  Fail(context, max ? *max : *min,
+       "speed_factor_min (" + detail::FormatNumber(traffic.speed_factor_min) +
+           ") must be <= speed_factor_max (" + detail::FormatNumber(traffic.speed_factor_max) +
+           ")");
+}
+
+const Schema& TrafficSchema() {
+  using T = TrafficConfig;
+  static const Schema schema = [] {
+    FieldSpec models = Custom(
+        "models", &T::models, "list of vehicle models",
+        "NPC models, drawn uniformly per NPC (a model listed twice is drawn twice as often)");
+    models.read = ReadModels;
+    models.write = WriteModels;
+    Range vehicles = In(0, 1000);
+    vehicles.split = true;
+    return WithCheck(
+        MakeSchema<T>(
+            "TrafficConfig",
+            {Integer("vehicles", &T::vehicles, vehicles, "NPCs, not counting the ego"),
+             std::move(models).Example("[van, truck]"),
+             Number("speed_factor_min", &T::speed_factor_min, InOpenClosed(0, 2),
+                    "desired speed = factor x posted limit, factor uniform from this, 1")
+                 .Example("0.9"),
+             Number("speed_factor_max", &T::speed_factor_max, InOpenClosed(0, 2),
+                    "... to this, 1; at least speed_factor_min"),
+             Number("spawn_gap_m", &T::spawn_gap_m,
+                    AtLeast(8).Text("must be >= 8 (vehicles would overlap: trucks are 7.4 m long)"),
+                    "least centre distance of spawned vehicles on a lane, m"),
+             Section("idm", &T::idm, IdmSchema(), "NPC car following")}),
+        CheckSpeedFactorOrder);
+  }();
+  return schema;
+}
+
+const Schema& EgoSchema() {
+  using E = EgoConfig;
+  static const Schema schema = MakeSchema<E>(
+      "EgoConfig",
+      {String("model", &E::model, "vehicle model").Known(VehicleModelNames, "vehicle model"),
+       Choice("driver", &E::driver, kEgoDriverNames,
+              "planner: the paper's local planner and PID; idm: the NPCs' car following", "driver"),
+       Integer("spawn_lane", &E::spawn_lane,
+               AtLeast(-1).Text("must be a lane id >= 0, or -1 (chosen)"),
+               "road lane id of the start; -1: chosen from the seed"),
+       Number("spawn_s_m", &E::spawn_s_m,
+              NonNegative().OrSentinel(-1).Text("must be >= 0, or -1 (chosen)"),
+              "arc length of the start on that lane, m; -1: its middle"),
+       Number("initial_speed_mps", &E::initial_speed_mps, NonNegative(), "speed at t = 0, m/s"),
+       Number("speed_factor", &E::speed_factor, InOpenClosed(0, 2),
+              "idm driver: desired speed = factor x posted limit, 1"),
+       Integer("goal_lane", &E::goal_lane,
+               AtLeast(-1).Text("must be a lane id >= 0, or -1 (random goals)"),
+               "planner driver: the route's goal lane; -1: random goals chained"),
+       Number("goal_s_m", &E::goal_s_m,
+              NonNegative().OrSentinel(-1).Text("must be >= 0, or -1 (the lane's middle)"),
+              "the goal on goal_lane, m; -1: its middle")});
+  return schema;
+}
+
+const Schema& OutputSchema() {
+  using O = OutputConfig;
+  static const Schema schema =
+      MakeSchema<O>("OutputConfig", {String("dir", &O::dir, "output directory; empty: out/<name>"),
+                                     Bool("trace", &O::trace, "write trace.csv")});
+  return schema;
+}
+
+void CheckName(const ReadContext& context, const Field&, const Fields& fields, const void* owner) {
+  const Field* field = fields.Find("name");
+  if (!field) {
+    Fail(context, "name", YAML::Mark::null_mark(),
+         "is required (it names the run and its output directory)");
+  }
+  const std::string& name = static_cast<const Scenario*>(owner)->name;
+  if (name.empty()) Fail(context, *field, "name must not be empty");
+  detail::Require(context, *field,
+                  name.find('/') == std::string::npos && name != "." && name != "..",
+                  "must be a plain directory name (no '/', not '.' or '..')");
+}
+
+FieldSpec ListField(FieldSpec field, void (*read)(const ReadContext&, const Field&, void*),
+                    void (*write)(YAML::Emitter&, const void*)) {
+  field.read = read;
+  field.write = write;
+  return field;
+}
+
+}  // namespace
+
+const Schema& ActorSchema() {
+  using A = ActorConfig;
+  static const Schema schema = MakeSchema<A>(
+      "ActorConfig",
+      {String("name", &A::name, "required, unique: events name the actor by it"),
+       String("model", &A::model, "vehicle model").Known(VehicleModelNames, "vehicle model"),
+       Number("ahead_of_ego_m", &A::ahead_of_ego_m,
+              NonNegative().OrSentinel(-1).Text("must be >= 0, or -1 (placed by lane)"),
+              "placed this far along the ego's route, m (centre to centre); -1: by lane"),
+       Choice("side", &A::side, kLaneSideNames, "ahead_of_ego_m: on the lane beside the route's"),
+       Integer("lane", &A::lane,
+               AtLeast(-1).Text("must be a lane id >= 0, or -1 (placed ahead of the ego)"),
+               "or placed on this lane id, at s_m"),
+       Number("s_m", &A::s_m, NonNegative(), "lane: arc length, m"),
+       Number("speed_mps", &A::speed_mps, NonNegative(),
+              "initial and held speed until an event changes it, m/s"),
+       Bool("ignore_junctions", &A::ignore_junctions, "drives through junctions without yielding"),
+       Internal("line", &A::line, "the line it was written on")});
+  return schema;
+}
+
+const Schema& EventSchema() {
+  using E = EventConfig;
+  static const Schema schema = MakeSchema<E>(
+      "EventConfig",
+      {Number("at_s", &E::at_s, NonNegative(), "required: when, s"),
+       String("actor", &E::actor, "required: the actor's name"),
+       Choice("action", &E::action, kEventActionNames, "required: what the actor does"),
+       Number("speed_mps", &E::speed_mps, NonNegative(), "set_speed (required): new target, m/s"),
+       Number("accel_mps2", &E::accel_mps2, InOpenClosed(0, 10),
+              "set_speed: toward a higher speed, m/s^2"),
+       Number("decel_mps2", &E::decel_mps2, InOpenClosed(0, 10),
+              "set_speed, brake: toward a lower speed, m/s^2"),
+       Choice("side", &E::side, kLaneChangeSideNames, "change_lane: to this side"),
+       Number("duration_s", &E::duration_s, Positive(), "change_lane: how long it takes, s"),
+       Internal("line", &E::line, "the line it was written on")});
+  return schema;
+}
+
+const Schema& ScenarioSchema() {
+  using S = Scenario;
+  static const Schema schema = [] {
+    Range dt = InOpenClosed(0, 1);
+    dt.split = true;
+    FieldSpec lidar = Section("lidar", &S::lidar, LidarSchema(),
+                              "the lidar; a block turns it on (with ground truth too)");
+    lidar.after_read = [](void* owner) { static_cast<Scenario*>(owner)->lidar_block = true; };
+    lidar.is_printed = [](const void* owner) {
+      return static_cast<const Scenario*>(owner)->UsesLidar();
+    };
+    return WithCheck(
+        MakeSchema<S>(
+            "Scenario",
+            {Internal("source_path", &S::source_path, "the file's path"),
+             String("name", &S::name, "required: names the run and its output directory"),
+             Unsigned("seed", &S::seed, "seeds every random draw"),
+             Number("duration_s", &S::duration_s, NonNegative(), "simulated time, s"),
+             Number("dt_s", &S::dt_s, dt, "the fixed step, s"),
+             Section("town", &S::town, TownSchema(), "the town (`town: NAME` is its preset)"),
+             Section("traffic", &S::traffic, TrafficSchema(), "NPC traffic"),
+             Section("ego", &S::ego, EgoSchema(), "the ego vehicle"),
+             ListField(Custom("actors", &S::actors, "list of actors", "scripted vehicles"),
+                       detail::ReadActorList, detail::WriteActorList)
+                 .Example("[{name: lead, lane: 3, s_m: 10}]"),
+             ListField(
+                 Custom("events", &S::events, "list of events", "changes of the actors' behaviour"),
+                 detail::ReadEventList, detail::WriteEventList)
+                 .Example("[]"),
+             Section("perception", &S::perception, PerceptionSchema(),
+                     "the planner's obstacles and the lidar perception pipeline"),
+             std::move(lidar),
+             Internal("lidar_block", &S::lidar_block, "a `lidar:` key was written"),
+             Section("planner", &S::planner, PlannerSchema(), "the local planner"),
+             Section("control", &S::control, ControlSchema(), "the PID controller"),
+             Section("render", &S::render, RenderSchema(),
+                     "off-screen frames; a block turns them on"),
+             Section("output", &S::output, OutputSchema(), "what is written where"),
+             ListField(Custom("expect", &S::expect, "map of metric: {min, max}",
+                              "bounds on metrics.json keys (dotted paths); exit 1 if broken"),
+                       detail::ReadExpectMap, detail::WriteExpectMap)
+                 .Example("{collisions.total: {max: 0}}"),
+             Internal("marks", &S::marks, "where each key was written"),
+             Internal("override_origins", &S::override_origins, "the --set of each key")}),
+        CheckName);
+  }();
+  return schema;
+}
+
+}  // namespace jointsim::sim::schema
