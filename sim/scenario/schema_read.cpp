@@ -129,7 +129,7 @@ std::string Range::Requirement() const {
     return std::string("must be in ") + (lo_open ? "(" : "[") + FormatBound(lo) + ", " +
            FormatBound(hi) + (hi_open ? ")" : "]");
   }
-  if (lo > -kInf && hi < kInf) return LowerText(*this) + " and " + UpperText(*this).substr(5);
+  if (lo > -kInf && hi < kInf) return LowerText(*this) + " and " + UpperText(*this).substr(8);
   if (lo > -kInf) return LowerText(*this);
   if (hi < kInf) return UpperText(*this);
   return "";

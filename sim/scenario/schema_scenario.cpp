@@ -226,11 +226,11 @@ const Schema& ScenarioSchema() {
              Section("ego", &S::ego, EgoSchema(), "the ego vehicle"),
              ListField(Custom("actors", &S::actors, "list of actors", "scripted vehicles"),
                        detail::ReadActorList, detail::WriteActorList)
-                 .Example("[{name: lead, lane: 3, s_m: 10}]"),
+                 .Example("[{name: a, lane: 3, s_m: 10}]"),
              ListField(
                  Custom("events", &S::events, "list of events", "changes of the actors' behaviour"),
                  detail::ReadEventList, detail::WriteEventList)
-                 .Example("[]"),
+                 .Example("[{at_s: 1, actor: a, action: brake}]"),
              Section("perception", &S::perception, PerceptionSchema(),
                      "the planner's obstacles and the lidar perception pipeline"),
              std::move(lidar),
