@@ -103,11 +103,12 @@ SpawnSlot ScriptedActorSlot(const Scenario& scenario, const Town& town, const Tr
           scenario, key + ".ahead_of_ego_m",
           "the ego's route is not on a road lane " + std::to_string(a.ahead_of_ego_m) + " m ahead");
     }
-    if (a.side != "none") {
-      const int beside = traffic.NeighbourLane(lane, a.side == "left" ? 1 : -1);
+    if (a.side != LaneSide::kNone) {
+      const int beside = traffic.NeighbourLane(lane, a.side == LaneSide::kLeft ? 1 : -1);
       if (beside < 0) {
         throw MakeScenarioError(scenario, key + ".side",
-                                "lane " + std::to_string(lane) + " has no lane to its " + a.side);
+                                "lane " + std::to_string(lane) + " has no lane to its " +
+                                    std::string(NameOf(a.side)));
       }
       const auto& line = town.lanes[static_cast<size_t>(lane)].centre;
       s = town.lanes[static_cast<size_t>(beside)].centre.Project(line.PointAt(s)).s_m;

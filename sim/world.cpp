@@ -1,5 +1,6 @@
 #include "sim/world.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -20,17 +21,12 @@ double MillisecondsSince(Clock::time_point start) {
 }  // namespace
 
 const char* EgoCaseName(EgoCase c) {
-  switch (c) {
-    case EgoCase::kFree:
-      return "free";
-    case EgoCase::kObstacle:
-      return "obstacle";
-    case EgoCase::kFollowing:
-      return "following";
-    case EgoCase::kStop:
-      return "stop";
-  }
-  return "?";
+  static constexpr std::array<EnumName<EgoCase>, kEgoCaseCount> kNames = {
+      {{EgoCase::kFree, "free"},
+       {EgoCase::kObstacle, "obstacle"},
+       {EgoCase::kFollowing, "following"},
+       {EgoCase::kStop, "stop"}}};
+  return EnumNameOf(kNames, c).data();  // the names are literals: NUL-terminated
 }
 
 size_t World::SpawnCapacity(const Town& town, double spawn_gap_m) {
@@ -58,7 +54,7 @@ void World::SpawnActors() {
   // The ego first (id 0), then the scripted actors, then the NPCs on the shuffled slots that
   // keep spawn_gap_m from all of them.
   const EgoConfig& ego = scenario_.ego;
-  const bool planner = ego.driver == "planner";
+  const bool planner = ego.driver == EgoDriver::kPlanner;
   const VehicleModel* ego_model = FindVehicleModel(ego.model);
   AddVehicle(ActorRole::kEgo, ego_model, ego_slot.lane_id, ego_slot.s_m, ego.initial_speed_mps,
              ego.speed_factor, planner, false);
@@ -111,12 +107,18 @@ void World::ApplyEvents(double t_s) {
   for (; next_event_ < events.size() && events[next_event_].at_s <= t_s + 1e-9; ++next_event_) {
     const EventConfig& e = events[next_event_];
     const int id = actor_ids_.at(e.actor);
-    if (e.action == "set_speed") {
-      traffic_.SetSpeedScript(id, {e.speed_mps, e.accel_mps2, e.decel_mps2});
-    } else if (e.action == "brake") {
-      traffic_.SetSpeedScript(id, {0.0, e.accel_mps2, e.decel_mps2});
-    } else if (!traffic_.StartLaneChange(id, e.side == "left" ? 1 : -1, e.duration_s)) {
-      ++events_failed_;  // no lane beside the actor at that moment
+    switch (e.action) {
+      case EventAction::kSetSpeed:
+        traffic_.SetSpeedScript(id, {e.speed_mps, e.accel_mps2, e.decel_mps2});
+        break;
+      case EventAction::kBrake:
+        traffic_.SetSpeedScript(id, {0.0, e.accel_mps2, e.decel_mps2});
+        break;
+      case EventAction::kChangeLane:
+        if (!traffic_.StartLaneChange(id, e.side == LaneSide::kLeft ? 1 : -1, e.duration_s)) {
+          ++events_failed_;  // no lane beside the actor at that moment
+        }
+        break;
     }
   }
 }
@@ -134,7 +136,9 @@ int World::ego_lane() const {
   return planner_ego_ ? planner_ego_->lane() : traffic_.drivers().front().lane_id;
 }
 
-bool World::PerceivesWithLidar() const { return scenario_.perception.source == "lidar"; }
+bool World::PerceivesWithLidar() const {
+  return scenario_.perception.source == PerceptionSource::kLidar;
+}
 
 void World::SetUpSensing(int threads) {
   // Without a lidar (no `lidar:` block, ground-truth perception) no Embree scene is built.

@@ -21,7 +21,7 @@ EgoEvaluationContext EgoEvaluationContextOf(const World& world) {
   context.actors = &world.actors();
   context.planner =
       world.planner_ego() ? world.planner_ego()->planner_config() : world.scenario().planner;
-  context.obstacles_are_actors = world.scenario().perception.source != "lidar";
+  context.obstacles_are_actors = world.scenario().perception.source != PerceptionSource::kLidar;
   context.sensing_range_m = world.scenario().perception.sensing_range_m;
   return context;
 }

@@ -179,7 +179,7 @@ nlohmann::ordered_json RunMetrics::EgoJson(const RunFacts& facts) const {
   const Scenario& sc = *facts.scenario;
   Json ego;
   ego["model"] = sc.ego.model;
-  ego["driver"] = sc.ego.driver;
+  ego["driver"] = std::string(NameOf(sc.ego.driver));
   ego["distance_m"] = ego_distance_m_;
   ego["mean_speed_mps"] =
       ticks_ > 0 ? ego_distance_m_ / (static_cast<double>(ticks_) * sc.dt_s) : 0.0;
