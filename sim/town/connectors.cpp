@@ -61,8 +61,8 @@ void ComputeConflicts(Town* town) {
     const std::vector<int>& ids = junction.connectors;
     for (size_t i = 0; i < ids.size(); ++i) {
       for (size_t j = i + 1; j < ids.size(); ++j) {
-        Lane& a = town->lanes[static_cast<size_t>(ids[i])];
-        Lane& b = town->lanes[static_cast<size_t>(ids[j])];
+        Lane& a = town->lane(ids[i]);
+        Lane& b = town->lane(ids[j]);
         if (!Conflict(a, b)) continue;
         a.conflicts.push_back(b.id);
         b.conflicts.push_back(a.id);
@@ -79,7 +79,7 @@ void AddTrafficLights(const NetworkSpec& spec, const std::vector<RoadLanes>& roa
   int junction_id = 0;
   for (size_t n = 0; n < spec.nodes.size(); ++n) {
     if (!spec.nodes[n].is_junction) continue;
-    Junction& junction = town->junctions[static_cast<size_t>(junction_id++)];
+    Junction& junction = town->junction(junction_id++);
     if (!spec.signalised[n]) continue;
     // One phase per approach, taken counter-clockwise by the approach's bearing from the centre.
     std::vector<std::pair<double, std::vector<int>>> approaches;

@@ -62,8 +62,8 @@ TurnKind ClassifyTurn(const Vector2d& arrive_dir, const Vector2d& leave_dir) {
 }
 
 void AddConnector(int from, int to, TurnKind turn, int junction_id, Town* town) {
-  const Lane& in = town->lanes[static_cast<size_t>(from)];
-  const Lane& out = town->lanes[static_cast<size_t>(to)];
+  const Lane& in = town->lane(from);
+  const Lane& out = town->lane(to);
   const double in_len = in.centre.length();
   const double in_h = in.centre.HeadingAt(in_len, 0.0);
   const double out_h = out.centre.HeadingAt(0.0, 0.0);
@@ -79,8 +79,8 @@ void AddConnector(int from, int to, TurnKind turn, int junction_id, Town* town) 
     lane.speed_limit_mps = std::min(lane.speed_limit_mps, kTurnSpeedLimitMps);
   lane.junction_id = junction_id;
   lane.successors = {to};
-  town->lanes[static_cast<size_t>(from)].successors.push_back(lane.id);
-  town->junctions[static_cast<size_t>(junction_id)].connectors.push_back(lane.id);
+  town->lane(from).successors.push_back(lane.id);
+  town->junction(junction_id).connectors.push_back(lane.id);
   town->lanes.push_back(std::move(lane));
 }
 
@@ -98,8 +98,7 @@ std::vector<std::pair<size_t, size_t>> LanePairs(TurnKind turn, size_t n_in, siz
 
 void ConnectJunction(const std::vector<RoadEnd>& ends, int junction_id, Town* town) {
   for (const RoadEnd& in : ends) {
-    for (int lane : *in.incoming)
-      town->junctions[static_cast<size_t>(junction_id)].incoming_lanes.push_back(lane);
+    for (int lane : *in.incoming) town->junction(junction_id).incoming_lanes.push_back(lane);
     for (const RoadEnd& out : ends) {
       if (&in == &out) continue;  // no U-turns
       const TurnKind turn = ClassifyTurn(in.arrive_dir, -out.arrive_dir);
@@ -110,7 +109,7 @@ void ConnectJunction(const std::vector<RoadEnd>& ends, int junction_id, Town* to
     // A lane whose side has no movement here (a right lane at a left-only corner) would be a
     // dead end; let it take every movement into the matching lane instead.
     for (size_t i = 0; i < in.incoming->size(); ++i) {
-      if (!town->lanes[static_cast<size_t>((*in.incoming)[i])].successors.empty()) continue;
+      if (!town->lane((*in.incoming)[i]).successors.empty()) continue;
       for (const RoadEnd& out : ends) {
         if (&in == &out) continue;
         const TurnKind turn = ClassifyTurn(in.arrive_dir, -out.arrive_dir);
@@ -130,7 +129,7 @@ void ConnectJoint(const std::vector<RoadEnd>& ends, int node, Town* town) {
     const RoadEnd& in = ends[e];
     const RoadEnd& out = ends[1 - e];
     for (size_t k = 0; k < in.incoming->size(); ++k) {
-      town->lanes[static_cast<size_t>((*in.incoming)[k])].successors.push_back((*out.outgoing)[k]);
+      town->lane((*in.incoming)[k]).successors.push_back((*out.outgoing)[k]);
     }
   }
 }
@@ -147,7 +146,7 @@ std::vector<RoadEnd> EndsAt(const NetworkSpec& spec, const std::vector<RoadLanes
       end.at_start = at_start;
       end.incoming = at_start ? &lanes[r].backward : &lanes[r].forward;
       end.outgoing = at_start ? &lanes[r].forward : &lanes[r].backward;
-      const Lane& lane = town.lanes[static_cast<size_t>(end.incoming->front())];
+      const Lane& lane = town.lane(end.incoming->front());
       const double h = lane.centre.HeadingAt(lane.centre.length(), 0.0);
       end.arrive_dir = {std::cos(h), std::sin(h)};
       ends.push_back(end);
@@ -242,8 +241,7 @@ std::vector<RoadLanes> BuildLaneGraph(const NetworkSpec& spec, Town* town) {
     if (lane.successors.empty()) {
       throw std::logic_error("town: lane " + std::to_string(lane.id) + " is a dead end");
     }
-    for (int s : lane.successors)
-      town->lanes[static_cast<size_t>(s)].predecessors.push_back(lane.id);
+    for (int s : lane.successors) town->lane(s).predecessors.push_back(lane.id);
   }
   return road_lanes;
 }

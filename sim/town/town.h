@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cassert>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,8 +38,9 @@ struct Lane {
   core::Polyline centre;            ///< driving direction = increasing arc length
   double speed_limit_mps = 8.33;
   double width_m = 3.5;
-  int road_id = -1;      ///< road lanes: the road they belong to; connectors: -1
-  int junction_id = -1;  ///< connectors: their junction; road lanes: the junction they END at, or -1
+  int road_id = -1;  ///< road lanes: the road they belong to; connectors: -1
+  int junction_id =
+      -1;  ///< connectors: their junction; road lanes: the junction they END at, or -1
   std::vector<int> successors;    ///< lane ids reachable from the end of this lane
   std::vector<int> predecessors;  ///< lane ids that end where this lane starts
   /// Connectors only: other connectors of the same junction whose paths cross this one or
@@ -57,7 +59,9 @@ struct TrafficLight {
   double yellow_s = 3.0;
   double all_red_s = 2.0;
   double offset_s = 0.0;
-  double cycle_s() const { return static_cast<double>(phases.size()) * (green_s + yellow_s + all_red_s); }
+  double cycle_s() const {
+    return static_cast<double>(phases.size()) * (green_s + yellow_s + all_red_s);
+  }
   /// State shown to an incoming lane at simulated time t. Lanes in no phase are always red.
   SignalState StateFor(int incoming_lane_id, double t_s) const;
 };
@@ -65,7 +69,7 @@ struct TrafficLight {
 struct Junction {
   int id = -1;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  double radius_m = 10.0;          ///< lanes are cut back this far from the centre
+  double radius_m = 10.0;           ///< lanes are cut back this far from the centre
   std::vector<int> incoming_lanes;  ///< road lanes ending here (stop line at their end)
   std::vector<int> connectors;      ///< connector lanes inside the junction
   int traffic_light = -1;           ///< index into Town::traffic_lights, or -1 (unsignalised)
@@ -92,7 +96,7 @@ struct Footprint {
 
 struct Town {
   std::string name;
-  std::vector<Lane> lanes;  ///< index == id
+  std::vector<Lane> lanes;          ///< index == id
   std::vector<Junction> junctions;  ///< index == id
   std::vector<TrafficLight> traffic_lights;
   std::vector<TriangleMesh> meshes;
@@ -102,6 +106,29 @@ struct Town {
 
   /// Total length of road (not connector) lanes, m.
   double RoadLaneLength() const;
+
+  /// The lane, junction or light with this id (ids index their vectors); out of range is a
+  /// programming error, caught by the assert in debug builds.
+  const Lane& lane(int id) const {
+    assert(id >= 0 && static_cast<size_t>(id) < lanes.size());
+    return lanes[static_cast<size_t>(id)];
+  }
+  Lane& lane(int id) {  ///< for the builders, which link lanes after adding them
+    assert(id >= 0 && static_cast<size_t>(id) < lanes.size());
+    return lanes[static_cast<size_t>(id)];
+  }
+  const Junction& junction(int id) const {
+    assert(id >= 0 && static_cast<size_t>(id) < junctions.size());
+    return junctions[static_cast<size_t>(id)];
+  }
+  Junction& junction(int id) {  ///< for the builders
+    assert(id >= 0 && static_cast<size_t>(id) < junctions.size());
+    return junctions[static_cast<size_t>(id)];
+  }
+  const TrafficLight& traffic_light(int index) const {
+    assert(index >= 0 && static_cast<size_t>(index) < traffic_lights.size());
+    return traffic_lights[static_cast<size_t>(index)];
+  }
 };
 
 /// Names of the presets BuildTown accepts.
