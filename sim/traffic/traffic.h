@@ -10,8 +10,10 @@
 #include "core/oriented_box.h"
 #include "core/pose2.h"
 #include "core/random.h"
-#include "sim/scenario/scenario.h"
 #include "sim/town/town.h"
+#include "sim/traffic/idm.h"
+#include "sim/traffic/junction_reservation.h"
+#include "sim/traffic/traffic_config.h"
 #include "sim/vehicle/vehicle_model.h"
 
 namespace jointsim::sim {
@@ -29,14 +31,6 @@ struct DriverSpec {
   /// Scripted actors: drives through junctions without asking (a red-light runner or a car
   /// that does not yield), so the ego must cope on its own.
   bool ignore_junctions = false;
-};
-
-/// A scripted speed: reach target_speed with the given acceleration or deceleration, then hold
-/// it (car following still applies, so a scripted car does not drive into its own leader).
-struct SpeedScript {
-  double target_speed_mps = 0.0;
-  double accel_mps2 = 1.5;
-  double decel_mps2 = 3.0;
 };
 
 /// What binds a driver's acceleration this tick.
@@ -57,12 +51,6 @@ struct DriverStatus {
   double leader_speed_mps = 0.0;
   bool held_by_red = false;  ///< its next stop line shows red (or yellow it must stop for)
 };
-
-/// Per lane: the connectors of the same junction that may not be used at the same time as it —
-/// the town's centre-line conflicts plus every pair on which footprints of the given size,
-/// swept from stop line to exit, can touch. Connectors from the same incoming lane never
-/// conflict (their drivers follow each other).
-std::vector<std::vector<int>> ConnectorConflicts(const Town& town, double length_m, double width_m);
 
 class Traffic {
  public:
@@ -97,7 +85,8 @@ class Traffic {
     return conflicts_[static_cast<size_t>(lane_id)];
   }
   const std::vector<double>& lane_speed_caps() const { return lane_speed_cap_; }
-  /// Posted limit capped by the lane's curvature (lateral acceleration <= 2.5 m/s^2).
+  /// Posted limit capped by the lane's curvature (lateral acceleration <= 2.5 m/s^2, see
+  /// traffic.cpp).
   double LaneSpeedCap(int lane_id) const { return lane_speed_cap_[static_cast<size_t>(lane_id)]; }
 
  private:
@@ -116,7 +105,7 @@ class Traffic {
     // A lane change in progress: from path[0] toward change_to, progress in [0, 1].
     int change_to = -1;
     double change_progress = 0.0;
-    double change_duration_s = 3.0;
+    double change_duration_s = 3.0;  ///< set by StartLaneChange
   };
   struct Occupant {
     double s_m;
@@ -130,18 +119,25 @@ class Traffic {
     int driver = -1;
     double gap_m = 0.0;
   };
+  // Bookkeeping and car following (traffic.cpp).
   void ExtendPath(size_t driver);
-  Leader FindLeader(size_t driver) const;
-  bool SignalAllows(size_t driver, double t_s) const;
-  bool MustStopAtLine(size_t driver) const;
   void BuildOccupancy();
-  void ReleaseGrants(double t_s);
-  void GrantJunctions(double t_s);
-  bool ExitHasRoom(size_t driver, int connector) const;
-  double DistanceToStopLine(size_t driver) const;
+  Leader FindLeader(size_t driver) const;
   void ComputeAcceleration(size_t driver, double t_s);
+  double FollowScript(size_t driver, const Leader& leader) const;
+  double SlowForCapsAhead(size_t driver, double accel_mps2) const;
+  double StopForLine(size_t driver, double t_s, double accel_mps2);
   void Integrate(size_t driver, double dt_s);
   void AdvanceLaneChange(size_t driver, double dt_s);
+  // Junction reservation (traffic_junctions.cpp).
+  bool SignalAllows(size_t driver, double t_s) const;
+  bool MustStopAtLine(size_t driver) const;
+  void ReleaseGrants(double t_s);
+  void GrantJunctions(double t_s);
+  void CollectJunctionRequests();
+  bool FirstInLane(size_t driver) const;
+  bool ExitHasRoom(size_t driver, int connector) const;
+  double DistanceToStopLine(size_t driver) const;
 
   const Town& town_;
   IdmConfig idm_;
