@@ -1,9 +1,12 @@
-# The simulator: everything that knows the world. One library target; sub-folders add their
-# sources with target_sources so each part keeps its own list.
+# The simulator: everything that knows the world. One library target (and jointsim_sim_common,
+# its leaf utilities, beneath it); sub-folders add their sources with target_sources so each
+# part keeps its own list.
+add_subdirectory(common)
+
 add_library(jointsim_sim)
 target_include_directories(jointsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(jointsim_sim
-  PUBLIC jointsim_core Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC jointsim_sim_common jointsim_core Eigen3::Eigen nlohmann_json::nlohmann_json
          $<TARGET_NAME_IF_EXISTS:jointsim_perception> $<TARGET_NAME_IF_EXISTS:jointsim_planning>
          $<TARGET_NAME_IF_EXISTS:jointsim_control>
   PRIVATE box2d::box2d yaml-cpp)

@@ -21,6 +21,15 @@ endforeach()
 
 add_subdirectory(scenarios)
 
+# The include arrows of DESIGN.md and sim's layering (scripts/check_includes), and proof that
+# the checker fails on planted bad includes in a temporary copy.
+add_test(NAME include_rules
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_includes ${PROJECT_SOURCE_DIR})
+add_test(NAME include_rules_can_fail
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/scripts/check_includes_test.py
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(include_rules include_rules_can_fail PROPERTIES LABELS scripts TIMEOUT 120)
+
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_subdirectory(bench)

@@ -3,7 +3,7 @@
 #include <bit>
 #include <cstring>
 
-#include "sim/output/atomic_file.h"
+#include "sim/common/atomic_file.h"
 
 namespace jointsim::sim {
 namespace {

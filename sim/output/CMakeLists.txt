@@ -1,1 +1,1 @@
-target_sources(jointsim_sim PRIVATE atomic_file.cpp trace.cpp tick_timings.cpp report.cpp)
+target_sources(jointsim_sim PRIVATE trace.cpp tick_timings.cpp report.cpp)

@@ -1,13 +1,4 @@
 #pragma once
-// Every output is complete or absent: written to a temporary name beside it, then renamed.
-
-#include <filesystem>
-#include <string_view>
-
-namespace jointsim::sim {
-
-/// Writes content to path atomically (same-directory temporary + rename). Throws
-/// std::runtime_error naming the path on failure, leaving no temporary behind.
-void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
-
-}  // namespace jointsim::sim
+// Moved to sim/common/atomic_file.h (a leaf utility). This forwarding header stays only until
+// sim/run.cpp includes the new path; then delete it.
+#include "sim/common/atomic_file.h"

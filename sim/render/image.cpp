@@ -5,7 +5,7 @@
 #include <csetjmp>
 #include <stdexcept>
 
-#include "sim/output/atomic_file.h"
+#include "sim/common/atomic_file.h"
 
 namespace jointsim::sim {
 namespace {

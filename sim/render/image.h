@@ -35,7 +35,7 @@ struct Image {
 /// reused. Throws std::runtime_error when libpng fails.
 void EncodePng(const Image& image, std::string* out);
 
-/// Encodes and writes a PNG atomically (sim/output/atomic_file.h). `scratch` holds the encoded
+/// Encodes and writes a PNG atomically (sim/common/atomic_file.h). `scratch` holds the encoded
 /// bytes between calls. Throws std::runtime_error naming the path on failure.
 void WritePng(const std::filesystem::path& path, const Image& image, std::string* scratch);
 

@@ -1,4 +1,4 @@
-#include "sim/output/atomic_file.h"
+#include "sim/common/atomic_file.h"
 
 #include <fstream>
 #include <stdexcept>
