@@ -151,7 +151,7 @@ class Traffic {
   std::vector<size_t> requesters_;                ///< scratch
   std::vector<int> blocked_;                      ///< scratch: connectors waited for, per junction
   int64_t tick_ = 0;
-  double dt_s_ = 0.05;
+  double dt_s_ = 0.05;  ///< the step of the current tick, set by Step (0.05 s: DESIGN.md dt)
 };
 
 }  // namespace jointsim::sim
