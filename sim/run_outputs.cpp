@@ -5,7 +5,7 @@
 
 #include "sim/ego/ground_truth.h"
 #include "sim/lidar/cloud_io.h"
-#include "sim/output/atomic_file.h"
+#include "sim/common/atomic_file.h"
 #include "sim/output/report.h"
 
 #ifndef JOINTSIM_BUILD_INFO

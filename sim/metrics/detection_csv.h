@@ -8,7 +8,7 @@
 #include <span>
 
 #include "core/obstacle.h"
-#include "sim/output/csv.h"
+#include "sim/common/csv.h"
 
 namespace jointsim::sim {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "sim/metrics/ego_evaluation.h"
-#include "sim/output/csv.h"
+#include "sim/common/csv.h"
 #include "sim/tick_record.h"
 
 namespace jointsim::sim {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/enum_names.h"
+#include "sim/common/enum_names.h"
 
 namespace jointsim::sim {
 

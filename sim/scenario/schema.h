@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "sim/scenario/enum_names.h"
+#include "sim/common/enum_names.h"
 
 namespace jointsim::sim::detail {
 struct ReadContext;

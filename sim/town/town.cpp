@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/scenario/enum_names.h"
+#include "sim/common/enum_names.h"
 #include "sim/town/geometry.h"
 #include "sim/town/presets.h"
 #include "sim/town/road_network.h"

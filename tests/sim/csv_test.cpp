@@ -1,7 +1,7 @@
 // CSV files from one column list: the header and every row have the same cells, absent values
 // are empty cells, and the shipped files keep their documented headers.
 
-#include "sim/output/csv.h"
+#include "sim/common/csv.h"
 
 #include <gtest/gtest.h>
 

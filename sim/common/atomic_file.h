@@ -1,5 +1,6 @@
 #pragma once
 // Every output is complete or absent: written to a temporary name beside it, then renamed.
+// A leaf utility (standard library only), so any part of sim may write files with it.
 
 #include <filesystem>
 #include <string_view>
