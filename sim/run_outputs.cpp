@@ -3,9 +3,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "sim/common/atomic_file.h"
 #include "sim/ego/ground_truth.h"
 #include "sim/lidar/cloud_io.h"
-#include "sim/common/atomic_file.h"
 #include "sim/output/report.h"
 
 #ifndef JOINTSIM_BUILD_INFO

@@ -49,12 +49,12 @@ SpawnSlot EgoSpawnSlot(const Scenario& scenario, const Town& town,
   const EgoConfig& ego = scenario.ego;
   if (ego.spawn_lane < 0) return shuffled.front();
   if (ego.spawn_lane >= static_cast<int>(town.lanes.size()) ||
-      town.lanes[static_cast<size_t>(ego.spawn_lane)].kind != LaneKind::kRoad) {
+      town.lane(ego.spawn_lane).kind != LaneKind::kRoad) {
     throw MakeScenarioError(
         scenario, "ego.spawn_lane",
         "no road lane " + std::to_string(ego.spawn_lane) + " in town '" + town.name + "'");
   }
-  const double length = town.lanes[static_cast<size_t>(ego.spawn_lane)].centre.length();
+  const double length = town.lane(ego.spawn_lane).centre.length();
   const double s = ego.spawn_s_m >= 0.0 ? ego.spawn_s_m : 0.5 * length;
   if (s > length) {
     throw MakeScenarioError(scenario, "ego.spawn_s_m",
@@ -98,7 +98,7 @@ SpawnSlot ScriptedActorSlot(const Scenario& scenario, const Town& town, const Tr
                               "placing an actor along the ego's route needs ego.driver planner");
     }
     std::tie(lane, s) = planner_ego->RoutePointAhead(a.ahead_of_ego_m);
-    if (lane < 0 || town.lanes[static_cast<size_t>(lane)].kind != LaneKind::kRoad) {
+    if (lane < 0 || town.lane(lane).kind != LaneKind::kRoad) {
       throw MakeScenarioError(
           scenario, key + ".ahead_of_ego_m",
           "the ego's route is not on a road lane " + std::to_string(a.ahead_of_ego_m) + " m ahead");
@@ -106,16 +106,15 @@ SpawnSlot ScriptedActorSlot(const Scenario& scenario, const Town& town, const Tr
     if (a.side != LaneSide::kNone) {
       const int beside = traffic.NeighbourLane(lane, a.side == LaneSide::kLeft ? 1 : -1);
       if (beside < 0) {
-        throw MakeScenarioError(scenario, key + ".side",
-                                "lane " + std::to_string(lane) + " has no lane to its " +
-                                    std::string(NameOf(a.side)));
+        throw MakeScenarioError(
+            scenario, key + ".side",
+            "lane " + std::to_string(lane) + " has no lane to its " + std::string(NameOf(a.side)));
       }
-      const auto& line = town.lanes[static_cast<size_t>(lane)].centre;
-      s = town.lanes[static_cast<size_t>(beside)].centre.Project(line.PointAt(s)).s_m;
+      const auto& line = town.lane(lane).centre;
+      s = town.lane(beside).centre.Project(line.PointAt(s)).s_m;
       lane = beside;
     }
-  } else if (lane >= static_cast<int>(town.lanes.size()) ||
-             s > town.lanes[static_cast<size_t>(lane)].centre.length()) {
+  } else if (lane >= static_cast<int>(town.lanes.size()) || s > town.lane(lane).centre.length()) {
     throw MakeScenarioError(scenario, key + ".lane",
                             "no place at s = " + std::to_string(s) + " on lane " +
                                 std::to_string(lane) + " in town '" + town.name + "'");

@@ -26,11 +26,11 @@ std::optional<std::vector<int>> LanePath(const Town& town, int from, double s_fr
   if (from == to && s_to > s_from + kMinGoalAheadM) return std::vector<int>{from};
   std::optional<std::vector<int>> best;
   double best_length = INFINITY;
-  for (int next : town.lanes[static_cast<size_t>(from)].successors) {
+  for (int next : town.lane(from).successors) {
     auto path = FindLanePath(town, next, to);
     if (!path) continue;
     double length = 0.0;
-    for (int lane : *path) length += town.lanes[static_cast<size_t>(lane)].centre.length();
+    for (int lane : *path) length += town.lane(lane).centre.length();
     if (length < best_length) {
       best_length = length;
       path->insert(path->begin(), from);
@@ -57,7 +57,7 @@ PlannerEgo::PlannerEgo(const Scenario& scenario, const Town& town, const Vehicle
   planner_config_.dt_s = scenario.dt_s;
   planner_config_.ego_length_m = model.length_m;
   planner_config_.ego_width_m = model.width_m;
-  const Lane& start = town.lanes[static_cast<size_t>(lane)];
+  const Lane& start = town.lane(lane);
   state_.T_world_vehicle = {start.centre.PointAt(s_m).x(), start.centre.PointAt(s_m).y(),
                             start.centre.HeadingAt(s_m)};
   state_.speed_mps = scenario.ego.initial_speed_mps;
@@ -69,12 +69,12 @@ PlannerEgo::PlannerEgo(const Scenario& scenario, const Town& town, const Vehicle
     while (route_.goal_s_m - s_m < kRouteKeepAheadM) ChainRandomGoal();
   } else {
     if (ego.goal_lane >= static_cast<int>(town.lanes.size()) ||
-        town.lanes[static_cast<size_t>(ego.goal_lane)].kind != LaneKind::kRoad) {
+        town.lane(ego.goal_lane).kind != LaneKind::kRoad) {
       throw MakeScenarioError(
           scenario, "ego.goal_lane",
           "no road lane " + std::to_string(ego.goal_lane) + " in town '" + town.name + "'");
     }
-    const double length = town.lanes[static_cast<size_t>(ego.goal_lane)].centre.length();
+    const double length = town.lane(ego.goal_lane).centre.length();
     const double goal_s = ego.goal_s_m >= 0.0 ? std::min(ego.goal_s_m, length) : 0.5 * length;
     const auto path = LanePath(town, lane, s_m, ego.goal_lane, goal_s);
     if (!path) {
@@ -100,7 +100,7 @@ void PlannerEgo::ChainRandomGoal() {
   for (int attempt = 0; attempt < kGoalTries; ++attempt) {
     const int goal =
         candidates[goal_rng_.Below(goals_drawn_++, static_cast<uint32_t>(candidates.size()))];
-    const double goal_s = 0.5 * town_.lanes[static_cast<size_t>(goal)].centre.length();
+    const double goal_s = 0.5 * town_.lane(goal).centre.length();
     const auto path = LanePath(town_, from, from_s, goal, goal_s);
     if (!path) continue;
     route_.Extend(town_, *path, goal_s);
@@ -207,7 +207,7 @@ void PlannerEgo::SyncPose(const core::Pose2& T_world_ego) {
   double best_distance = INFINITY;
   for (size_t k = lane_index_; k < route_.lanes.size() && route_.lane_start_m[k] <= window_max;
        ++k) {
-    const core::Polyline& line = town_.lanes[static_cast<size_t>(route_.lanes[k])].centre;
+    const core::Polyline& line = town_.lane(route_.lanes[k]).centre;
     const double start = route_.lane_start_m[k];
     const auto p =
         line.ProjectWithin(T_world_ego.translation(), window_min - start, window_max - start);

@@ -47,12 +47,11 @@ double GapAlongPath(const std::vector<Eigen::Vector2d>& path_ego,
 
 bool EnteredOnRed(const Town& town, int lane_before, int lane_after, double t_s) {
   if (lane_after == lane_before) return false;
-  const Lane& before = town.lanes[static_cast<size_t>(lane_before)];
+  const Lane& before = town.lane(lane_before);
   if (before.kind != LaneKind::kRoad || before.junction_id < 0) return false;
-  const int light = town.junctions[static_cast<size_t>(before.junction_id)].traffic_light;
+  const int light = town.junction(before.junction_id).traffic_light;
   if (light < 0) return false;
-  return town.traffic_lights[static_cast<size_t>(light)].StateFor(before.id, t_s) ==
-         SignalState::kRed;
+  return town.traffic_light(light).StateFor(before.id, t_s) == SignalState::kRed;
 }
 
 EgoEvaluator::EgoEvaluator(EgoEvaluationContext context) : context_(std::move(context)) {}

@@ -6,8 +6,8 @@
 #include <span>
 #include <string>
 
-#include "sim/metrics/ego_evaluation.h"
 #include "sim/common/csv.h"
+#include "sim/metrics/ego_evaluation.h"
 #include "sim/tick_record.h"
 
 namespace jointsim::sim {

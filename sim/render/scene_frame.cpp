@@ -11,9 +11,9 @@ void FillSignals(const Town& town, double t_s, std::vector<FrameSignal>* signals
   signals->clear();
   for (const Junction& junction : town.junctions) {
     if (junction.traffic_light < 0) continue;
-    const TrafficLight& light = town.traffic_lights[static_cast<size_t>(junction.traffic_light)];
+    const TrafficLight& light = town.traffic_light(junction.traffic_light);
     for (const int lane_id : junction.incoming_lanes) {
-      const Lane& lane = town.lanes[static_cast<size_t>(lane_id)];
+      const Lane& lane = town.lane(lane_id);
       const double end = lane.centre.length();
       signals->push_back({lane.centre.PointAt(end), lane.centre.HeadingAt(end), lane.width_m,
                           light.StateFor(lane_id, t_s)});

@@ -11,9 +11,9 @@ namespace jointsim::sim {
 std::optional<std::vector<int>> FindLanePath(const Town& town, int from_lane, int to_lane) {
   if (from_lane == to_lane) return std::vector<int>{from_lane};
   const size_t n = town.lanes.size();
-  const Eigen::Vector2d goal = town.lanes[static_cast<size_t>(to_lane)].centre.points().front();
+  const Eigen::Vector2d goal = town.lane(to_lane).centre.points().front();
   const auto heuristic = [&](int lane) {
-    return (town.lanes[static_cast<size_t>(lane)].centre.points().back() - goal).norm();
+    return (town.lane(lane).centre.points().back() - goal).norm();
   };
   // cost[l]: length driven to reach the end of lane l, not counting the start lane.
   std::vector<double> cost(n, std::numeric_limits<double>::infinity());
@@ -29,9 +29,8 @@ std::optional<std::vector<int>> FindLanePath(const Town& town, int from_lane, in
     if (closed[static_cast<size_t>(lane)]) continue;
     closed[static_cast<size_t>(lane)] = 1;
     if (lane == to_lane) break;
-    for (int next : town.lanes[static_cast<size_t>(lane)].successors) {
-      const double c =
-          cost[static_cast<size_t>(lane)] + town.lanes[static_cast<size_t>(next)].centre.length();
+    for (int next : town.lane(lane).successors) {
+      const double c = cost[static_cast<size_t>(lane)] + town.lane(next).centre.length();
       if (next == from_lane || c >= cost[static_cast<size_t>(next)]) continue;
       cost[static_cast<size_t>(next)] = c;
       parent[static_cast<size_t>(next)] = lane;
@@ -61,9 +60,7 @@ void Route::Extend(const Town& town, const std::vector<int>& more_lanes,
   for (size_t i = 0; i < more_lanes.size(); ++i) {
     if (i == 0 && !lanes.empty() && more_lanes[0] == lanes.back()) continue;
     const double start =
-        lanes.empty()
-            ? 0.0
-            : lane_start_m.back() + town.lanes[static_cast<size_t>(lanes.back())].centre.length();
+        lanes.empty() ? 0.0 : lane_start_m.back() + town.lane(lanes.back()).centre.length();
     lanes.push_back(more_lanes[i]);
     lane_start_m.push_back(start);
   }
@@ -79,7 +76,7 @@ size_t Route::LaneIndexAt(double route_s_m) const {
 Eigen::Vector2d Route::PointAt(const Town& town, double route_s_m) const {
   const double s = std::clamp(route_s_m, start_s_m, goal_s_m);
   const size_t k = LaneIndexAt(s);
-  return town.lanes[static_cast<size_t>(lanes[k])].centre.PointAt(s - lane_start_m[k]);
+  return town.lane(lanes[k]).centre.PointAt(s - lane_start_m[k]);
 }
 
 void Route::Waypoints(const Town& town, double from_s_m, double ahead_m, double spacing_m,

@@ -12,9 +12,9 @@
 #include "control/vehicle_controller.h"
 #include "perception/pipeline.h"
 #include "planning/planner_config.h"
+#include "sim/common/enum_names.h"
 #include "sim/lidar/lidar_config.h"
 #include "sim/render/render_config.h"
-#include "sim/common/enum_names.h"
 #include "sim/town/town.h"
 #include "sim/traffic/traffic_config.h"
 

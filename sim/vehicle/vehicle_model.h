@@ -14,9 +14,9 @@ struct VehicleModel {
   double height_m = 1.5;
   double wheelbase_m = 2.7;
   double mass_kg = 1500.0;
-  double max_accel_mps2 = 3.0;   ///< full throttle on a level road
-  double max_decel_mps2 = 8.0;   ///< full brake
-  double max_steer_rad = 0.61;   ///< road-wheel angle at full lock
+  double max_accel_mps2 = 3.0;  ///< full throttle on a level road
+  double max_decel_mps2 = 8.0;  ///< full brake
+  double max_steer_rad = 0.61;  ///< road-wheel angle at full lock
   double max_steer_rate_radps = 1.2;
 };
 

@@ -70,3 +70,11 @@ add_test(NAME golden_state_hashes
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/golden.py check $<TARGET_FILE:jointsim>
           --threads 2)
 set_tests_properties(golden_state_hashes PROPERTIES LABELS scenario TIMEOUT 900)
+
+# Every C++ file is clang-formatted (.clang-format at the root): the house style is checked, not
+# hoped for. `git ls-files` keeps build trees and generated files out.
+# scripts/setup installs clang-format; without it the test fails rather than disappears.
+add_test(NAME clang_format_clean
+  COMMAND sh -c "git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run -Werror"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(clang_format_clean PROPERTIES LABELS style TIMEOUT 120)

@@ -138,8 +138,7 @@ TEST_F(EgoEvaluationTest, IdmEgoTakesTheDriversLead) {
 TEST(EgoEvaluation, EnteredOnRedOnlyWhenLeavingASignalisedLaneOnRed) {
   const Town town = BuildTown({"town01"});  // its 4-way junctions are signalised
   ASSERT_FALSE(town.traffic_lights.empty());
-  const Junction& junction =
-      town.junctions[static_cast<size_t>(town.traffic_lights[0].junction_id)];
+  const Junction& junction = town.junction(town.traffic_lights[0].junction_id);
   const int incoming = junction.incoming_lanes.front();
   const TrafficLight& light = town.traffic_lights[0];
   double red_t = -1.0, green_t = -1.0;
@@ -150,7 +149,7 @@ TEST(EgoEvaluation, EnteredOnRedOnlyWhenLeavingASignalisedLaneOnRed) {
   }
   ASSERT_GE(red_t, 0.0);
   ASSERT_GE(green_t, 0.0);
-  const int next = town.lanes[static_cast<size_t>(incoming)].successors.front();
+  const int next = town.lane(incoming).successors.front();
   EXPECT_TRUE(EnteredOnRed(town, incoming, next, red_t));
   EXPECT_FALSE(EnteredOnRed(town, incoming, next, green_t));
   EXPECT_FALSE(EnteredOnRed(town, incoming, incoming, red_t));  // still on the lane

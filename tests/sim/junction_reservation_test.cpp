@@ -36,12 +36,12 @@ Town TwoConnectorJunction(double parallel_offset_m) {
   town.lanes.push_back(crossing ? MakeLane(5, LaneKind::kRoad, V(0, 10), V(0, 30))
                                 : MakeLane(5, LaneKind::kRoad, V(10, y), V(30, y)));
   for (int k : {0, 1}) {
-    town.lanes[static_cast<size_t>(k)].junction_id = 0;
-    town.lanes[static_cast<size_t>(k)].successors = {k + 2};
-    town.lanes[static_cast<size_t>(k + 2)].junction_id = 0;
-    town.lanes[static_cast<size_t>(k + 2)].predecessors = {k};
-    town.lanes[static_cast<size_t>(k + 2)].successors = {k + 4};
-    town.lanes[static_cast<size_t>(k + 4)].predecessors = {k + 2};
+    town.lane(k).junction_id = 0;
+    town.lane(k).successors = {k + 2};
+    town.lane(k + 2).junction_id = 0;
+    town.lane(k + 2).predecessors = {k};
+    town.lane(k + 2).successors = {k + 4};
+    town.lane(k + 4).predecessors = {k + 2};
   }
   Junction junction;
   junction.id = 0;

@@ -8,7 +8,7 @@ namespace {
 // Checks that consecutive lanes of a path are linked in the lane graph.
 void ExpectConnected(const Town& town, const std::vector<int>& path) {
   for (size_t i = 0; i + 1 < path.size(); ++i) {
-    const auto& succ = town.lanes[static_cast<size_t>(path[i])].successors;
+    const auto& succ = town.lane(path[i]).successors;
     EXPECT_NE(std::find(succ.begin(), succ.end(), path[i + 1]), succ.end())
         << path[i] << " -> " << path[i + 1];
   }
@@ -45,8 +45,7 @@ TEST(Route, WaypointsEveryTwoMetresAlongTheLanes) {
   const Town town = BuildTown({"town01"});
   const auto path = FindLanePath(town, 0, town.lanes[0].successors.front());
   ASSERT_TRUE(path.has_value());
-  const Route route = MakeRoute(
-      town, *path, 5.0, town.lanes[static_cast<size_t>(path->back())].centre.length() - 1.0);
+  const Route route = MakeRoute(town, *path, 5.0, town.lane(path->back()).centre.length() - 1.0);
   std::vector<Eigen::Vector2d> wps;
   route.Waypoints(town, 5.0, 60.0, 2.0, wps);
   ASSERT_GE(wps.size(), 29u);

@@ -23,7 +23,7 @@ std::vector<bool> Reachable(const Town& town, int start, bool reverse) {
   std::vector<int> stack = {start};
   seen[static_cast<size_t>(start)] = true;
   while (!stack.empty()) {
-    const Lane& lane = town.lanes[static_cast<size_t>(stack.back())];
+    const Lane& lane = town.lane(stack.back());
     stack.pop_back();
     for (int next : reverse ? lane.predecessors : lane.successors) {
       if (!seen[static_cast<size_t>(next)]) stack.push_back(next);
@@ -44,7 +44,7 @@ std::vector<int> JunctionDegrees(const Town& town) {
   std::vector<int> degrees;
   for (const Junction& j : town.junctions) {
     std::set<int> roads;
-    for (int lane : j.incoming_lanes) roads.insert(town.lanes[static_cast<size_t>(lane)].road_id);
+    for (int lane : j.incoming_lanes) roads.insert(town.lane(lane).road_id);
     degrees.push_back(static_cast<int>(roads.size()));
   }
   return degrees;
@@ -74,7 +74,7 @@ TEST_P(AllPresets, EveryLaneHasASuccessorAndLinksAreConsistent) {
     EXPECT_FALSE(lane.successors.empty()) << "lane " << lane.id;
     EXPECT_FALSE(lane.predecessors.empty()) << "lane " << lane.id;
     for (int s : lane.successors) {
-      const auto& preds = town.lanes[static_cast<size_t>(s)].predecessors;
+      const auto& preds = town.lane(s).predecessors;
       EXPECT_NE(std::find(preds.begin(), preds.end(), lane.id), preds.end());
     }
     EXPECT_NEAR(lane.width_m, 3.5, 1e-12);
@@ -87,7 +87,7 @@ TEST_P(AllPresets, LanesMeetTheirSuccessorsWithoutGapsOrKinks) {
     const Eigen::Vector2d end = lane.centre.points().back();
     const double end_heading = lane.centre.HeadingAt(lane.centre.length(), 0.0);
     for (int s : lane.successors) {
-      const core::Polyline& next = town.lanes[static_cast<size_t>(s)].centre;
+      const core::Polyline& next = town.lane(s).centre;
       EXPECT_LT((next.points().front() - end).norm(), 0.01) << lane.id << " -> " << s;
       EXPECT_LT(AngleDiffDeg(next.HeadingAt(0.0, 0.0), end_heading), 3.0) << lane.id << " -> " << s;
     }
@@ -177,7 +177,7 @@ TEST_P(AllPresets, ConflictsAreSymmetricSortedAndWithinOneJunction) {
   for (const Lane& lane : town.lanes) {
     EXPECT_TRUE(std::is_sorted(lane.conflicts.begin(), lane.conflicts.end()));
     for (int c : lane.conflicts) {
-      const Lane& other = town.lanes[static_cast<size_t>(c)];
+      const Lane& other = town.lane(c);
       EXPECT_EQ(other.junction_id, lane.junction_id);
       EXPECT_NE(other.predecessors, lane.predecessors);  // same incoming lane never conflicts
       EXPECT_TRUE(std::binary_search(other.conflicts.begin(), other.conflicts.end(), lane.id));
@@ -239,8 +239,8 @@ TEST(Town, Town01ExtentJunctionsAndLimits) {
     const bool turning = lane.turn == TurnKind::kLeft || lane.turn == TurnKind::kRight;
     EXPECT_TRUE(!turning || lane.speed_limit_mps <= 8.33) << "lane " << lane.id;
     if (lane.kind == LaneKind::kConnector) {
-      const double in = town.lanes[static_cast<size_t>(lane.predecessors[0])].speed_limit_mps;
-      const double out = town.lanes[static_cast<size_t>(lane.successors[0])].speed_limit_mps;
+      const double in = town.lane(lane.predecessors[0]).speed_limit_mps;
+      const double out = town.lane(lane.successors[0]).speed_limit_mps;
       EXPECT_LE(lane.speed_limit_mps, std::min(in, out));
     }
   }
@@ -287,7 +287,7 @@ TEST(Town, Town10HasTwoLaneMainRoadsAndLightsAtEveryJunction) {
 const Lane* FindConnector(const Town& town, const Junction& junction, double in_deg,
                           TurnKind turn) {
   for (int id : junction.connectors) {
-    const Lane& c = town.lanes[static_cast<size_t>(id)];
+    const Lane& c = town.lane(id);
     if (c.turn == turn &&
         AngleDiffDeg(c.centre.HeadingAt(0.0, 0.0), in_deg * core::kPi / 180.0) < 5.0) {
       return &c;
@@ -336,7 +336,7 @@ TEST(Town, RoadLanesDriveOnTheRightAndEndAtTheirJunction) {
   for (const Lane& lane : town.lanes) {
     if (lane.kind != LaneKind::kRoad) continue;
     ASSERT_GE(lane.junction_id, 0);
-    const Junction& j = town.junctions[static_cast<size_t>(lane.junction_id)];
+    const Junction& j = town.junction(lane.junction_id);
     EXPECT_NEAR((lane.centre.points().back() - j.centre).norm(), std::hypot(j.radius_m, 1.75),
                 1e-9);
     EXPECT_NE(std::find(j.incoming_lanes.begin(), j.incoming_lanes.end(), lane.id),
@@ -354,7 +354,7 @@ TEST(Town, TrafficLightsGiveGreenToOnePhaseAtATime) {
     offsets.insert(light.offset_s);
     // Two-phase signals: opposing approaches share a phase (4-way: two pairs; T: the through
     // road's two approaches, then the stem).
-    const Junction& junction = town.junctions[static_cast<size_t>(light.junction_id)];
+    const Junction& junction = town.junction(light.junction_id);
     size_t approaches = 0;
     for (const auto& phase : light.phases) approaches += phase.size();
     EXPECT_EQ(approaches, junction.incoming_lanes.size());

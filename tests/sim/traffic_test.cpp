@@ -24,7 +24,7 @@ TEST(Traffic, ConflictingConnectorsAreNeverOccupiedTogether) {
     world.Step();
     const auto& drivers = world.drivers();
     for (size_t i = 0; i < drivers.size(); ++i) {
-      const Lane& a = world.town().lanes[static_cast<size_t>(drivers[i].lane_id)];
+      const Lane& a = world.town().lane(drivers[i].lane_id);
       if (a.kind != LaneKind::kConnector) continue;
       ++connector_ticks;
       const auto& conflicts = world.traffic().ConflictsOf(a.id);
@@ -49,7 +49,7 @@ TEST(Traffic, SweptConflictsIncludeTheTownsAndTruckOverhangs) {
     town_pairs += lane.conflicts.size();
     swept_pairs += mine.size();
     for (int c : mine) {  // symmetric, same junction, never from the same incoming lane
-      const Lane& other = town.lanes[static_cast<size_t>(c)];
+      const Lane& other = town.lane(c);
       const auto& back = conflicts[static_cast<size_t>(c)];
       EXPECT_TRUE(std::binary_search(back.begin(), back.end(), lane.id));
       EXPECT_EQ(other.junction_id, lane.junction_id);
@@ -94,15 +94,15 @@ TEST(Traffic, NobodyEntersAJunctionOnRed) {
     world.Step();
     for (size_t i = 0; i < world.drivers().size(); ++i) {
       const int now = world.drivers()[i].lane_id;
-      const Lane& before = town.lanes[static_cast<size_t>(lane_before[i])];
+      const Lane& before = town.lane(lane_before[i]);
       lane_before[i] = now;
       if (before.id == now || before.kind != LaneKind::kRoad || before.junction_id < 0) continue;
-      const Junction& junction = town.junctions[static_cast<size_t>(before.junction_id)];
+      const Junction& junction = town.junction(before.junction_id);
       if (junction.traffic_light < 0) continue;
       ++entries;
       // The grant was given at green or yellow; entering may happen a little later, but never
       // after a whole all-red interval of red.
-      const TrafficLight& light = town.traffic_lights[static_cast<size_t>(junction.traffic_light)];
+      const TrafficLight& light = town.traffic_light(junction.traffic_light);
       const bool red_now = light.StateFor(before.id, t) == SignalState::kRed;
       const bool red_before = light.StateFor(before.id, t - light.all_red_s) == SignalState::kRed;
       EXPECT_FALSE(red_now && red_before) << "actor " << i << " entered on red at t = " << t;

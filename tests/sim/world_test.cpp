@@ -42,8 +42,7 @@ TEST(World, SpawnsEgoAndNpcsApartOnRoadLanes) {
   EXPECT_EQ(world.actors()[0].role, ActorRole::kEgo);
   const auto& v = world.vehicles();
   for (size_t i = 0; i < v.size(); ++i) {
-    EXPECT_EQ(world.town().lanes[static_cast<size_t>(world.drivers()[i].lane_id)].kind,
-              LaneKind::kRoad);
+    EXPECT_EQ(world.town().lane(world.drivers()[i].lane_id).kind, LaneKind::kRoad);
     for (size_t j = i + 1; j < v.size(); ++j) {
       const double d =
           (v[i].T_world_vehicle.translation() - v[j].T_world_vehicle.translation()).norm();
