@@ -1,9 +1,11 @@
 #include "sim/traffic/traffic.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/common/enum_names.h"
 #include "sim/traffic/lane_change.h"
 
 namespace jointsim::sim {
@@ -40,15 +42,11 @@ double MaxCurvature(const core::Polyline& line) {
 }  // namespace
 
 const char* DriveCaseName(DriveCase c) {
-  switch (c) {
-    case DriveCase::kFree:
-      return "free";
-    case DriveCase::kFollowing:
-      return "following";
-    case DriveCase::kStopLine:
-      return "stop";
-  }
-  return "?";
+  static constexpr std::array<EnumName<DriveCase>, 3> kNames = {
+      {{DriveCase::kFree, "free"},
+       {DriveCase::kFollowing, "following"},
+       {DriveCase::kStopLine, "stop"}}};
+  return EnumNameOf(kNames, c).data();  // the names are literals: NUL-terminated
 }
 
 Traffic::Traffic(const Town& town, const IdmConfig& idm, uint64_t seed)
