@@ -121,7 +121,7 @@ RunOutputs::Summary RunOutputs::Finish(const World& world, double setup_s, doubl
   if (detection_) WriteFileAtomically(dir_ / "detections.csv", detection_->csv());
   WriteFileAtomically(dir_ / "timings.json", summary.timings.dump(2) + "\n");
   WriteFileAtomically(dir_ / "report.md",
-                      ReportMarkdown(summary.metrics, summary.timings, summary.verdicts));
+                      ReportMarkdown(summary.metrics, summary.timings, scenario, summary.verdicts));
   return summary;
 }
 

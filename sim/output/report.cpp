@@ -23,7 +23,7 @@ void DistributionRow(std::ostringstream& md, const char* label, const nlohmann::
 }  // namespace
 
 std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::ordered_json& timings,
-                           const std::vector<ExpectVerdict>& verdicts) {
+                           const Scenario& scenario, const std::vector<ExpectVerdict>& verdicts) {
   std::ostringstream md;
   md << "# jointsim report: " << m["scenario"].get<std::string>() << "\n\n";
   md << "| | |\n|---|---|\n";
@@ -34,6 +34,8 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
   md << "| NPC vehicles | " << m["npc_vehicles"].get<int>() << " |\n";
   md << "| ego | " << m["ego"]["model"].get<std::string>() << ", driver "
      << m["ego"]["driver"].get<std::string>() << " |\n";
+  md << "| perception | " << NameOf(scenario.perception.source) << ", latency "
+     << scenario.perception.latency_ticks << " ticks |\n";
   md << "| state_hash | `" << m["state_hash"].get<std::string>() << "` |\n";
   md << "| build | " << timings["build"].get<std::string>() << " |\n\n";
 
@@ -80,22 +82,22 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
 
   if (m.contains("detection")) {
     md << "## Lidar perception against ground truth (the paper's Table II layout)\n\n"
-          "| range | GT | TP | FP | recall | precision | mIoU | E_θ deg (avg / std) | "
-          "E_v m/s (avg / std) |\n|---|---|---|---|---|---|---|---|---|\n";
+          "| range | GT | TP | FP | recall | precision | mIoU | E_θ avg (deg) | E_θ std (deg) | "
+          "E_v avg (m/s) | E_v std (m/s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : m["detection"]["rows"]) {
       md << "| " << r["name"].get<std::string>() << " | " << r["gt"].get<int64_t>() << " | "
          << r["tp"].get<int64_t>() << " | " << (r["fp"].is_null() ? "–" : r["fp"].dump()) << " | "
          << Num(r["recall"], 3) << " | " << Num(r["precision"], 3) << " | " << Num(r["miou"], 3)
-         << " | " << Num(r["yaw_err_deg_mean"]) << " / " << Num(r["yaw_err_deg_std"]) << " | "
-         << Num(r["speed_err_mean"]) << " / " << Num(r["speed_err_std"]) << " |\n";
+         << " | " << Num(r["yaw_err_deg_mean"]) << " | " << Num(r["yaw_err_deg_std"]) << " | "
+         << Num(r["speed_err_mean"]) << " | " << Num(r["speed_err_std"]) << " |\n";
     }
     md << "\nHeading (period 2π, moving vehicles only) and velocity-vector errors:\n\n"
-          "| range | moving TP | heading deg (avg / std) | velocity m/s (avg / std) |\n"
-          "|---|---|---|---|\n";
+          "| range | moving TP | heading avg (deg) | heading std (deg) | velocity avg (m/s) | "
+          "velocity std (m/s) |\n|---|---|---|---|---|---|\n";
     for (const auto& r : m["detection"]["rows"]) {
       md << "| " << r["name"].get<std::string>() << " | " << r["heading_tp"].get<int64_t>() << " | "
-         << Num(r["heading_err_deg_mean"]) << " / " << Num(r["heading_err_deg_std"]) << " | "
-         << Num(r["velocity_err_mean"]) << " / " << Num(r["velocity_err_std"]) << " |\n";
+         << Num(r["heading_err_deg_mean"]) << " | " << Num(r["heading_err_deg_std"]) << " | "
+         << Num(r["velocity_err_mean"]) << " | " << Num(r["velocity_err_std"]) << " |\n";
     }
     const auto& tr = m["detection"]["tracking"];
     md << "\n"
