@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
-"""Build an HTML report with figures from one or more jointsim output folders.
+"""Build report.html with figures from one or more jointsim output folders.
 
-Usage: scripts/report.py OUT_DIR [OUT_DIR ...] [--out DIR]
+Usage: scripts/report.py OUT_DIR [OUT_DIR ...] [--out DIR] [--self-contained]
 
-Reads metrics.json (required), trace.csv, timings.json, timings.csv and
-detections.csv (optional) from each OUT_DIR and writes into the first OUT_DIR
-(or --out) the PNG figures following_hist.png, timeseries.png,
-speed_cases.png, stage_times.png, detection_range.png, stage_ticks.png and
-report.html embedding them.
-With several runs the tables get a difference column (second minus first).
+Reads metrics.json (required), report.md, trace.csv, timings.json, timings.csv,
+detections.csv and frames/ (optional) from each OUT_DIR and writes into the
+first OUT_DIR (or --out) the PNG figures and report.html: the verdict first,
+then the run's video (or frames), the paper's Table II and Table I with their
+figures beside them, then the details. Every table cell comes from the same
+model as report.md (scripts/reporting/tables.py). Several runs: the same tables
+with a column group per run and a difference column (last − first).
+Links are relative; --self-contained embeds the images and a short video.
 
 Needs matplotlib (Debian: python3-matplotlib, i.e. run with /usr/bin/python3
 when another python3 is first on PATH). Exit 2 on bad input.
@@ -16,21 +18,23 @@ when another python3 is first on PATH). Exit 2 on bad input.
 
 import argparse
 import csv
-import html
 import json
-import math
 import os
 import sys
 
-FIGURES = ("following_hist.png", "timeseries.png", "speed_cases.png",
-           "stage_times.png", "detection_range.png", "stage_ticks.png")
-TABLE1_STAGES = ("path_generation", "speed_planning", "local_planner",
-                 "perception", "lidar", "tick")
-CASE_COLOURS = {"free": "tab:green", "following": "tab:blue",
-                "obstacle": "tab:orange", "stop": "tab:red"}
-RANGE_BIN_M = 5.0
-RANGE_MAX_M = 50.0
-SMOOTH_TICKS = 20  # stage_ticks.png: 1 s running mean at 20 Hz
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from reporting import embed, figures, markdown, page, tables  # noqa: E402
+from reporting.figures import FIGURES, range_bins  # noqa: E402
+
+TITLES = dict(zip(FIGURES, (
+    "Following-distance histogram (Fig. 3)",
+    "Ego speed, lead speed and following distance (Figs. 4–5)",
+    "Speed-planning case over time", "Stage times, means stacked",
+    "Detection recall / mIoU / E_θ / E_v against range",
+    "Time per tick of each stage over the run")))
+VIEWS = ("bev", "chase")
+VIEW_TITLES = {"bev": "bird's-eye view", "chase": "chase view"}
+TABLE2_PAPER_COLUMNS = tables.TABLE2_HEADER[4:]  # recall ... E_v std, as in the paper
 
 
 class InputError(Exception):
@@ -67,472 +71,202 @@ def load_run(out_dir):
     run = {
         "dir": out_dir,
         "metrics": read_json(os.path.join(out_dir, "metrics.json"), True),
-        "timings": read_json(os.path.join(out_dir, "timings.json"), False),
+        "timings": read_json(os.path.join(out_dir, "timings.json"), False) or {},
         "trace": read_csv(os.path.join(out_dir, "trace.csv")),
         "detections": read_csv(os.path.join(out_dir, "detections.csv")),
         "tick_timings": read_csv(os.path.join(out_dir, "timings.csv")),
+        "facts": markdown.run_facts(out_dir),
     }
     if not isinstance(run["metrics"], dict):
         raise InputError(f"not a JSON object: {out_dir}/metrics.json")
-    run["label"] = label_for(run)
+    try:
+        run["sections"] = tables.run_tables(run["metrics"], run["timings"], run["facts"])
+    except (KeyError, TypeError) as e:
+        raise InputError(f"{out_dir}: metrics.json or timings.json lacks {e}") from e
+    run["tables"] = tables.tables_by_key(run["sections"])
+    run["texts"] = {s.key: [b for b in s.blocks if isinstance(b, str)] for s in run["sections"]}
     return run
 
 
-def label_for(run):
-    name = run["metrics"].get("scenario") or os.path.basename(
-        os.path.normpath(run["dir"]))
-    return f"{name} ({os.path.basename(os.path.normpath(run['dir']))})"
+def set_labels(runs):
+    """A run's name: its folder's name, or its path when two folders share a name."""
+    names = [os.path.basename(os.path.normpath(r["dir"])) for r in runs]
+    for run, name in zip(runs, names):
+        run["label"] = name if names.count(name) == 1 else os.path.normpath(run["dir"])
 
 
-def num(text):
-    """Float from a CSV field, None when empty or not a number."""
-    try:
-        value = float(text)
-    except (TypeError, ValueError):
-        return None
-    return value if math.isfinite(value) else None
+# ---------------------------------------------------------------- sections
+
+def passed(run):
+    return all(v[4] == "pass" for v in run["facts"]["verdicts"])
 
 
-def dig(obj, *keys):
-    for key in keys:
-        if not isinstance(obj, dict):
-            return None
-        obj = obj.get(key)
-    return obj
+def summary_line(run):
+    m, t = run["metrics"], run["timings"]
+    rtf = tables.num(t.get("real_time_factor"), 1).text
+    return " · ".join((m["town"], f"seed {m['seed']}",
+                       f"{tables.num(m['simulated_s'], 1).text} s simulated",
+                       f"perception {run['facts']['perception']}", f"real-time factor {rtf}"))
 
 
-# ---------------------------------------------------------------- figures
-
-def fig_following_hist(plt, runs, path):
-    fig, ax = plt.subplots(figsize=(7, 4))
-    width = 0.8 / len(runs)
-    for i, run in enumerate(runs):
-        counts = dig(run["metrics"], "following_distance", "histogram_1m") or []
-        xs = [b + 0.1 + width * (i + 0.5) for b in range(len(counts))]
-        ax.bar(xs, counts, width=width, label=run["label"], color=f"C{i}")
-    ax.set_xlabel("following distance (m), 1 m bins")
-    ax.set_ylabel("ticks")
-    ax.set_title("Following-distance distribution")
-    ax.legend(fontsize="small")
-    save(fig, path)
+def collisions_line(run):
+    c = run["metrics"]["collisions"]
+    total = c.get("ego_total", c["ego_vehicle"] + c["ego_static"])
+    cls = "fail" if total else ""
+    return (f'<p class="{cls}">Ego collisions: <b>{total}</b> ({c["ego_vehicle"]} with '
+            f'vehicles, {c["ego_static"]} with static geometry); NPC–NPC {c["npc_npc"]}.</p>')
 
 
-def trace_series(trace, column):
-    xs, ys = [], []
-    for row in trace or []:
-        t, v = num(row.get("time_s")), num(row.get(column))
-        if t is not None:
-            xs.append(t)
-            ys.append(v if v is not None else math.nan)
-    return xs, ys
-
-
-def fig_timeseries(plt, runs, path):
-    panels = (("ego_speed_mps", "ego speed (m/s)"),
-              ("lead_speed_mps", "lead speed (m/s)"),
-              ("following_distance_m", "following distance (m)"))
-    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 7), sharex=True)
-    for ax, (column, ylabel) in zip(axes, panels):
-        for i, run in enumerate(runs):
-            xs, ys = trace_series(run["trace"], column)
-            ax.plot(xs, ys, color=f"C{i}", linewidth=0.9, label=run["label"])
-        ax.set_ylabel(ylabel)
-        ax.grid(alpha=0.3)
-    axes[0].legend(fontsize="small")
-    axes[-1].set_xlabel("time (s)")
-    save(fig, path)
-
-
-def case_spans(trace):
-    """[(case, start_s, duration_s)] for runs of equal speed_case."""
-    spans, prev_t = [], 0.0
-    for row in trace or []:
-        t, case = num(row.get("time_s")), row.get("speed_case") or "?"
-        if t is None:
-            continue
-        if spans and spans[-1][0] == case:
-            spans[-1][2] = t - spans[-1][1]
-        else:
-            spans.append([case, prev_t, t - prev_t])
-        prev_t = t
-    return spans
-
-
-def fig_speed_cases(plt, runs, path):
-    fig, ax = plt.subplots(figsize=(8, 1 + 0.6 * len(runs)))
-    seen = {}
-    for i, run in enumerate(runs):
-        for case, start, dur in case_spans(run["trace"]):
-            colour = CASE_COLOURS.get(case, "tab:gray")
-            bar = ax.broken_barh([(start, dur)], (i - 0.4, 0.8), color=colour)
-            seen.setdefault(case, bar)
-    ax.set_yticks(range(len(runs)), [r["label"] for r in runs],
-                  fontsize="small")
-    ax.set_xlabel("time (s)")
-    ax.set_title("Speed-planning case over time")
-    if seen:
-        ax.legend(list(seen.values()), list(seen.keys()), fontsize="small",
-                  loc="upper left", bbox_to_anchor=(1.0, 1.0))
-    save(fig, path)
-
-
-def top_level_stages(runs):
-    names = []
+def verdict_html(runs, labels):
+    ok = all(passed(r) for r in runs)
+    cls = "verdict" + ("" if ok else " fail")
+    word = "PASS" if ok else "FAIL"
+    name = runs[0]["metrics"]["scenario"]
+    out = [f'<section class="{cls}" id="verdict"><h1><span class="badge'
+           f'{"" if ok else " fail"}">{word}</span> jointsim report: {page.esc(name)}</h1>']
     for run in runs:
-        for name in dig(run["timings"], "stages") or {}:
-            if "." not in name and name != "tick" and name not in names:
-                names.append(name)
-    return names
-
-
-def fig_stage_times(plt, runs, path):
-    fig, ax = plt.subplots(figsize=(max(4, 2 + 1.5 * len(runs)), 5))
-    bottoms = [0.0] * len(runs)
-    for j, name in enumerate(top_level_stages(runs)):
-        means = [dig(r["timings"], "stages", name, "mean_ms") or 0.0
-                 for r in runs]
-        ax.bar(range(len(runs)), means, bottom=bottoms, label=name,
-               color=f"C{j % 10}", hatch="//" if j >= 10 else None)
-        bottoms = [b + m for b, m in zip(bottoms, means)]
-    ax.set_xticks(range(len(runs)), [r["label"] for r in runs],
-                  fontsize="small", rotation=10)
-    ax.set_ylabel("mean time per tick (ms)")
-    ax.set_title("Stage times (means, stacked)")
-    ax.legend(fontsize="x-small", loc="upper left", bbox_to_anchor=(1.0, 1.0))
-    save(fig, path)
-
-
-def running_mean(values, window):
-    """Mean of the last `window` finite values at each point (None: none)."""
-    out, acc, kept = [], 0.0, []
-    for v in values:
-        kept.append(v)
-        if v is not None:
-            acc += v
-        if len(kept) > window:
-            old = kept.pop(0)
-            if old is not None:
-                acc -= old
-        n = sum(1 for k in kept if k is not None)
-        out.append(acc / n if n else None)
-    return out
-
-
-def fig_stage_ticks(plt, runs, path):
-    """Per-stage time per tick over the run, one panel per run, log scale:
-    every tick faint, the 1 s running mean solid."""
-    tick_runs = [r for r in runs if r["tick_timings"]]
-    stages = top_level_stages(runs) + ["tick"]
-    fig, axes = plt.subplots(len(tick_runs), 1, squeeze=False, sharex=True,
-                             figsize=(11, 3.2 * len(tick_runs) + 0.8))
-    for ax, run in zip(axes[:, 0], tick_runs):
-        rows = run["tick_timings"]
-        t = [num(r.get("time_s")) for r in rows]
-        for j, name in enumerate(stages):
-            if name not in rows[0]:
-                continue
-            ys = [num(r.get(name)) for r in rows]
-            colour = "black" if name == "tick" else f"C{j % 10}"
-            raw = [y if y is not None and y > 0 else math.nan for y in ys]
-            ax.plot(t, raw, lw=0.4, alpha=0.25, color=colour)
-            smooth = [y if y is not None and y > 0 else math.nan
-                      for y in running_mean(ys, SMOOTH_TICKS)]
-            ax.plot(t, smooth, lw=1.2, color=colour, label=name)
-        ax.set_yscale("log")
-        ax.set_ylabel("ms per tick")
-        ax.set_title(run["label"], fontsize="small")
-        ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize="x-small", loc="upper left",
-                  bbox_to_anchor=(1.0, 1.0))
-    axes[-1, 0].set_xlabel("simulated time (s)")
-    fig.suptitle("Time per tick of each stage (faint: every tick; "
-                 "solid: 1 s running mean)")
-    save(fig, path)
-
-
-def range_bins(detections):
-    """Per 5 m bin to 50 m: recall, mIoU, mean |E_theta|, mean |E_v|.
-
-    Ground-truth rows are those with a gt_id; rows with visible == 0 are
-    left out. A ground-truth row is a hit when it has a pred_id.
-    """
-    n = int(RANGE_MAX_M / RANGE_BIN_M)
-    acc = [{"gt": 0, "tp": 0, "iou": [], "yaw": [], "spd": []}
-           for _ in range(n)]
-    for row in detections:
-        rng = num(row.get("range_m"))
-        if not row.get("gt_id") or rng is None or not 0 <= rng < RANGE_MAX_M:
-            continue
-        if (row.get("visible") or "").strip() in ("0", "false", "False"):
-            continue
-        a = acc[int(rng // RANGE_BIN_M)]
-        a["gt"] += 1
-        if row.get("pred_id"):
-            a["tp"] += 1
-            for key, col in (("iou", "iou"), ("yaw", "yaw_err_deg"),
-                             ("spd", "speed_err_mps")):
-                v = num(row.get(col))
-                if v is not None:
-                    a[key].append(abs(v) if key != "iou" else v)
-    return [summarise_bin(i, a) for i, a in enumerate(acc)]
-
-
-def mean(values):
-    return sum(values) / len(values) if values else None
-
-
-def summarise_bin(i, a):
-    return {"lo": i * RANGE_BIN_M, "hi": (i + 1) * RANGE_BIN_M, "gt": a["gt"],
-            "recall": a["tp"] / a["gt"] if a["gt"] else None,
-            "miou": mean(a["iou"]), "yaw": mean(a["yaw"]),
-            "spd": mean(a["spd"])}
-
-
-def plot_bins(ax, bins, key, label, colour, style):
-    xs = [(b["lo"] + b["hi"]) / 2 for b in bins]
-    ys = [b[key] if b[key] is not None else math.nan for b in bins]
-    ax.plot(xs, ys, style, color=colour, label=label)
-
-
-def fig_detection_range(plt, det_runs, path):
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
-    ax2b = ax2.twinx()
-    for i, (run, bins) in enumerate(det_runs):
-        c, lab = f"C{i}", run["label"]
-        plot_bins(ax1, bins, "recall", f"recall {lab}", c, "o-")
-        plot_bins(ax1, bins, "miou", f"mIoU {lab}", c, "s--")
-        plot_bins(ax2, bins, "yaw", f"E_θ {lab}", c, "o-")
-        plot_bins(ax2b, bins, "spd", f"E_v {lab}", c, "s--")
-    ax1.set_ylim(0, 1.05)
-    ax1.set_ylabel("recall (o-), mIoU (s--)")
-    ax2.set_ylabel("E_θ (deg, o-)")
-    ax2b.set_ylabel("E_v (m/s, s--)")
-    for ax in (ax1, ax2):
-        ax.set_xlabel(f"range (m), {RANGE_BIN_M:g} m bins")
-        ax.set_xlim(0, RANGE_MAX_M)
-        ax.grid(alpha=0.3)
-    ax1.legend(fontsize="x-small")
-    fig.suptitle("Detection quality against range")
-    save(fig, path)
-
-
-def save(fig, path):
-    fig.tight_layout()
-    fig.savefig(path, dpi=100, metadata={"Software": None})
-    fig.clf()
-    import matplotlib.pyplot as plt
-    plt.close(fig)
-
-
-def make_figures(plt, runs, dest):
-    """Write the figures; return {file name: note} for skipped ones."""
-    skipped = {}
-    fig_following_hist(plt, runs, os.path.join(dest, FIGURES[0]))
-    fig_timeseries(plt, runs, os.path.join(dest, FIGURES[1]))
-    fig_speed_cases(plt, runs, os.path.join(dest, FIGURES[2]))
-    fig_stage_times(plt, runs, os.path.join(dest, FIGURES[3]))
-    det_runs = [(r, range_bins(r["detections"])) for r in runs
-                if r["detections"]]
-    optional = ((FIGURES[4], bool(det_runs), "no detections.csv in any run",
-                 lambda target: fig_detection_range(plt, det_runs, target)),
-                (FIGURES[5], any(r["tick_timings"] for r in runs),
-                 "no timings.csv in any run (written with output.trace)",
-                 lambda target: fig_stage_ticks(plt, runs, target)))
-    for name, present, note, draw in optional:
-        target = os.path.join(dest, name)
-        if present:
-            draw(target)
-        else:
-            skipped[name] = note
-            if os.path.exists(target):
-                os.remove(target)  # do not embed a stale figure
-    return skipped
-
-
-# ---------------------------------------------------------------- tables
-
-def fmt(value):
-    if value is None:
-        return "–"
-    if isinstance(value, bool):
-        return str(value).lower()
-    if isinstance(value, float):
-        return f"{value:.3f}" if abs(value) < 1000 else f"{value:.1f}"
-    return html.escape(str(value))
-
-
-def diff(a, b):
-    numeric = (int, float)
-    if (isinstance(a, numeric) and isinstance(b, numeric)
-            and not isinstance(a, bool) and not isinstance(b, bool)):
-        return b - a
-    return None
-
-
-def table(title, rows, runs):
-    """rows: [(label, [value per run])]; adds Δ column for several runs."""
-    head = ["quantity"] + [r["label"] for r in runs]
-    if len(runs) > 1:
-        head.append("Δ (second − first)")
-    out = [f"<h2>{html.escape(title)}</h2>", "<table>",
-           "<tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in head)
-           + "</tr>"]
-    for label, values in rows:
-        cells = [html.escape(label)] + [fmt(v) for v in values]
-        if len(runs) > 1:
-            cells.append(fmt(diff(values[0], values[1])))
-        out.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
-    out.append("</table>")
+        prefix = f"<b>{page.esc(run['label'])}</b>: " if len(runs) > 1 else ""
+        badge = "" if len(runs) == 1 else (" — pass" if passed(run) else " — <b>FAIL</b>")
+        out.append(f'<p class="summary">{prefix}{page.esc(summary_line(run))}{badge}</p>')
+        out.append(collisions_line(run))
+    expect = [r["tables"].get("expect") for r in runs]
+    if any(expect):
+        out.append(page.merged_table("expect", expect, labels,
+                                     caption="expect: bounds (from report.md)"))
+    else:
+        out.append('<p class="note">No <code>expect:</code> bounds in the scenario.</p>')
+    out.append("</section>")
     return "\n".join(out)
 
 
-def per_run(runs, *keys):
-    return [dig(r["metrics"], *keys) for r in runs]
+def frame_files(run, view):
+    folder = os.path.join(run["dir"], "frames")
+    if not os.path.isdir(folder):
+        return []
+    return sorted(f for f in os.listdir(folder) if f.startswith(view + "_") and f.endswith(".png"))
 
 
-def summary_rows(runs):
-    rows = [("scenario", per_run(runs, "scenario")),
-            ("town", per_run(runs, "town")),
-            ("seed", per_run(runs, "seed")),
-            ("simulated (s)", per_run(runs, "simulated_s")),
-            ("ego collisions (total)", per_run(runs, "collisions", "ego_total")),
-            ("ego–vehicle collisions", per_run(runs, "collisions", "ego_vehicle")),
-            ("ego–static collisions", per_run(runs, "collisions", "ego_static")),
-            ("NPC–NPC collisions", per_run(runs, "collisions", "npc_npc")),
-            ("ego distance (m)", per_run(runs, "ego", "distance_m")),
-            ("ego mean speed (m/s)", per_run(runs, "ego", "mean_speed_mps")),
-            ("red-light violations",
-             per_run(runs, "ego", "red_light_violations")),
-            ("least gap to a blocking vehicle (m)",
-             per_run(runs, "safety", "min_gap_m")),
-            ("least clearance to any vehicle (m)",
-             per_run(runs, "safety", "min_clearance_m")),
-            ("ticks blocked by a perceived obstacle only",
-             per_run(runs, "safety", "phantom_blocking_ticks")),
-            ("ticks truly blocked, perceived free",
-             per_run(runs, "safety", "missed_blocking_ticks"))]
-    cases = []
-    for r in runs:
-        for case in dig(r["metrics"], "ego", "ticks_by_case") or {}:
-            if case not in cases:
-                cases.append(case)
-    rows += [(f"ticks in case {c}", per_run(runs, "ego", "ticks_by_case", c))
-             for c in cases]
-    return rows
-
-
-def safety_rows(runs):
-    rows = []
-    for key, name, unit in (("following_distance", "following distance", "m"),
-                            ("time_headway", "time headway", "s"),
-                            ("ttc", "TTC", "s")):
-        rows.append((f"{name} samples", per_run(runs, key, "samples")))
-        for stat in ("min", "p5", "mean", "p50", "p95"):
-            rows.append((f"{name} {stat} ({unit})",
-                         per_run(runs, key, f"{stat}_{unit}")))
-    return rows
-
-
-def stage_rows(runs):
-    rows = []
-    for stage in TABLE1_STAGES:
-        for stat in ("mean_ms", "max_ms"):
-            rows.append((f"{stage} {stat[:-3]} (ms)",
-                         [dig(r["timings"], "stages", stage, stat)
-                          for r in runs]))
-    rows.append(("real-time factor",
-                 [dig(r["timings"], "real_time_factor") for r in runs]))
-    rows.append(("setup (s)", [dig(r["timings"], "setup_s") for r in runs]))
-    return rows
-
-
-DETECTION_COLUMNS = ("gt", "tp", "fp", "recall", "precision", "miou",
-                     "yaw_err_deg_mean", "yaw_err_deg_std",
-                     "speed_err_mean", "speed_err_std",
-                     "heading_err_deg_mean", "heading_err_deg_std",
-                     "velocity_err_mean", "velocity_err_std")
-
-
-def detection_table(runs):
-    """Table II: one block per row name, per-run values side by side."""
-    names = []
-    for r in runs:
-        for row in dig(r["metrics"], "detection", "rows") or []:
-            if row.get("name") not in names:
-                names.append(row.get("name"))
-    if not names:
-        return ("<h2>Table II: detection</h2><p class='note'>No "
-                "<code>detection</code> section in metrics.json; skipped.</p>")
-    lookup = [{row.get("name"): row for row in
-               dig(r["metrics"], "detection", "rows") or []} for r in runs]
-    rows = []
-    for name in names:
-        for col in ("range_m", "dynamic") + DETECTION_COLUMNS:
-            rows.append((f"{name}: {col}",
-                         [lk.get(name, {}).get(col) for lk in lookup]))
-    return table("Table II: detection", rows, runs)
-
-
-def range_table(runs):
+def media_html(runs, link):
     parts = []
+    for run in runs:
+        suffix = f" — {run['label']}" if len(runs) > 1 else ""
+        for view in VIEWS:
+            frames = frame_files(run, view)
+            if not frames:
+                continue
+            poster = link(os.path.join(run["dir"], "frames", frames[0]))
+            mp4 = os.path.join(run["dir"], "frames", f"{view}.mp4")
+            caption = f"{VIEW_TITLES[view]}{suffix}, {len(frames)} frames"
+            if os.path.isfile(mp4) and link.video_ok(mp4):
+                parts.append(page.video(link(mp4), poster, caption))
+            else:
+                imgs = "".join(f'<img src="{page.esc(link(os.path.join(run["dir"], "frames", f)))}"'
+                               f' alt="{view} frame {f[-10:-4]}">' for f in frames[:4])
+                parts.append(f'<figure class="frames">{imgs}<figcaption>{page.esc(caption)}'
+                             " (first frames)</figcaption></figure>")
+    if not parts:
+        return ""
+    return '<h2>The run, as rendered</h2><div class="media">' + "".join(parts) + "</div>"
+
+
+def figs(names, skipped, link):
+    out = []
+    for name in names:
+        if name in skipped:
+            out.append(f'<p class="note">{page.esc(TITLES[name])}: skipped, '
+                       f"{page.esc(skipped[name])}.</p>")
+        else:
+            out.append(page.figure(link(name), TITLES[name]))
+    return "".join(out)
+
+
+def group(runs, key):
+    return [r["tables"].get(key) for r in runs]
+
+
+def texts(runs, key, index):
+    lines = []
+    for r in runs:
+        t = r["texts"].get(key, [])
+        if len(t) > index:
+            prefix = f"{r['label']}: " if len(runs) > 1 else ""
+            lines.append(f'<p class="note">{page.esc(prefix + t[index])}</p>')
+    return "".join(lines)
+
+
+def table2_html(runs, labels, skipped, link):
+    if not any(group(runs, "table2")):
+        return ("<h2>Table II: detection</h2><p class='note'>No lidar perception in "
+                "metrics.json (no <code>detection</code> section).</p>")
+    t2 = page.merged_table("table2", group(runs, "table2"), labels, TABLE2_PAPER_COLUMNS,
+                           "Table II: lidar perception against ground truth")
+    return ("<h2>Table II: detection (the paper's layout)</h2>"
+            + page.pair(t2 + texts(runs, "detection", 1), figs([FIGURES[4]], skipped, link)))
+
+
+def table1_html(runs, labels, skipped, link):
+    t1 = page.merged_table("table1", group(runs, "table1"), labels,
+                           caption="Table I: time per step (ms)")
+    return ("<h2>Table I: time per step</h2>"
+            + page.pair(t1 + texts(runs, "time", 0), figs([FIGURES[3]], skipped, link))
+            + figs([FIGURES[5]], skipped, link))
+
+
+def following_html(runs, labels, skipped, link):
+    t = page.merged_table("following", group(runs, "following"), labels,
+                          caption="Following distance (m), time headway (s), TTC (s)")
+    return ("<h2>Following distance</h2>"
+            + page.pair(t, figs([FIGURES[0], FIGURES[1]], skipped, link)))
+
+
+def range_html(runs):
+    out = []
     for r in runs:
         if not r["detections"]:
             continue
-        bins = range_bins(r["detections"])
-        out = [f"<h3>{html.escape(r['label'])}</h3><table><tr>"
-               "<th>range (m)</th><th>GT</th><th>recall</th><th>mIoU</th>"
-               "<th>E_θ (deg)</th><th>E_v (m/s)</th></tr>"]
-        for b in bins:
-            out.append(f"<tr><td>{b['lo']:g}–{b['hi']:g}</td><td>{b['gt']}"
-                       f"</td><td>{fmt(b['recall'])}</td><td>{fmt(b['miou'])}"
-                       f"</td><td>{fmt(b['yaw'])}</td><td>{fmt(b['spd'])}"
-                       "</td></tr>")
-        out.append("</table>")
-        parts.append("\n".join(out))
-    return "\n".join(parts)
+        rows = [[f"{b['lo']:g}–{b['hi']:g}", str(b["gt"])]
+                + [tables.num(b[k], 3).text for k in ("recall", "miou", "yaw", "spd")]
+                for b in range_bins(r["detections"])]
+        title = f"<h3>{page.esc(r['label'])}</h3>" if len(runs) > 1 else ""
+        out.append(title + page.simple_table(
+            ["range (m)", "GT", "recall", "mIoU", "E_θ (deg)", "E_v (m/s)"], rows))
+    if not out:
+        return ""
+    return ("<h3>Detection against range (from detections.csv)</h3><p class='note'>GT rows with "
+            "visible=0 left out; errors are means of absolute values over matched GT.</p>"
+            + "".join(out))
 
 
-# ---------------------------------------------------------------- html
+def details_html(runs, labels, skipped, link):
+    parts = [page.merged_table("overview", group(runs, "overview"), labels, caption="Run"),
+             page.pair(page.merged_table("safety", group(runs, "safety"), labels,
+                                         caption="Safety")
+                       + page.merged_table("traffic", group(runs, "traffic"), labels,
+                                           caption="Traffic"),
+                       figs([FIGURES[2]], skipped, link))]
+    if any(group(runs, "table2")):
+        parts.append(page.merged_table("table2", group(runs, "table2"), labels,
+                                       tables.TABLE2_HEADER[1:4],
+                                       "Table II counts: ground truth, true and false positives"))
+        parts.append(page.merged_table("heading", group(runs, "heading"), labels,
+                                       caption="Heading (period 2π, moving vehicles only) and "
+                                       "velocity-vector errors"))
+        parts.append(texts(runs, "detection", 1))
+        parts.append(range_html(runs))
+    links = "".join(f'<li>{page.esc(r["label"])}: <a href="{page.esc(link.plain(os.path.join(r["dir"], "report.md")))}">report.md</a></li>'
+                    for r in runs)
+    parts.append(f"<h3>Sources</h3><ul>{links}</ul>")
+    return "<h2>Details</h2>" + "\n".join(parts)
 
-STYLE = """body{font-family:sans-serif;margin:2em;max-width:1100px}
-table{border-collapse:collapse;margin-bottom:1em}
-td,th{border:1px solid #bbb;padding:2px 8px;text-align:right}
-td:first-child,th:first-child{text-align:left}
-.note{color:#a33}img{max-width:100%;border:1px solid #ddd}"""
 
-
-def figure_html(name, title, skipped):
-    if name in skipped:
-        return (f"<h2>{html.escape(title)}</h2><p class='note'>Skipped: "
-                f"{html.escape(skipped[name])}.</p>")
-    return (f"<h2>{html.escape(title)}</h2>"
-            f"<img src='{name}' alt='{html.escape(title)}'>")
-
-
-def write_html(runs, dest, skipped):
-    titles = ("Following-distance histogram (Fig. 3)",
-              "Ego speed, lead speed and following distance (Figs. 4–5)",
-              "Speed-case timeline", "Stage times",
-              "Detection recall / mIoU / E_θ / E_v against range",
-              "Stage time per tick over the run")
-    body = [f"<h1>jointsim report</h1><p>Runs: "
-            + ", ".join(html.escape(os.path.abspath(r["dir"])) for r in runs)
-            + "</p>",
-            table("Summary", summary_rows(runs), runs),
-            table("Following distance, time headway, TTC", safety_rows(runs),
-                  runs),
-            table("Table I: stage times", stage_rows(runs), runs),
-            detection_table(runs)]
-    body += [figure_html(n, t, skipped) for n, t in zip(FIGURES, titles)]
-    if FIGURES[4] not in skipped:
-        body.append("<h2>Detection against range (from detections.csv)</h2>"
-                    "<p>GT rows with visible=0 left out; errors are means of "
-                    "absolute values over matched GT.</p>" + range_table(runs))
-    text = ("<!DOCTYPE html>\n<html><head><meta charset='utf-8'>"
-            f"<title>jointsim report</title><style>{STYLE}</style></head>"
-            "<body>\n" + "\n".join(body) + "\n</body></html>\n")
+def write_html(runs, dest, skipped, link):
+    labels = [r["label"] for r in runs]
+    body = [verdict_html(runs, labels), media_html(runs, link),
+            table2_html(runs, labels, skipped, link), table1_html(runs, labels, skipped, link),
+            following_html(runs, labels, skipped, link), details_html(runs, labels, skipped, link)]
+    title = f"jointsim report: {runs[0]['metrics']['scenario']}"
     with open(os.path.join(dest, "report.html"), "w", encoding="utf-8") as f:
-        f.write(text)
+        f.write(page.document(title, "\n".join(b for b in body if b)))
 
 
 # ---------------------------------------------------------------- main
@@ -556,6 +290,8 @@ def parse_args(argv):
     p.add_argument("out_dirs", nargs="+", metavar="OUT_DIR")
     p.add_argument("--out", metavar="DIR",
                    help="where to write (default: the first OUT_DIR)")
+    p.add_argument("--self-contained", action="store_true",
+                   help="embed the images and a short video (base64) in report.html")
     return p.parse_args(argv)
 
 
@@ -563,6 +299,7 @@ def main(argv=None):
     args = parse_args(argv)
     try:
         runs = [load_run(d) for d in args.out_dirs]
+        set_labels(runs)
         dest = args.out or args.out_dirs[0]
         os.makedirs(dest, exist_ok=True)
     except InputError as e:
@@ -572,8 +309,8 @@ def main(argv=None):
         sys.stderr.write(f"report.py: cannot create {args.out}: {e}\n")
         return 2
     plt = import_pyplot()
-    skipped = make_figures(plt, runs, dest)
-    write_html(runs, dest, skipped)
+    skipped = figures.make_figures(plt, runs, dest)
+    write_html(runs, dest, skipped, embed.Linker(dest, args.self_contained))
     print(os.path.join(dest, "report.html"))
     return 0
 
