@@ -117,21 +117,35 @@ def collisions_line(run):
             f'vehicles, {c["ego_static"]} with static geometry); NPC–NPC {c["npc_npc"]}.</p>')
 
 
+def runs_table(runs):
+    """Several runs: one line each, the verdict last."""
+    rows = []
+    for r in runs:
+        m, c = r["metrics"], r["metrics"]["collisions"]
+        verdict = '<b class="badge">pass</b>' if passed(r) else '<b class="badge fail">FAIL</b>'
+        rows.append([page.esc(r["label"]), page.esc(m["town"]), page.esc(m["seed"]),
+                     tables.num(m["simulated_s"], 1).text, page.esc(r["facts"]["perception"]),
+                     tables.num(r["timings"].get("real_time_factor"), 1).text,
+                     f'{c["ego_vehicle"]} / {c["ego_static"]}', verdict])
+    return page.simple_table(["run", "town", "seed", "simulated (s)", "perception",
+                              "real-time factor", "ego collisions (vehicles / static)",
+                              "verdict"], rows)
+
+
 def verdict_html(runs, labels):
     ok = all(passed(r) for r in runs)
-    cls = "verdict" + ("" if ok else " fail")
     word = "PASS" if ok else "FAIL"
     name = runs[0]["metrics"]["scenario"]
-    out = [f'<section class="{cls}" id="verdict"><h1><span class="badge'
+    out = [f'<section class="verdict{"" if ok else " fail"}" id="verdict"><h1><span class="badge'
            f'{"" if ok else " fail"}">{word}</span> jointsim report: {page.esc(name)}</h1>']
-    for run in runs:
-        prefix = f"<b>{page.esc(run['label'])}</b>: " if len(runs) > 1 else ""
-        badge = "" if len(runs) == 1 else (" — pass" if passed(run) else " — <b>FAIL</b>")
-        out.append(f'<p class="summary">{prefix}{page.esc(summary_line(run))}{badge}</p>')
-        out.append(collisions_line(run))
+    if len(runs) == 1:
+        out.append(f'<p class="summary">{page.esc(summary_line(runs[0]))}</p>')
+        out.append(collisions_line(runs[0]))
+    else:
+        out.append(runs_table(runs))
     expect = [r["tables"].get("expect") for r in runs]
     if any(expect):
-        out.append(page.merged_table("expect", expect, labels,
+        out.append(page.merged_table("expect", expect, labels, delta=False,
                                      caption="expect: bounds (from report.md)"))
     else:
         out.append('<p class="note">No <code>expect:</code> bounds in the scenario.</p>')
@@ -199,7 +213,8 @@ def table2_html(runs, labels, skipped, link):
         return ("<h2>Table II: detection</h2><p class='note'>No lidar perception in "
                 "metrics.json (no <code>detection</code> section).</p>")
     t2 = page.merged_table("table2", group(runs, "table2"), labels, TABLE2_PAPER_COLUMNS,
-                           "Table II: lidar perception against ground truth")
+                           "Table II: lidar perception against ground truth (E_θ in degrees, "
+                           "E_v in m/s)")
     return ("<h2>Table II: detection (the paper's layout)</h2>"
             + page.pair(t2 + texts(runs, "detection", 1), figs([FIGURES[4]], skipped, link)))
 
@@ -249,8 +264,8 @@ def details_html(runs, labels, skipped, link):
                                        tables.TABLE2_HEADER[1:4],
                                        "Table II counts: ground truth, true and false positives"))
         parts.append(page.merged_table("heading", group(runs, "heading"), labels,
-                                       caption="Heading (period 2π, moving vehicles only) and "
-                                       "velocity-vector errors"))
+                                       caption="Heading (period 2π, moving vehicles only; deg) and "
+                                       "velocity-vector errors (m/s)"))
         parts.append(texts(runs, "detection", 1))
         parts.append(range_html(runs))
     links = "".join(f'<li>{page.esc(r["label"])}: <a href="{page.esc(link.plain(os.path.join(r["dir"], "report.md")))}">report.md</a></li>'

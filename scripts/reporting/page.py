@@ -12,7 +12,7 @@ from reporting.tables import MISSING, is_number
 STYLE = """
 :root{--ok:#1b7f3b;--bad:#b3261e;--rule:#c8c8c8;--muted:#555}
 body{font:14px/1.4 system-ui,-apple-system,"Segoe UI",Roboto,"DejaVu Sans",sans-serif;
- margin:1.2em auto;max-width:1240px;padding:0 1em;color:#111}
+ margin:1em auto;max-width:1300px;padding:0 .8em;color:#111}
 h1{font-size:1.45em;margin:.2em 0}h2{font-size:1.2em;margin:1.2em 0 .4em;
  border-bottom:1px solid var(--rule)}h3{font-size:1em;margin:.8em 0 .3em}
 table{border-collapse:collapse;margin:.3em 0 .8em;font-variant-numeric:tabular-nums}
@@ -20,7 +20,7 @@ td,th{border:1px solid var(--rule);padding:2px 7px;text-align:right;white-space:
 th{background:#f2f2f2;font-weight:600}tbody th,thead th:first-child{text-align:left}
 tbody th{font-weight:normal}
 thead th.run{background:#e4ecf7}thead th.delta,td.delta{background:#fbf3e0}
-td.txt{text-align:left}caption{caption-side:top;text-align:left;font-weight:600;
+td.txt{text-align:left;white-space:normal;min-width:6em}thead th.run,thead th.delta{white-space:normal}table.compact td,table.compact th{padding:1px 4px;font-size:12px}caption{caption-side:top;text-align:left;font-weight:600;
  padding-bottom:.2em}.note{color:var(--muted);font-size:.92em}
 .verdict{border:2px solid var(--ok);border-radius:6px;padding:.6em 1em;margin-bottom:1em}
 .verdict.fail{border-color:var(--bad);background:#fdf1f0}
@@ -28,7 +28,7 @@ td.txt{text-align:left}caption{caption-side:top;text-align:left;font-weight:600;
  background:var(--ok)}.badge.fail,td.fail{background:var(--bad);color:#fff}
 td.pass{color:var(--ok);font-weight:600}.summary{font-size:1.05em;margin:.3em 0}
 .pair{display:flex;flex-wrap:wrap;gap:1.2em;align-items:flex-start}
-.pair>.tables{flex:0 1 auto;max-width:100%;overflow-x:auto}
+.pair>.tables{flex:0 1 auto;max-width:100%;min-width:0;overflow-x:auto}
 .pair>figure{flex:1 1 420px;margin:0;max-width:100%;min-width:0}
 figure img,figure video{max-width:100%;height:auto;border:1px solid #ddd}
 figcaption{font-size:.9em;color:var(--muted)}.media{display:flex;flex-wrap:wrap;gap:1em}
@@ -38,7 +38,7 @@ code{font-size:.95em}details>summary{cursor:pointer;font-weight:600;margin:.6em 
  .print-only{display:block!important}.pair{display:block}h2{break-after:avoid}
  table,figure{break-inside:avoid}details{display:block}a{color:inherit;text-decoration:none}
  .verdict{background:none!important}}
-.print-only{display:none}
+.print-only{display:none}.scroll{max-width:100%;overflow-x:auto}
 """
 
 DOCUMENT = Template("""<!DOCTYPE html>
@@ -84,16 +84,17 @@ def td(text, run, col, cls=""):
     return f'<td data-run="{run}" data-col="{esc(col)}"{cls_attr}>{text}</td>'
 
 
-def merged_table(key, tables, labels, columns=None, caption=""):
+def merged_table(key, tables, labels, columns=None, caption="", delta=True):
     """One table of the model for several runs: the rows of all runs by label, a column group
-    per run, and with several runs a difference column group (last − first).
-    tables: one Table (or None) per run; columns: the header names to show (default: all)."""
+    per run, and with several runs a difference column group (last − first) unless `delta` is
+    false. tables: one Table (or None) per run; columns: the header names to show (default:
+    all). Every cell names its run and column (data-run, data-col) for the checks."""
     present = [t for t in tables if t is not None]
     if not present:
         return ""
     header = present[0].header
     cols = columns or header[1:]
-    index = [header.index(c) for c in cols]
+    index = [header.index(c, 1) for c in cols]  # header[0] names the rows (may be "")
     labels_in_order = []
     for t in present:
         for r in t.rows:
@@ -101,10 +102,11 @@ def merged_table(key, tables, labels, columns=None, caption=""):
                 labels_in_order.append(r[0].text)
     by_run = [{r[0].text: r for r in t.rows} if t else {} for t in tables]
     several = len(tables) > 1
-    out = [f'<table data-table="{esc(key)}">']
+    compact = ' class="compact"' if several else ""
+    out = [f'<div class="scroll"><table data-table="{esc(key)}"{compact}>']
     if caption:
         out.append(f"<caption>{esc(caption)}</caption>")
-    out.append(head_html(header[0], cols, labels, several))
+    out.append(head_html(header[0], cols, labels, several, delta))
     out.append("<tbody>")
     for label in labels_in_order:
         cells = [f'<tr data-row="{esc(label)}"><th scope="row">{esc(label)}</th>']
@@ -113,28 +115,38 @@ def merged_table(key, tables, labels, columns=None, caption=""):
             for col, i in zip(cols, index):
                 cls, text = cell_html(r[i]) if r else ("", "")
                 cells.append(td(text, run, col, cls))
-        if several:
+        if several and delta:
             first, last = by_run[0].get(label), by_run[-1].get(label)
             for col, i in zip(cols, index):
                 d = difference(first[i] if first else None, last[i] if last else None)
                 cells.append(td(esc(d), "delta", col, "delta"))
         out.append("".join(cells) + "</tr>")
-    out.append("</tbody></table>")
+    out.append("</tbody></table></div>")
     return "\n".join(out)
 
 
-def head_html(row_name, cols, labels, several):
+# Column names in the column groups of several runs (HTML; units in the table's caption).
+SHORT = {"precision": "prec.", "E_θ avg (deg)": "E_θ<br>avg", "E_θ std (deg)": "E_θ<br>std",
+         "E_v avg (m/s)": "E_v<br>avg", "E_v std (m/s)": "E_v<br>std", "moving TP": "moving<br>TP",
+         "heading avg (deg)": "heading<br>avg", "heading std (deg)": "heading<br>std",
+         "velocity avg (m/s)": "velocity<br>avg", "velocity std (m/s)": "velocity<br>std"}
+
+
+def head_html(row_name, cols, labels, several, with_delta):
     delta = f"Δ {labels[-1]} − {labels[0]}" if several else ""
+    groups_n = len(labels) + (1 if with_delta else 0)
     if not several:
         return ("<thead><tr><th>" + esc(row_name) + "</th>"
                 + "".join(f"<th>{esc(c)}</th>" for c in cols) + "</tr></thead>")
     if len(cols) == 1:  # figure | value tables: the run names are the column names
         return ("<thead><tr><th>" + esc(row_name) + "</th>"
                 + "".join(f'<th class="run">{esc(lab)}</th>' for lab in labels)
-                + f'<th class="delta">{esc(delta)}</th></tr></thead>')
+                + (f'<th class="delta">{esc(delta)}</th>' if with_delta else "")
+                + "</tr></thead>")
     groups = "".join(f'<th class="run" colspan="{len(cols)}">{esc(lab)}</th>' for lab in labels)
-    groups += f'<th class="delta" colspan="{len(cols)}">{esc(delta)}</th>'
-    names = "".join(f"<th>{esc(c)}</th>" for c in cols) * (len(labels) + 1)
+    if with_delta:
+        groups += f'<th class="delta" colspan="{len(cols)}">{esc(delta)}</th>'
+    names = "".join(f"<th>{SHORT.get(c, esc(c))}</th>" for c in cols) * groups_n
     return (f'<thead><tr><th rowspan="2">{esc(row_name)}</th>{groups}</tr>'
             f"<tr>{names}</tr></thead>")
 
