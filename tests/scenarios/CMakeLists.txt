@@ -58,6 +58,12 @@ endforeach()
 # scripts/report.py on small hand-made outputs (Debian's matplotlib is under /usr/bin/python3).
 add_test(NAME report_py COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/scripts/report_test.py)
 set_tests_properties(report_py PROPERTIES LABELS scripts TIMEOUT 300)
+# report.md and report.html of real runs (one with frames, three compared) agree cell by cell and
+# render in headless Chromium (scripts/setup installs Debian's chromium; missing, it fails).
+add_test(NAME report_browser
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/scripts/report_browser_test.py
+          $<TARGET_FILE:jointsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(report_browser PROPERTIES LABELS scripts TIMEOUT 120)
 # The detection figures of metrics.json recomputed from detections.csv (standard library only).
 add_test(NAME detection_recompute
   COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/scripts/recompute_test.py $<TARGET_FILE:jointsim>

@@ -45,25 +45,38 @@ PYTHON = pick_python()
 
 
 def metrics(scenario, seed, min_m, with_detection):
-    m = {"scenario": scenario, "town": "town01", "seed": seed,
-         "simulated_s": 0.3,
+    m = {"scenario": scenario, "town": "town01", "seed": seed, "dt_s": 0.05,
+         "ticks": 6, "simulated_s": 0.3, "npc_vehicles": 2,
+         "state_hash": "0x0123456789abcdef",
          "collisions": {"ego_total": 0, "ego_vehicle": 0, "ego_static": 0,
-                        "npc_npc": 0},
-         "ego": {"distance_m": 1.5, "mean_speed_mps": 5.0,
+                        "npc_npc": 0, "npc_static": 0},
+         "traffic": {"npc_mean_speed_mps": 4.0, "max_stopped_outside_red_s": 0.0,
+                     "max_stopped_any_s": 0.0, "vehicles_stopped_over_90s": 0},
+         "safety": {"min_gap_m": min_m, "min_clearance_m": 2.0,
+                    "phantom_blocking_ticks": 0, "missed_blocking_ticks": 1},
+         "ego": {"model": "sedan", "driver": "planner", "distance_m": 1.5,
+                 "mean_speed_mps": 5.0, "red_light_violations": 0,
+                 "route": {"kind": "random goals", "driven_m": 1.5,
+                           "goals_reached": 0, "completion_pct": None},
                  "ticks_by_case": {"free": 3, "following": 3}},
          "following_distance": {"samples": 3, "min_m": min_m, "p5_m": min_m,
                                 "mean_m": 11.0, "p50_m": 11.0, "p95_m": 12.0,
                                 "max_m": 12.0,
                                 "histogram_1m": [0] * 10 + [1, 1, 1]},
          "time_headway": {"samples": 3, "min_s": 2.0, "p5_s": 2.0,
-                          "mean_s": 2.2, "p50_s": 2.2, "p95_s": 2.4},
-         "ttc": {"samples": 0}}
+                          "mean_s": 2.2, "p50_s": 2.2, "p95_s": 2.4,
+                          "max_s": 2.4},
+         "ttc": {"samples": 0, "min_s": None}}
     if with_detection:
-        m["detection"] = {"rows": [{
+        m["detection"] = {"frames": 2, "rows": [{
             "name": "R=20", "range_m": 20, "dynamic": False, "gt": 4, "tp": 3,
             "fp": 1, "recall": 0.75, "precision": 0.75, "miou": 0.6,
             "yaw_err_deg_mean": 2.0, "yaw_err_deg_std": 1.0,
-            "speed_err_mean": 0.3, "speed_err_std": 0.1}]}
+            "speed_err_mean": 0.3, "speed_err_std": 0.1, "heading_tp": 3,
+            "heading_err_deg_mean": 2.0, "heading_err_deg_std": 1.0,
+            "velocity_err_mean": 0.3, "velocity_err_std": 0.1}],
+            "tracking": {"id_switches": 0, "fragmentations": 0, "tracks": 2,
+                         "mean_track_lifetime_frames": 2.0}}
     return m
 
 
@@ -72,7 +85,8 @@ def timings():
              "max_ms": 1.0}
     names = ("path_generation", "speed_planning", "local_planner",
              "perception", "perception.total", "lidar", "tick")
-    return {"real_time_factor": 10.0, "setup_s": 0.1,
+    return {"build": "fixture", "real_time_factor": 10.0, "setup_s": 0.1,
+            "loop_wall_s": 0.03,
             "stages": {n: dict(stage) for n in names}}
 
 
@@ -148,7 +162,7 @@ class ReportTest(unittest.TestCase):
             self.assertTrue(os.path.isfile(path), path)
             with open(path, "rb") as f:
                 self.assertEqual(f.read(8), PNG_MAGIC, path)
-            self.assertIn(f"src='{name}'", html)
+            self.assertIn(f'src="{name}"', html)
         return html
 
     def test_single_run_writes_all_figures(self):
@@ -156,24 +170,42 @@ class ReportTest(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         html = self.assert_figures(self.a)
         self.assertIn("Table II", html)
-        self.assertIn("R=20", html)
-        self.assertNotIn("second − first", html)
+        self.assertIn('<tr data-row="R=20">', html)
+        self.assertIn('<td data-run="0" data-col="recall">0.750</td>', html)
+        self.assertNotIn('data-run="delta"', html)
+        self.assertIn("perception –", html)  # no report.md: not known
+        self.assertIn("No <code>expect:</code> bounds", html)
 
     def test_two_runs_difference_column(self):
         out = os.path.join(self.tmp.name, "both")
         r = run_report(self.a, self.b, "--out", out)
         self.assertEqual(r.returncode, 0, r.stderr)
         html = self.assert_figures(out)
-        self.assertIn("Δ (second − first)", html)
-        self.assertIn("<td>seed</td><td>7</td><td>9</td><td>2</td>", html)
-        self.assertIn("<td>0.500</td></tr>", html)  # min_m 10.5 - 10.0
+        self.assertIn("Δ run_b − run_a", html)
+        self.assertIn('<td data-run="0" data-col="">7</td><td data-run="1" data-col="">9'
+                      '</td><td data-run="delta" data-col="" class="delta">+2</td>', html)
+        # min_m 10.5 - 10.0 in the following-distance table
+        self.assertIn('<td data-run="delta" data-col="min" class="delta">+0.50</td>', html)
+
+    def test_failed_bound_from_report_md_is_the_verdict(self):
+        with open(os.path.join(self.a, "report.md"), "w", encoding="utf-8") as f:
+            f.write("| | |\n|---|---|\n| perception | lidar, latency 0 ticks |\n\n"
+                    "## Expectations\n\n| metric | min | max | value | verdict |\n"
+                    "|---|---|---|---|---|\n| safety.min_gap_m | 12.000 | – | 10.00 | "
+                    "**FAIL** |\n")
+        r = run_report(self.a)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        html = self.read_html(self.a)
+        self.assertIn('<span class="badge fail">FAIL</span>', html)
+        self.assertIn("perception lidar, latency 0 ticks", html)
+        self.assertIn('data-col="verdict" class="fail">FAIL</td>', html)
 
     def test_without_detections_notes_skip(self):
         os.remove(os.path.join(self.a, "detections.csv"))
         r = run_report(self.a)
         self.assertEqual(r.returncode, 0, r.stderr)
         html = self.read_html(self.a)
-        self.assertIn("Skipped: no detections.csv", html)
+        self.assertIn("skipped, no detections.csv", html)
         self.assertFalse(os.path.exists(
             os.path.join(self.a, "detection_range.png")))
 
@@ -181,16 +213,16 @@ class ReportTest(unittest.TestCase):
         os.remove(os.path.join(self.a, "timings.csv"))
         r = run_report(self.a)
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("Skipped: no timings.csv", self.read_html(self.a))
+        self.assertIn("skipped, no timings.csv", self.read_html(self.a))
         self.assertFalse(os.path.exists(
             os.path.join(self.a, "stage_ticks.png")))
 
     def test_running_mean_skips_missing_ticks(self):
         sys.path.insert(0, os.path.dirname(REPORT))
-        import report  # noqa: E402 (stdlib only at import time)
-        self.assertEqual(report.running_mean([1.0, None, 3.0, 5.0], 2),
+        from reporting import figures  # noqa: E402 (stdlib only at import time)
+        self.assertEqual(figures.running_mean([1.0, None, 3.0, 5.0], 2),
                          [1.0, 1.0, 3.0, 4.0])
-        self.assertEqual(report.running_mean([None], 3), [None])
+        self.assertEqual(figures.running_mean([None], 3), [None])
 
     def test_missing_dir_exits_2(self):
         missing = os.path.join(self.tmp.name, "nope")
