@@ -1,15 +1,16 @@
-"""report.html and its PNGs for a sweep (matplotlib, Debian python3-matplotlib).
+"""report.html and its PNGs for a sweep (matplotlib, Debian python3-matplotlib), on the page
+templates of the run report (scripts/reporting/page.py: the same style sheet, print included).
 
 Per axis, one PNG with every plotted headline figure against that axis: mean +- 95 % CI bands
 over the seeds, one line per value of the other axes. Tables: per scenario verdicts (a suite),
 grid points, broken bounds, failed runs with the command that reruns each, baseline changes.
 """
 
-import html
 import os
 
 from batch import atomic, figures
 from batch.aggregate import point_label
+from reporting import page
 
 COLUMNS_PER_ROW = 4
 TABLE_FIGURES = ("collisions.ego_total", "safety.min_gap_m", "ttc.min_s",
@@ -78,14 +79,8 @@ def plot_axis(out_dir, summary, axes, axis):
     os.replace(tmp, path)
 
 
-def table(headers, rows):
-    head = "".join(f"<th>{html.escape(str(h))}</th>" for h in headers)
-    body = "".join("<tr>" + "".join(f"<td>{cell}</td>" for cell in row) + "</tr>" for row in rows)
-    return f"<table><tr>{head}</tr>{body}</table>"
-
-
-def esc(value):
-    return html.escape("" if value is None else str(value))
+table = page.simple_table
+esc = page.esc
 
 
 def number(value):
@@ -164,11 +159,7 @@ def write(out_dir, state, rows, summary, aggregate_failures, regressions, compar
     body.append(problems_section(rows, aggregate_failures, regressions))
     body.append(baseline_section(comparison))
     body.append("<h2>Grid points (mean [95 % CI])</h2>" + points_table(summary, axes))
-    body += [f'<h2>Against {esc(a)}</h2><img src="{axis_png_name(a)}" alt="{esc(a)}">'
+    body += [f"<h2>Against {esc(a)}</h2>" + page.figure(axis_png_name(a), f"against {a}")
              for a in axes]
-    style = ("body{font-family:sans-serif;margin:2em} table{border-collapse:collapse}"
-             "td,th{border:1px solid #ccc;padding:2px 6px;font-size:13px} img{max-width:100%}")
     atomic.write_text(os.path.join(out_dir, "report.html"),
-                      f"<!doctype html><html><head><meta charset='utf-8'><title>"
-                      f"{esc(state['name'])}</title><style>{style}</style></head><body>"
-                      + "\n".join(body) + "</body></html>\n")
+                      page.document(f"Sweep {state['name']}", "\n".join(body)))

@@ -6,9 +6,13 @@ JavaScript in it, take a screenshot. Standard library only.
         page = browser.open("file:///tmp/x/report.html", width=1280, height=2000)
         broken = page.evaluate("[...document.images].filter(i => !i.naturalWidth).length")
         page.screenshot("/tmp/x/shot.png")
+
+As a command (the screenshots in docs/report/):
+    python3 tests/scripts/chromium_cdp.py PAGE.html OUT.png [WIDTH HEIGHT]
 """
 
 import base64
+import sys
 import fcntl
 import json
 import os
@@ -143,3 +147,18 @@ class Page:
         data = self.send("Page.captureScreenshot", {"format": "png"})["data"]
         with open(path, "wb") as f:
             f.write(base64.b64decode(data))
+
+
+def main(argv):
+    if len(argv) not in (2, 4):
+        sys.stderr.write("usage: chromium_cdp.py PAGE.html OUT.png [WIDTH HEIGHT]\n")
+        return 2
+    width, height = (int(argv[2]), int(argv[3])) if len(argv) == 4 else (1280, 2000)
+    with Chromium() as browser:
+        page = browser.open("file://" + os.path.abspath(argv[0]), width, height)
+        page.screenshot(argv[1])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
