@@ -216,14 +216,14 @@ def table2_html(runs, labels, skipped, link):
                            "Table II: lidar perception against ground truth (E_θ in degrees, "
                            "E_v in m/s)")
     return ("<h2>Table II: detection (the paper's layout)</h2>"
-            + page.pair(t2 + texts(runs, "detection", 1), figs([FIGURES[4]], skipped, link)))
+            + page.pair(t2, figs([FIGURES[4]], skipped, link)) + texts(runs, "detection", 1))
 
 
 def table1_html(runs, labels, skipped, link):
     t1 = page.merged_table("table1", group(runs, "table1"), labels,
                            caption="Table I: time per step (ms)")
     return ("<h2>Table I: time per step</h2>"
-            + page.pair(t1 + texts(runs, "time", 0), figs([FIGURES[3]], skipped, link))
+            + page.pair(t1, figs([FIGURES[3]], skipped, link)) + texts(runs, "time", 0)
             + figs([FIGURES[5]], skipped, link))
 
 
@@ -231,7 +231,7 @@ def following_html(runs, labels, skipped, link):
     t = page.merged_table("following", group(runs, "following"), labels,
                           caption="Following distance (m), time headway (s), TTC (s)")
     return ("<h2>Following distance</h2>"
-            + page.pair(t, figs([FIGURES[0], FIGURES[1]], skipped, link)))
+            + page.pair(t, figs([FIGURES[0]], skipped, link)) + figs([FIGURES[1]], skipped, link))
 
 
 def range_html(runs):
@@ -254,15 +254,13 @@ def range_html(runs):
 
 def details_html(runs, labels, skipped, link):
     parts = [page.merged_table("overview", group(runs, "overview"), labels, caption="Run"),
-             page.pair(page.merged_table("safety", group(runs, "safety"), labels,
-                                         caption="Safety")
-                       + page.merged_table("traffic", group(runs, "traffic"), labels,
-                                           caption="Traffic"),
-                       figs([FIGURES[2]], skipped, link))]
+             page.merged_table("safety", group(runs, "safety"), labels, caption="Safety"),
+             page.merged_table("traffic", group(runs, "traffic"), labels, caption="Traffic"),
+             figs([FIGURES[2]], skipped, link)]
     if any(group(runs, "table2")):
         parts.append(page.merged_table("table2", group(runs, "table2"), labels,
                                        tables.TABLE2_HEADER[1:4],
-                                       "Table II counts: ground truth, true and false positives"))
+                                       "Table II counts (GT, TP, FP)"))
         parts.append(page.merged_table("heading", group(runs, "heading"), labels,
                                        caption="Heading (period 2π, moving vehicles only; deg) and "
                                        "velocity-vector errors (m/s)"))

@@ -76,7 +76,8 @@ def difference(first, last):
     if first is None or last is None or not (is_number(first.value) and is_number(last.value)):
         return ""
     d = max(first.decimals, last.decimals)
-    return f"{last.value - first.value:+.{d}f}"
+    text = f"{last.value - first.value:+.{d}f}"
+    return f"{0:.{d}f}" if float(text) == 0 else text  # neither "+0.000" nor "-0.000"
 
 
 def td(text, run, col, cls=""):
