@@ -37,7 +37,7 @@ code{font-size:.95em}details>summary{cursor:pointer;font-weight:600;margin:.6em 
 @media print{body{max-width:none;margin:0;font-size:10pt}video{display:none}
  .print-only{display:block!important}.pair{display:block}h2{break-after:avoid}
  table,figure{break-inside:avoid}details{display:block}a{color:inherit;text-decoration:none}
- .verdict{background:none!important}}
+ .verdict{background:none!important}.media figure{flex:1 1 40%}}
 .print-only{display:none}.scroll{max-width:100%;overflow-x:auto}
 """
 
