@@ -252,6 +252,10 @@ def range_html(runs):
             + "".join(out))
 
 
+def source_md(run, link):
+    return link.plain(os.path.join(run["dir"], "report.md"))
+
+
 def details_html(runs, labels, skipped, link):
     parts = [page.merged_table("overview", group(runs, "overview"), labels, caption="Run"),
              page.merged_table("safety", group(runs, "safety"), labels, caption="Safety"),
@@ -262,12 +266,12 @@ def details_html(runs, labels, skipped, link):
                                        tables.TABLE2_HEADER[1:4],
                                        "Table II counts (GT, TP, FP)"))
         parts.append(page.merged_table("heading", group(runs, "heading"), labels,
-                                       caption="Heading (period 2π, moving vehicles only; deg) and "
-                                       "velocity-vector errors (m/s)"))
+                                       caption="Heading (period 2π, moving vehicles only; deg) "
+                                       "and velocity-vector errors (m/s)"))
         parts.append(texts(runs, "detection", 1))
         parts.append(range_html(runs))
-    links = "".join(f'<li>{page.esc(r["label"])}: <a href="{page.esc(link.plain(os.path.join(r["dir"], "report.md")))}">report.md</a></li>'
-                    for r in runs)
+    links = "".join(f'<li>{page.esc(r["label"])}: <a href="{page.esc(source_md(r, link))}">'
+                    "report.md</a></li>" for r in runs)
     parts.append(f"<h3>Sources</h3><ul>{links}</ul>")
     return "<h2>Details</h2>" + "\n".join(parts)
 

@@ -20,13 +20,16 @@ td,th{border:1px solid var(--rule);padding:2px 7px;text-align:right;white-space:
 th{background:#f2f2f2;font-weight:600}tbody th,thead th:first-child{text-align:left}
 tbody th{font-weight:normal}
 thead th.run{background:#e4ecf7}thead th.delta,td.delta{background:#fbf3e0}
-td.txt{text-align:left;white-space:normal;min-width:6em}thead th.run,thead th.delta{white-space:normal}table.compact td,table.compact th{padding:1px 4px;font-size:12px}caption{caption-side:top;text-align:left;font-weight:600;
+td.txt{text-align:left;white-space:normal;min-width:6em}
+thead th.run,thead th.delta{white-space:normal}
+table.compact td,table.compact th{padding:1px 4px;font-size:12px}
+caption{caption-side:top;text-align:left;font-weight:600;
  padding-bottom:.2em}.note{color:var(--muted);font-size:.92em}
 .verdict{border:2px solid var(--ok);border-radius:6px;padding:.6em 1em;margin-bottom:1em}
 .verdict.fail{border-color:var(--bad);background:#fdf1f0}
 .badge{display:inline-block;padding:0 .5em;border-radius:4px;color:#fff;font-weight:700;
  background:var(--ok)}.badge.fail,td.fail{background:var(--bad);color:#fff}
-td.pass{color:var(--ok);font-weight:600}.summary{font-size:1.05em;margin:.3em 0}
+td.pass{color:var(--ok);font-weight:600}p.fail{color:var(--bad);font-weight:600}.summary{font-size:1.05em;margin:.3em 0}
 .pair{display:flex;flex-wrap:wrap;gap:1.2em;align-items:flex-start}
 .pair>.tables{flex:0 1 auto;max-width:100%;min-width:0;overflow-x:auto}
 .pair>figure{flex:1 1 420px;margin:0;max-width:100%;min-width:0}
