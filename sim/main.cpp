@@ -18,6 +18,13 @@ int Fail(const std::string& message) {
   return kExitBadInput;
 }
 
+/// Prints each warning on stderr; returns how many there were.
+size_t PrintWarnings(const jointsim::sim::Scenario& scenario) {
+  const std::vector<std::string> warnings = jointsim::sim::ScenarioWarnings(scenario);
+  for (const auto& warning : warnings) std::fprintf(stderr, "%s\n", warning.c_str());
+  return warnings.size();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,10 +86,11 @@ int main(int argc, char** argv) {
     const Scenario scenario = LoadScenario(file, overrides);
     if (validate->parsed()) {
       ValidateScenario(scenario);
+      const size_t warnings = PrintWarnings(scenario);
       if (print_config) {
         std::fputs(ScenarioToYaml(scenario).c_str(), stdout);
       } else {
-        std::printf("%s: ok\n", file.c_str());
+        std::printf("%s: ok, %zu warning%s\n", file.c_str(), warnings, warnings == 1 ? "" : "s");
       }
       return 0;
     }

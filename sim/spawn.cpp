@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/oriented_box.h"
 #include "core/random.h"
 
 namespace jointsim::sim {
@@ -120,6 +121,82 @@ SpawnSlot ScriptedActorSlot(const Scenario& scenario, const Town& town, const Tr
                                 std::to_string(lane) + " in town '" + town.name + "'");
   }
   return {lane, s};
+}
+
+}  // namespace jointsim::sim
+
+namespace jointsim::sim {
+namespace {
+
+core::OrientedBox BoxOf(const PlacedVehicle& v) {
+  return {v.T_world_vehicle.translation(), v.T_world_vehicle.yaw_rad, v.model->length_m,
+          v.model->width_m};
+}
+
+bool Overlaps(const core::OrientedBox& box, const Footprint& f) {
+  if (f.shape == Footprint::Shape::kBox) {
+    return core::BoxesOverlap(box,
+                              {f.centre, f.yaw_rad, 2.0 * f.half_length_m, 2.0 * f.half_width_m});
+  }
+  // A circle: the box's nearest point to the centre, in the box's frame.
+  const Eigen::Vector2d d = f.centre - box.centre;
+  const double along = std::clamp(d.dot(box.axis()), -0.5 * box.length_m, 0.5 * box.length_m);
+  const double across = std::clamp(d.dot(box.normal()), -0.5 * box.width_m, 0.5 * box.width_m);
+  return (d - along * box.axis() - across * box.normal()).norm() <= f.radius_m;
+}
+
+/// Vehicle i's name and the key that placed it.
+std::pair<std::string, std::string> WhoAndKey(const Scenario& scenario, size_t i) {
+  if (i == 0) {
+    const bool s_written = scenario.marks.count("ego.spawn_s_m") > 0 ||
+                           scenario.override_origins.count("ego.spawn_s_m") > 0;
+    return {"the ego (" + scenario.ego.model + ")", s_written ? "ego.spawn_s_m" : "ego.spawn_lane"};
+  }
+  if (i <= scenario.actors.size()) {
+    const ActorConfig& a = scenario.actors[i - 1];
+    const std::string key = "actors." + std::to_string(i - 1);
+    return {"actor '" + a.name + "' (" + a.model + ")",
+            key + (a.ahead_of_ego_m >= 0.0 ? ".ahead_of_ego_m" : ".s_m")};
+  }
+  return {"NPC " + std::to_string(i - scenario.actors.size()), ""};
+}
+
+std::string Place(const Eigen::Vector2d& p_world) {
+  std::ostringstream text;
+  text.precision(6);
+  text << "(" << p_world.x() << ", " << p_world.y() << ")";
+  return text.str();
+}
+
+std::string Place(const PlacedVehicle& v) { return Place(v.T_world_vehicle.translation()); }
+
+}  // namespace
+
+void CheckSpawnOverlaps(const Scenario& scenario, const Town& town,
+                        const std::vector<PlacedVehicle>& vehicles) {
+  const size_t scripted = std::min(vehicles.size(), scenario.actors.size() + 1);  // + the ego
+  for (size_t i = 0; i < scripted; ++i) {
+    const auto [who, key] = WhoAndKey(scenario, i);
+    const core::OrientedBox box = BoxOf(vehicles[i]);
+    for (size_t j = 0; j < vehicles.size(); ++j) {
+      if (j == i || !core::BoxesOverlap(box, BoxOf(vehicles[j]))) continue;
+      // A pair of scripted vehicles is reported at the one placed later.
+      const size_t later = j < scripted ? std::max(i, j) : i;
+      const size_t other = later == i ? j : i;
+      const auto [later_who, later_key] = WhoAndKey(scenario, later);
+      throw MakeScenarioError(scenario, later_key,
+                              later_who + " placed at " + Place(vehicles[later]) + " overlaps " +
+                                  WhoAndKey(scenario, other).first + " at " +
+                                  Place(vehicles[other]) + ": it would collide at t = 0");
+    }
+    for (const Footprint& f : town.footprints) {
+      if (!Overlaps(box, f)) continue;
+      throw MakeScenarioError(scenario, key,
+                              who + " placed at " + Place(vehicles[i]) + " overlaps a static " +
+                                  SemanticClassName(f.semantic) + " footprint at " +
+                                  Place(f.centre) + ": it would collide at t = 0");
+    }
+  }
 }
 
 }  // namespace jointsim::sim

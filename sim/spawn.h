@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/pose2.h"
 #include "sim/ego/planner_ego.h"
 #include "sim/scenario/scenario.h"
 #include "sim/town/town.h"
@@ -40,5 +41,19 @@ std::vector<SpawnSlot> NpcSpawnSlots(const Scenario& scenario,
 /// it for side left/right), or at its lane and s_m, checked against the town.
 SpawnSlot ScriptedActorSlot(const Scenario& scenario, const Town& town, const Traffic& traffic,
                             const PlannerEgo* planner_ego, size_t index);
+
+/// A vehicle where set-up put it: vehicle index (0 the ego, then the scripted actors in their
+/// order, then the NPCs), model and pose.
+struct PlacedVehicle {
+  const VehicleModel* model = nullptr;
+  core::Pose2 T_world_vehicle;
+};
+
+/// The ego and every scripted actor must start clear of every other vehicle and of the town's
+/// static footprints (buildings, poles, trees): a vehicle inside another collides at t = 0.
+/// Throws ScenarioError at the key that placed the later of two overlapping vehicles (an
+/// actor's ahead_of_ego_m or lane / s_m, the ego's spawn_lane / spawn_s_m).
+void CheckSpawnOverlaps(const Scenario& scenario, const Town& town,
+                        const std::vector<PlacedVehicle>& vehicles);
 
 }  // namespace jointsim::sim

@@ -65,6 +65,10 @@ void World::SpawnActors() {
   std::vector<SpawnSlot> taken = SpawnScriptedActors();
   taken.push_back(ego_slot);
   AddNpcs(NpcSpawnSlots(scenario_, slots, taken));
+  std::vector<PlacedVehicle> placed;
+  for (size_t i = 0; i < actors_.size(); ++i)
+    placed.push_back({actors_[i].model, traffic_.drivers()[i].T_world_vehicle});
+  CheckSpawnOverlaps(scenario_, town_, placed);
 }
 
 void World::AddNpcs(const std::vector<SpawnSlot>& slots) {

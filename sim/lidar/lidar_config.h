@@ -37,6 +37,8 @@ struct LidarConfig {
   double dropout_rate = 0.0;  ///< probability that any return is dropped (CARLA's general drop-off)
   IntensityDropoffConfig intensity_dropoff;
   double attenuation_per_m = 0.004;  ///< intensity = cos(incidence) * exp(-attenuation * range)
+  /// Lets channels x columns exceed the scenario limit on rays per tick (a warning instead).
+  bool allow_expensive = false;
 };
 
 }  // namespace jointsim::sim

@@ -3,6 +3,7 @@ target_sources(jointsim_sim PRIVATE
   scenario_loader.cpp
   scenario_overrides.cpp
   scenario_sections.cpp
+  scenario_warnings.cpp
   schema_modules.cpp
   schema_perception.cpp
   schema_print.cpp

@@ -20,6 +20,23 @@
 
 namespace jointsim::sim {
 
+/// What a scenario may ask for (README "Limits"). Beyond these a run is an authoring mistake: it
+/// would not fit in memory, would take hours per simulated second, or would not be physical.
+struct ScenarioLimits {
+  /// Any speed in a scenario (ego, actors, events): 252 km/h, above every vehicle model's top
+  /// speed (each model's own max_speed_mps is checked as well).
+  static constexpr double kMaxSpeedMps = 70.0;
+  /// duration_s / dt_s: the per-tick records a run keeps for its metrics take about 1 kB a tick,
+  /// so 2,000,000 ticks (27.8 h at dt_s 0.05) stay within 2 GB.
+  static constexpr double kMaxTicks = 2'000'000;
+  /// Lidar channels x columns cast every tick unless lidar.allow_expensive: 15x the HDL-64E's
+  /// 64 x 1042 = 66,688.
+  static constexpr double kMaxLidarRaysPerTick = 1'000'000;
+  /// The lidar's measured cost per ray on the reference machine (2 cores, one thread, the
+  /// town01 CI scene: 6.6 ms for 66,688 rays at a load of 8), for the expected-cost warning: ns.
+  static constexpr double kLidarNsPerRay = 100.0;
+};
+
 // The scenario's choices, parsed to these enums at load; each table gives the YAML names.
 
 enum class EgoDriver : uint8_t {
@@ -185,9 +202,24 @@ ScenarioError MakeScenarioError(const Scenario& scenario, const std::string& key
 /// out-of-range values; never returns a half-filled scenario.
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
+/// LoadScenario on text already read; path only names the source in errors (the fuzzer's entry).
+Scenario LoadScenarioText(const std::string& text, const std::string& path,
+                          const std::vector<std::string>& overrides = {});
+
 /// The resolved scenario (defaults, file and overrides) as YAML that LoadScenario reads back to
 /// the same scenario: `jointsim validate FILE --print-config`.
 std::string ScenarioToYaml(const Scenario& scenario);
+
+/// Rays the lidar casts every tick: its rings (64 for the HDL-64E) x columns.
+double LidarRaysPerTick(const LidarConfig& lidar);
+/// "512 x 36000 = 18432000 lidar rays per tick (about 1.8 s of ray casting per tick at 100 ns
+/// per ray)", for the error and the warning about an expensive lidar.
+std::string LidarCostText(const LidarConfig& lidar);
+
+/// Authoring mistakes that do not stop a run, one "FILE:LINE:COL: key 'a.b': warning: ..." each:
+/// an event after the run's end, a lidar above ScenarioLimits::kMaxLidarRaysPerTick that
+/// lidar.allow_expensive lets through (with its expected cost).
+std::vector<std::string> ScenarioWarnings(const Scenario& scenario);
 
 /// docs/scenario_reference.md: every key with its type, default, valid values and unit.
 std::string ScenarioReference();

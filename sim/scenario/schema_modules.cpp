@@ -39,6 +39,28 @@ void CheckBeamPattern(const ReadContext& context, const Field& lidar, const Fiel
   }
 }
 
+/// channels x columns above ScenarioLimits::kMaxLidarRaysPerTick is refused unless
+/// allow_expensive (ScenarioWarnings then states the expected cost).
+void CheckLidarCost(const ReadContext& context, const Field& lidar, const Fields& fields,
+                    const LidarConfig& config) {
+  const double rays = LidarRaysPerTick(config);
+  if (rays <= ScenarioLimits::kMaxLidarRaysPerTick || config.allow_expensive) return;
+  const Field* columns = fields.Find("columns");
+  const Field* channels = fields.Find("channels");
+  const Field* at = columns ? columns : channels;
+  const std::string message = LidarCostText(config) + ", above the limit of " +
+                              detail::FormatNumber(ScenarioLimits::kMaxLidarRaysPerTick) +
+                              "; set lidar.allow_expensive: true to run it anyway";
+  if (at) Fail(context, *at, message);
+  Fail(context, lidar, message);
+}
+
+void CheckLidar(const ReadContext& context, const Field& lidar, const Fields& fields,
+                const void* owner) {
+  CheckBeamPattern(context, lidar, fields, owner);
+  CheckLidarCost(context, lidar, fields, *static_cast<const LidarConfig*>(owner));
+}
+
 const Schema& DropoffSchema() {
   using D = IntensityDropoffConfig;
   static const Schema schema = MakeSchema<D>(
@@ -158,8 +180,11 @@ const Schema& LidarSchema() {
            Section("intensity_dropoff", &L::intensity_dropoff, DropoffSchema(),
                    "CARLA's intensity-based drop-off"),
            Number("attenuation_per_m", &L::attenuation_per_m, NonNegative(),
-                  "intensity = cos(incidence) exp(-attenuation range), 1/m")}),
-      CheckBeamPattern);
+                  "intensity = cos(incidence) exp(-attenuation range), 1/m"),
+           Bool("allow_expensive", &L::allow_expensive,
+                "allow channels x columns above 1,000,000 rays per tick (a warning with the "
+                "expected cost instead of an error)")}),
+      CheckLidar);
   return schema;
 }
 

@@ -21,6 +21,35 @@ std::vector<std::string> VehicleModelNames() {
   return names;
 }
 
+/// Any speed of the scenario: at most ScenarioLimits::kMaxSpeedMps.
+Range SpeedRange() {
+  return In(0, ScenarioLimits::kMaxSpeedMps)
+      .Text("must be in [0, 70] m/s (the scenario limit: 252 km/h, above every vehicle model)");
+}
+
+/// A speed written for a vehicle (key among fields) must be within its model's top speed.
+void CheckModelSpeed(const ReadContext& context, const Fields& fields, const std::string& key,
+                     const std::string& model_name, double speed_mps) {
+  const Field* field = fields.Find(key);
+  const VehicleModel* model = FindVehicleModel(model_name);
+  if (!field || !model || speed_mps <= model->max_speed_mps) return;
+  Fail(context, *field,
+       key + " " + detail::FormatNumber(speed_mps) + " m/s is beyond what the " + model_name +
+           " model can do (top speed " + detail::FormatNumber(model->max_speed_mps) + " m/s)");
+}
+
+void CheckEgoSpeed(const ReadContext& context, const Field&, const Fields& fields,
+                   const void* owner) {
+  const auto& ego = *static_cast<const EgoConfig*>(owner);
+  CheckModelSpeed(context, fields, "initial_speed_mps", ego.model, ego.initial_speed_mps);
+}
+
+void CheckActorSpeed(const ReadContext& context, const Field&, const Fields& fields,
+                     const void* owner) {
+  const auto& actor = *static_cast<const ActorConfig*>(owner);
+  CheckModelSpeed(context, fields, "speed_mps", actor.model, actor.speed_mps);
+}
+
 const Schema& TownSchema() {
   static const Schema schema = [] {
     Schema s = MakeSchema<TownConfig>(
@@ -110,26 +139,30 @@ const Schema& TrafficSchema() {
 
 const Schema& EgoSchema() {
   using E = EgoConfig;
-  static const Schema schema = MakeSchema<E>(
-      "EgoConfig",
-      {String("model", &E::model, "vehicle model").Known(VehicleModelNames, "vehicle model"),
-       Choice("driver", &E::driver, kEgoDriverNames,
-              "planner: the paper's local planner and PID; idm: the NPCs' car following", "driver"),
-       Integer("spawn_lane", &E::spawn_lane,
-               AtLeast(-1).Text("must be a lane id >= 0, or -1 (chosen)"),
-               "road lane id of the start; -1: chosen from the seed"),
-       Number("spawn_s_m", &E::spawn_s_m,
-              NonNegative().OrSentinel(-1).Text("must be >= 0, or -1 (chosen)"),
-              "arc length of the start on that lane, m; -1: its middle"),
-       Number("initial_speed_mps", &E::initial_speed_mps, NonNegative(), "speed at t = 0, m/s"),
-       Number("speed_factor", &E::speed_factor, InOpenClosed(0, 2),
-              "idm driver: desired speed = factor x posted limit, 1"),
-       Integer("goal_lane", &E::goal_lane,
-               AtLeast(-1).Text("must be a lane id >= 0, or -1 (random goals)"),
-               "planner driver: the route's goal lane; -1: random goals chained"),
-       Number("goal_s_m", &E::goal_s_m,
-              NonNegative().OrSentinel(-1).Text("must be >= 0, or -1 (the lane's middle)"),
-              "the goal on goal_lane, m; -1: its middle")});
+  static const Schema schema = WithCheck(
+      MakeSchema<E>(
+          "EgoConfig",
+          {String("model", &E::model, "vehicle model").Known(VehicleModelNames, "vehicle model"),
+           Choice("driver", &E::driver, kEgoDriverNames,
+                  "planner: the paper's local planner and PID; idm: the NPCs' car following",
+                  "driver"),
+           Integer("spawn_lane", &E::spawn_lane,
+                   AtLeast(-1).Text("must be a lane id >= 0, or -1 (chosen)"),
+                   "road lane id of the start; -1: chosen from the seed"),
+           Number("spawn_s_m", &E::spawn_s_m,
+                  NonNegative().OrSentinel(-1).Text("must be >= 0, or -1 (chosen)"),
+                  "arc length of the start on that lane, m; -1: its middle"),
+           Number("initial_speed_mps", &E::initial_speed_mps, SpeedRange(),
+                  "speed at t = 0, m/s; at most the model's top speed"),
+           Number("speed_factor", &E::speed_factor, InOpenClosed(0, 2),
+                  "idm driver: desired speed = factor x posted limit, 1"),
+           Integer("goal_lane", &E::goal_lane,
+                   AtLeast(-1).Text("must be a lane id >= 0, or -1 (random goals)"),
+                   "planner driver: the route's goal lane; -1: random goals chained"),
+           Number("goal_s_m", &E::goal_s_m,
+                  NonNegative().OrSentinel(-1).Text("must be >= 0, or -1 (the lane's middle)"),
+                  "the goal on goal_lane, m; -1: its middle")}),
+      CheckEgoSpeed);
   return schema;
 }
 
@@ -139,6 +172,20 @@ const Schema& OutputSchema() {
       MakeSchema<O>("OutputConfig", {String("dir", &O::dir, "output directory; empty: out/<name>"),
                                      Bool("trace", &O::trace, "write trace.csv")});
   return schema;
+}
+
+/// duration_s / dt_s ticks: at most ScenarioLimits::kMaxTicks (each keeps a record in memory).
+void CheckTicks(const ReadContext& context, const Fields& fields, const Scenario& scenario) {
+  const double ticks = scenario.duration_s / scenario.dt_s;
+  if (ticks <= ScenarioLimits::kMaxTicks) return;
+  const Field* duration = fields.Find("duration_s");
+  const Field* at = duration ? duration : fields.Find("dt_s");
+  const std::string message = "duration_s " + detail::FormatNumber(scenario.duration_s) +
+                              " s at dt_s " + detail::FormatNumber(scenario.dt_s) + " s is " +
+                              detail::FormatNumber(ticks) +
+                              " ticks, above the limit of 2000000 ticks (27.8 h at dt_s 0.05)";
+  if (at) Fail(context, *at, message);
+  Fail(context, "duration_s", YAML::Mark::null_mark(), message);
 }
 
 void CheckName(const ReadContext& context, const Field&, const Fields& fields, const void* owner) {
@@ -154,6 +201,12 @@ void CheckName(const ReadContext& context, const Field&, const Fields& fields, c
                   "must be a plain directory name (no '/', not '.' or '..')");
 }
 
+void CheckScenario(const ReadContext& context, const Field& section, const Fields& fields,
+                   const void* owner) {
+  CheckName(context, section, fields, owner);
+  CheckTicks(context, fields, *static_cast<const Scenario*>(owner));
+}
+
 FieldSpec ListField(FieldSpec field, void (*read)(const ReadContext&, const Field&, void*),
                     void (*write)(YAML::Emitter&, const void*)) {
   field.read = read;
@@ -165,22 +218,27 @@ FieldSpec ListField(FieldSpec field, void (*read)(const ReadContext&, const Fiel
 
 const Schema& ActorSchema() {
   using A = ActorConfig;
-  static const Schema schema = MakeSchema<A>(
-      "ActorConfig",
-      {String("name", &A::name, "required, unique: events name the actor by it"),
-       String("model", &A::model, "vehicle model").Known(VehicleModelNames, "vehicle model"),
-       Number("ahead_of_ego_m", &A::ahead_of_ego_m,
-              NonNegative().OrSentinel(-1).Text("must be >= 0, or -1 (placed by lane)"),
-              "placed this far along the ego's route, m (centre to centre); -1: by lane"),
-       Choice("side", &A::side, kLaneSideNames, "ahead_of_ego_m: on the lane beside the route's"),
-       Integer("lane", &A::lane,
-               AtLeast(-1).Text("must be a lane id >= 0, or -1 (placed ahead of the ego)"),
-               "or placed on this lane id, at s_m"),
-       Number("s_m", &A::s_m, NonNegative(), "lane: arc length, m"),
-       Number("speed_mps", &A::speed_mps, NonNegative(),
-              "initial and held speed until an event changes it, m/s"),
-       Bool("ignore_junctions", &A::ignore_junctions, "drives through junctions without yielding"),
-       Internal("line", &A::line, "the line it was written on")});
+  static const Schema schema = WithCheck(
+      MakeSchema<A>(
+          "ActorConfig",
+          {String("name", &A::name, "required, unique: events name the actor by it"),
+           String("model", &A::model, "vehicle model").Known(VehicleModelNames, "vehicle model"),
+           Number("ahead_of_ego_m", &A::ahead_of_ego_m,
+                  NonNegative().OrSentinel(-1).Text("must be >= 0, or -1 (placed by lane)"),
+                  "placed this far along the ego's route, m (centre to centre); -1: by lane"),
+           Choice("side", &A::side, kLaneSideNames,
+                  "ahead_of_ego_m: on the lane beside the route's"),
+           Integer("lane", &A::lane,
+                   AtLeast(-1).Text("must be a lane id >= 0, or -1 (placed ahead of the ego)"),
+                   "or placed on this lane id, at s_m"),
+           Number("s_m", &A::s_m, NonNegative(), "lane: arc length, m"),
+           Number("speed_mps", &A::speed_mps, SpeedRange(),
+                  "initial and held speed until an event changes it, m/s; at most the model's top "
+                  "speed"),
+           Bool("ignore_junctions", &A::ignore_junctions,
+                "drives through junctions without yielding"),
+           Internal("line", &A::line, "the line it was written on")}),
+      CheckActorSpeed);
   return schema;
 }
 
@@ -191,7 +249,7 @@ const Schema& EventSchema() {
       {Number("at_s", &E::at_s, NonNegative(), "required: when, s"),
        String("actor", &E::actor, "required: the actor's name"),
        Choice("action", &E::action, kEventActionNames, "required: what the actor does"),
-       Number("speed_mps", &E::speed_mps, NonNegative(), "set_speed (required): new target, m/s"),
+       Number("speed_mps", &E::speed_mps, SpeedRange(), "set_speed (required): new target, m/s"),
        Number("accel_mps2", &E::accel_mps2, InOpenClosed(0, 10),
               "set_speed: toward a higher speed, m/s^2"),
        Number("decel_mps2", &E::decel_mps2, InOpenClosed(0, 10),
@@ -246,7 +304,7 @@ const Schema& ScenarioSchema() {
                  .Example("{collisions.total: {max: 0}}"),
              Internal("marks", &S::marks, "where each key was written"),
              Internal("override_origins", &S::override_origins, "the --set of each key")}),
-        CheckName);
+        CheckScenario);
   }();
   return schema;
 }

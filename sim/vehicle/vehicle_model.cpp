@@ -14,12 +14,14 @@ namespace {
 //   truck      cab-over box truck      7.40 x 2.40 x 3.20 m, wheelbase 4.40 m
 std::vector<VehicleModel> BuildModels() {
   std::vector<VehicleModel> models = {
-      // name, (dimensions from the mesh), mass, max accel, max decel, max steer, steer rate
-      {"sedan", 0, 0, 0, 0, 1850.0, 3.5, 8.0, 0.61, 1.2},
-      {"hatchback", 0, 0, 0, 0, 1300.0, 3.0, 8.0, 0.63, 1.2},
-      {"suv", 0, 0, 0, 0, 2100.0, 3.0, 7.5, 0.60, 1.2},
-      {"van", 0, 0, 0, 0, 2500.0, 2.2, 7.0, 0.58, 1.0},
-      {"truck", 0, 0, 0, 0, 7500.0, 1.5, 6.0, 0.55, 0.8},
+      // name, (dimensions from the mesh), mass, max accel, max decel, max steer, steer rate,
+      // top speed (a Model 3 Long Range: 233 km/h; a Golf 1.5 TSI: 224 km/h; a mid-size SUV
+      // and a panel van limited to about 200 and 160 km/h; a box truck governed to 110 km/h)
+      {"sedan", 0, 0, 0, 0, 1850.0, 3.5, 8.0, 0.61, 1.2, 64.0},
+      {"hatchback", 0, 0, 0, 0, 1300.0, 3.0, 8.0, 0.63, 1.2, 62.0},
+      {"suv", 0, 0, 0, 0, 2100.0, 3.0, 7.5, 0.60, 1.2, 55.0},
+      {"van", 0, 0, 0, 0, 2500.0, 2.2, 7.0, 0.58, 1.0, 44.0},
+      {"truck", 0, 0, 0, 0, 7500.0, 1.5, 6.0, 0.55, 0.8, 30.0},
   };
   for (VehicleModel& m : models) {
     const VehicleMesh mesh = LoadVehicleMesh(VehicleMeshPath(m.name));

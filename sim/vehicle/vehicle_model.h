@@ -18,6 +18,7 @@ struct VehicleModel {
   double max_decel_mps2 = 8.0;  ///< full brake
   double max_steer_rad = 0.61;  ///< road-wheel angle at full lock
   double max_steer_rate_radps = 1.2;
+  double max_speed_mps = 55.0;  ///< top speed on a level road (scenario speeds are checked by it)
 };
 
 /// All models, in a fixed order.

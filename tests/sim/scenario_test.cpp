@@ -433,7 +433,8 @@ const ErrorCase kErrorCases[] = {
     {"name: x\nego:\n  driver: autopilot\n",
      "bad.yaml:3:3: key 'ego.driver': unknown driver 'autopilot' (allowed: planner, idm)"},
     {"name: x\nego:\n  initial_speed_mps: -2\n",
-     "bad.yaml:3:3: key 'ego.initial_speed_mps': initial_speed_mps must be >= 0, got -2"},
+     "bad.yaml:3:3: key 'ego.initial_speed_mps': initial_speed_mps must be in [0, 70] m/s (the "
+     "scenario limit: 252 km/h, above every vehicle model), got -2"},
     {"name: x\nego:\n  spawn_lane: -4\n", "bad.yaml:3:3: key 'ego.spawn_lane': spawn_lane must be"},
     {"name: x\nexpect:\n  collisions.npc_npc: {}\n",
      "bad.yaml:3:3: key 'expect.collisions.npc_npc': an expect entry needs min and/or max"},
