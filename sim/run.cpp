@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
+#include "sim/common/stop_signal.h"
 #include "sim/metrics/expect.h"
 #include "sim/run_outputs.h"
 #include "sim/world.h"
@@ -67,15 +69,18 @@ void ValidateScenario(const Scenario& scenario) {
 }
 
 int RunScenario(const Scenario& scenario, const RunOptions& options) {
+  const StopSignal stop;  // the first SIGINT / SIGTERM ends the loop after its tick
   const auto setup_start = Clock::now();
   World world(scenario, options.threads);
   CheckExpectKeys(scenario, MetricsSkeleton(world));
+  for (const auto& warning : ScenarioWarnings(scenario))
+    std::fprintf(stderr, "%s\n", warning.c_str());
   const std::filesystem::path dir = OutputDir(scenario, options);
   RunOutputs outputs(world, options, dir);
   const bool progress = ShowProgress(options);
   const auto loop_start = Clock::now();
   auto last_progress = loop_start;
-  while (!world.done()) {
+  while (!world.done() && stop.received() == 0) {
     const TickRecord& record = world.Step();
     CheckFinite(world);
     outputs.Consume(world, record);
@@ -86,8 +91,14 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   }
   const auto loop_end = Clock::now();
   if (progress) std::fprintf(stderr, "\r%*s\r", 70, "");
-  const RunOutputs::Summary summary =
-      outputs.Finish(world, Seconds(loop_start - setup_start), Seconds(loop_end - loop_start));
+  std::optional<RunOutputs::Interruption> interrupted;
+  if (stop.received() != 0) interrupted = {StopSignal::Name(stop.received()), world.time_s()};
+  const RunOutputs::Summary summary = outputs.Finish(world, Seconds(loop_start - setup_start),
+                                                     Seconds(loop_end - loop_start), interrupted);
+  if (interrupted) {
+    std::fprintf(stderr, "%s: interrupted by %s at t = %.2f s; outputs cover the ticks so far\n",
+                 scenario.name.c_str(), interrupted->signal.c_str(), interrupted->at_s);
+  }
   const bool all_passed = ReportVerdicts(summary.verdicts);
   if (!options.quiet) {
     std::printf("%s: %.1f s simulated in %.2f s (%.1fx real time), state_hash %s\n",
@@ -96,6 +107,7 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
                 summary.metrics["state_hash"].get<std::string>().c_str());
     std::printf("outputs: %s/{metrics.json,trace.csv,timings.json,report.md}\n", dir.c_str());
   }
+  if (interrupted) return StopSignal::ExitStatus(stop.received());
   return all_passed ? 0 : 1;
 }
 

@@ -24,8 +24,10 @@ struct RunOptions {
 void ValidateScenario(const Scenario& scenario);
 
 /// Runs the scenario and writes metrics.json, trace.csv, timings.json and report.md.
-/// Returns 0 when every expect bound holds, 1 otherwise. Throws ScenarioError for bad input
-/// (before anything is written) and std::runtime_error when the state stops being finite.
+/// Returns 0 when every expect bound holds, 1 otherwise; 130 / 143 when a SIGINT / SIGTERM
+/// stopped the loop early (the outputs then cover the ticks simulated until the signal). Throws
+/// ScenarioError for bad input (before anything is written) and std::runtime_error when the state
+/// stops being finite.
 int RunScenario(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace jointsim::sim

@@ -103,12 +103,16 @@ void RunOutputs::Consume(const World& world, const TickRecord& record) {
   }
 }
 
-RunOutputs::Summary RunOutputs::Finish(const World& world, double setup_s, double loop_s) {
+RunOutputs::Summary RunOutputs::Finish(const World& world, double setup_s, double loop_s,
+                                       const std::optional<Interruption>& interrupted) {
   if (recorder_) recorder_->Finish(options_.quiet);
   const Scenario& scenario = world.scenario();
   Summary summary;
   summary.metrics = metrics_.ToJson(world);
   if (detection_) summary.metrics["detection"] = detection_->ToJson();
+  if (interrupted) {
+    summary.metrics["interrupted"] = {{"signal", interrupted->signal}, {"at_s", interrupted->at_s}};
+  }
   summary.timings = TimingsJson(world, profile_.profiler(), setup_s, loop_s, options_.threads);
   summary.verdicts = EvaluateExpect(scenario, summary.metrics);
 

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "sim/metrics/detection_eval.h"
@@ -39,9 +41,17 @@ class RunOutputs {
     nlohmann::ordered_json timings;
     std::vector<ExpectVerdict> verdicts;
   };
+  /// A run stopped by a signal before its end (StopSignal): which, and the simulated time
+  /// its outputs cover.
+  struct Interruption {
+    std::string signal;  ///< "SIGINT", "SIGTERM"
+    double at_s = 0.0;
+  };
   /// After the loop: encodes the videos, then writes metrics.json, trace.csv, timings.csv,
-  /// detections.csv, timings.json and report.md into the output folder.
-  Summary Finish(const World& world, double setup_s, double loop_s);
+  /// detections.csv, timings.json and report.md into the output folder; an interrupted run
+  /// says so in metrics.json ("interrupted") and report.md.
+  Summary Finish(const World& world, double setup_s, double loop_s,
+                 const std::optional<Interruption>& interrupted = std::nullopt);
 
  private:
   RunOptions options_;

@@ -35,6 +35,11 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
   md << "| ego | " << m["ego"]["model"].get<std::string>() << ", driver "
      << m["ego"]["driver"].get<std::string>() << " |\n";
   md << "| state_hash | `" << m["state_hash"].get<std::string>() << "` |\n";
+  if (m.contains("interrupted")) {
+    md << "| interrupted | by " << m["interrupted"]["signal"].get<std::string>()
+       << " at t = " << Num(m["interrupted"]["at_s"], 2)
+       << " s: every figure covers the ticks simulated until then |\n";
+  }
   md << "| build | " << timings["build"].get<std::string>() << " |\n\n";
 
   const auto& c = m["collisions"];

@@ -78,3 +78,10 @@ add_test(NAME clang_format_clean
   COMMAND sh -c "git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run -Werror"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(clang_format_clean PROPERTIES LABELS style TIMEOUT 120)
+
+# Graceful interruption: a real run signalled once (SIGINT, SIGTERM) writes every output for the
+# ticks so far and exits 130 / 143; signalled twice it exits at once.
+add_test(NAME scenario_interrupt
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/scripts/interrupt_test.py
+          $<TARGET_FILE:jointsim> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/interrupt_out)
+set_tests_properties(scenario_interrupt PROPERTIES LABELS scenario TIMEOUT 300)
