@@ -20,6 +20,7 @@ foreach(source ${JOINTSIM_TEST_SOURCES})
 endforeach()
 
 add_subdirectory(scenarios)
+add_subdirectory(fuzz)
 add_subdirectory(batch)
 
 # The include arrows of DESIGN.md and sim's layering (scripts/check_includes), and proof that
