@@ -37,6 +37,11 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
   md << "| perception | " << NameOf(scenario.perception.source) << ", latency "
      << scenario.perception.latency_ticks << " ticks |\n";
   md << "| state_hash | `" << m["state_hash"].get<std::string>() << "` |\n";
+  if (m.contains("interrupted")) {
+    md << "| interrupted | by " << m["interrupted"]["signal"].get<std::string>()
+       << " at t = " << Num(m["interrupted"]["at_s"], 2)
+       << " s: every figure covers the ticks simulated until then |\n";
+  }
   md << "| build | " << timings["build"].get<std::string>() << " |\n\n";
 
   const auto& c = m["collisions"];
