@@ -104,9 +104,12 @@ def passed(run):
 def summary_line(run):
     m, t = run["metrics"], run["timings"]
     rtf = tables.num(t.get("real_time_factor"), 1).text
-    return " · ".join((m["town"], f"seed {m['seed']}",
-                       f"{tables.num(m['simulated_s'], 1).text} s simulated",
-                       f"perception {run['facts']['perception']}", f"real-time factor {rtf}"))
+    parts = [m["town"], f"seed {m['seed']}", f"{tables.num(m['simulated_s'], 1).text} s simulated",
+             f"perception {run['facts']['perception']}", f"real-time factor {rtf}"]
+    interrupted = tables.interrupted_text(m)
+    if interrupted:
+        parts.append("INTERRUPTED " + interrupted)
+    return " · ".join(parts)
 
 
 def collisions_line(run):

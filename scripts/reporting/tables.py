@@ -65,17 +65,28 @@ def row(label, *cells):
     return [text(label), *cells]
 
 
+def interrupted_text(m):
+    """The interruption's line (a run stopped by SIGINT/SIGTERM), or None for a whole run."""
+    i = m.get("interrupted")
+    if not i:
+        return None
+    return (f"by {i['signal']} at t = {num(i['at_s'], 2).text} s: every figure covers the "
+            f"ticks simulated until then")
+
+
 def overview(m, t, facts):
-    return Table("overview", ["", ""], [
-        row("town", text(m["town"])),
-        row("seed", integer(m["seed"])),
-        row("simulated", text(f"{num(m['simulated_s'], 1).text} s ({m['ticks']} ticks of "
-                              f"{num(m['dt_s'], 3).text} s)")),
-        row("NPC vehicles", integer(m["npc_vehicles"])),
-        row("ego", text(f"{m['ego']['model']}, driver {m['ego']['driver']}")),
-        row("perception", text(facts["perception"])),
-        row("state_hash", text(f"`{m['state_hash']}`")),
-        row("build", text(t["build"]))])
+    rows = [row("town", text(m["town"])),
+            row("seed", integer(m["seed"])),
+            row("simulated", text(f"{num(m['simulated_s'], 1).text} s ({m['ticks']} ticks of "
+                                  f"{num(m['dt_s'], 3).text} s)")),
+            row("NPC vehicles", integer(m["npc_vehicles"])),
+            row("ego", text(f"{m['ego']['model']}, driver {m['ego']['driver']}")),
+            row("perception", text(facts["perception"])),
+            row("state_hash", text(f"`{m['state_hash']}`"))]
+    if interrupted_text(m):
+        rows.append(row("interrupted", text(interrupted_text(m))))
+    rows.append(row("build", text(t["build"])))
+    return Table("overview", ["", ""], rows)
 
 
 def route_text(route):

@@ -187,6 +187,20 @@ class ReportTest(unittest.TestCase):
         # min_m 10.5 - 10.0 in the following-distance table
         self.assertIn('<td data-run="delta" data-col="min" class="delta">+0.50</td>', html)
 
+    def test_interrupted_run_says_so(self):
+        path = os.path.join(self.a, "metrics.json")
+        with open(path, encoding="utf-8") as f:
+            m = json.load(f)
+        m["interrupted"] = {"signal": "SIGTERM", "at_s": 12.5}
+        with open(path, "w", encoding="utf-8") as f:
+            json.dump(m, f)
+        r = run_report(self.a)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        html = self.read_html(self.a)
+        line = "by SIGTERM at t = 12.50 s: every figure covers the ticks simulated until then"
+        self.assertIn("INTERRUPTED " + line, html)  # in the summary line at the top
+        self.assertIn(line, html.split("INTERRUPTED", 1)[1])  # and in the overview table
+
     def test_failed_bound_from_report_md_is_the_verdict(self):
         with open(os.path.join(self.a, "report.md"), "w", encoding="utf-8") as f:
             f.write("| | |\n|---|---|\n| perception | lidar, latency 0 ticks |\n\n"
