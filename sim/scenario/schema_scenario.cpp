@@ -2,6 +2,8 @@
 // events and output. `actors`, `events` and `expect` are lists read by scenario_actors.cpp and
 // scenario_sections.cpp; everything else is read by its list alone.
 
+#include <algorithm>
+
 #include "sim/scenario/scenario_internal.h"
 #include "sim/scenario/schema.h"
 #include "sim/town/town.h"
@@ -196,9 +198,13 @@ void CheckName(const ReadContext& context, const Field&, const Fields& fields, c
   }
   const std::string& name = static_cast<const Scenario*>(owner)->name;
   if (name.empty()) Fail(context, *field, "name must not be empty");
+  // The name becomes out/<name>: nothing in it may climb out of out/ ("..\0" is ".." to the
+  // kernel, so control characters are refused too).
+  const bool control = std::any_of(name.begin(), name.end(),
+                                   [](char c) { return static_cast<unsigned char>(c) < 0x20; });
   detail::Require(context, *field,
-                  name.find('/') == std::string::npos && name != "." && name != "..",
-                  "must be a plain directory name (no '/', not '.' or '..')");
+                  name.find('/') == std::string::npos && name != "." && name != ".." && !control,
+                  "must be a plain directory name (no '/' or control characters, not '.' or '..')");
 }
 
 void CheckScenario(const ReadContext& context, const Field& section, const Fields& fields,
