@@ -26,8 +26,9 @@ struct ScenarioLimits {
   /// Any speed in a scenario (ego, actors, events): 252 km/h, above every vehicle model's top
   /// speed (each model's own max_speed_mps is checked as well).
   static constexpr double kMaxSpeedMps = 70.0;
-  /// duration_s / dt_s: the per-tick records a run keeps for its metrics take about 1 kB a tick,
-  /// so 2,000,000 ticks (27.8 h at dt_s 0.05) stay within 2 GB.
+  /// duration_s / dt_s. A run keeps its per-tick records (trace, timings, metrics, detection
+  /// rows) in memory until the end: measured 1.6 kB a tick on a town01 lidar run (scripts/soak,
+  /// 117 MB per simulated hour), so 2,000,000 ticks (27.8 h at dt_s 0.05) need about 3.3 GB.
   static constexpr double kMaxTicks = 2'000'000;
   /// Lidar channels x columns cast every tick unless lidar.allow_expensive: 15x the HDL-64E's
   /// 64 x 1042 = 66,688.
