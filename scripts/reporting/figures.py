@@ -7,6 +7,8 @@ load_run) and the pyplot module, so importing this file needs only the standard 
 import math
 import os
 
+from reporting.tables import dig
+
 FIGURES = ("following_hist.png", "timeseries.png", "speed_cases.png",
            "stage_times.png", "detection_range.png", "stage_ticks.png")
 CASE_COLOURS = {"free": "tab:green", "following": "tab:blue",
@@ -23,14 +25,6 @@ def num(text):
     except (TypeError, ValueError):
         return None
     return value if math.isfinite(value) else None
-
-
-def dig(obj, *keys):
-    for key in keys:
-        if not isinstance(obj, dict):
-            return None
-        obj = obj.get(key)
-    return obj
 
 
 def fig_following_hist(plt, runs, path):
