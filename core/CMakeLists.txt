@@ -3,6 +3,7 @@ add_library(jointsim_core
   pose2.cpp
   polyline.cpp
   profiler.cpp
+  spool.cpp
 )
 target_include_directories(jointsim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(jointsim_core PUBLIC Eigen3::Eigen)

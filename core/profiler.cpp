@@ -9,11 +9,8 @@ namespace jointsim::core {
 int StageProfiler::AddStage(std::string name) {
   names_.push_back(std::move(name));
   series_.emplace_back();
+  totals_ms_.push_back(0.0);
   return static_cast<int>(names_.size()) - 1;
-}
-
-void StageProfiler::Reserve(size_t ticks) {
-  for (auto& s : series_) s.reserve(ticks);
 }
 
 namespace {
@@ -28,7 +25,7 @@ double Percentile(const std::vector<double>& sorted, double q) {
 std::vector<StageStats> StageProfiler::Stats() const {
   std::vector<StageStats> out;
   for (size_t i = 0; i < names_.size(); ++i) {
-    std::vector<double> sorted = series_[i];
+    std::vector<double> sorted = series_[i].Load();
     std::sort(sorted.begin(), sorted.end());
     StageStats s;
     s.name = names_[i];

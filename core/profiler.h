@@ -1,11 +1,13 @@
 #pragma once
 // Per-stage wall-clock profile of the tick loop, as in Box2D's b2Profile: each stage is timed
-// into its own series; statistics are computed once at the end. Timings never reach
-// deterministic outputs.
+// into its own series (kept on disk, core/spool.h, so a long run's memory stays flat);
+// statistics are computed once at the end. Timings never reach deterministic outputs.
 
 #include <chrono>
 #include <string>
 #include <vector>
+
+#include "core/spool.h"
 
 namespace jointsim::core {
 
@@ -23,18 +25,22 @@ class StageProfiler {
  public:
   /// Registers a stage and returns its index; call at set-up, not per tick.
   int AddStage(std::string name);
-  /// Reserves room for this many samples per stage so recording never allocates.
-  void Reserve(size_t ticks);
-  void Record(int stage, double ms) { series_[static_cast<size_t>(stage)].push_back(ms); }
+  void Record(int stage, double ms) {
+    const auto k = static_cast<size_t>(stage);
+    series_[k].push_back(ms);
+    totals_ms_[k] += ms;
+  }
   std::vector<StageStats> Stats() const;
   int stage_count() const { return static_cast<int>(names_.size()); }
   const std::string& name(int stage) const { return names_[static_cast<size_t>(stage)]; }
-  /// Every sample of a stage so far, in the order recorded (ms).
-  const std::vector<double>& series(int stage) const { return series_[static_cast<size_t>(stage)]; }
+  /// How many samples a stage has so far, and their sum (ms).
+  size_t samples(int stage) const { return series_[static_cast<size_t>(stage)].size(); }
+  double total_ms(int stage) const { return totals_ms_[static_cast<size_t>(stage)]; }
 
  private:
   std::vector<std::string> names_;
-  std::vector<std::vector<double>> series_;
+  std::vector<SpooledVector<double>> series_;
+  std::vector<double> totals_ms_;
 };
 
 /// Times a scope into one stage of a profiler.

@@ -74,9 +74,7 @@ RunOutputs::RunOutputs(const World& world, const RunOptions& options, std::files
       dir_(std::move(dir)),
       ego_evaluator_(EgoEvaluationContextOf(world)),
       metrics_(world),
-      profile_(world.total_ticks(), world.sensing() != nullptr, world.planner_ego() != nullptr),
-      trace_(world.total_ticks()),
-      tick_timings_(world.total_ticks()) {
+      profile_(world.sensing() != nullptr, world.planner_ego() != nullptr) {
   if (world.sensing()) detection_ = std::make_unique<DetectionEvaluator>(LidarXy(world.scenario()));
   if (!options_.save_clouds.empty()) {
     if (!world.sensing()) {
@@ -119,10 +117,15 @@ RunOutputs::Summary RunOutputs::Finish(const World& world, double setup_s, doubl
   std::filesystem::create_directories(dir_);
   WriteFileAtomically(dir_ / "metrics.json", summary.metrics.dump(2) + "\n");
   if (scenario.output.trace) {
-    WriteFileAtomically(dir_ / "trace.csv", trace_.csv());
-    WriteFileAtomically(dir_ / "timings.csv", tick_timings_.Csv(profile_.profiler()));
+    WriteFileAtomically(dir_ / "trace.csv", [this](std::ostream& out) { trace_.WriteCsv(out); });
+    WriteFileAtomically(dir_ / "timings.csv", [this](std::ostream& out) {
+      tick_timings_.WriteCsv(out, profile_.profiler());
+    });
   }
-  if (detection_) WriteFileAtomically(dir_ / "detections.csv", detection_->csv());
+  if (detection_) {
+    WriteFileAtomically(dir_ / "detections.csv",
+                        [this](std::ostream& out) { detection_->WriteCsv(out); });
+  }
   WriteFileAtomically(dir_ / "timings.json", summary.timings.dump(2) + "\n");
   WriteFileAtomically(dir_ / "report.md",
                       ReportMarkdown(summary.metrics, summary.timings, scenario, summary.verdicts));

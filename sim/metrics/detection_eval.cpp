@@ -28,7 +28,8 @@ double HeadingErrorDeg(double yaw_pred, double yaw_gt) {
   return std::abs(core::WrapAngle(yaw_pred - yaw_gt)) * 180.0 / core::kPi;
 }
 
-nlohmann::ordered_json MeanStd(const std::vector<double>& x) {
+nlohmann::ordered_json MeanStd(const core::SpooledVector<double>& spooled) {
+  const std::vector<double> x = spooled.Load();
   if (x.empty()) return {{"mean", nullptr}, {"std", nullptr}};
   const double n = static_cast<double>(x.size());
   const double mean = std::accumulate(x.begin(), x.end(), 0.0) / n;
@@ -84,7 +85,7 @@ const std::vector<DetectionRowSpec>& DetectionRows() {
 
 DetectionEvaluator::DetectionEvaluator(const Eigen::Vector2d& lidar_xy_ego)
     : lidar_xy_(lidar_xy_ego), rows_(DetectionRows().size()) {
-  csv_ = CsvHeader(DetectionCsvColumns());
+  csv_.Append(CsvHeader(DetectionCsvColumns()));
 }
 
 void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
@@ -149,7 +150,7 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
       s.velocity_err_mps.push_back(csv_row.velocity_err_mps);
       if (moving) s.heading_err_deg.push_back(csv_row.heading_err_deg);
     }
-    AppendCsvRow(DetectionCsvColumns(), csv_row, csv_);
+    WriteRow(csv_row);
   }
   UpdateTracking(truth, predictions);
   // Predictions no ground truth was matched to: false positives in every row that holds them.
@@ -169,8 +170,14 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
     csv_row.time_s = time_s;
     csv_row.range_m = r_p;
     SetPrediction(p, r_p, csv_row);
-    AppendCsvRow(DetectionCsvColumns(), csv_row, csv_);
+    WriteRow(csv_row);
   }
+}
+
+void DetectionEvaluator::WriteRow(const DetectionCsvRow& row) {
+  csv_row_.clear();
+  AppendCsvRow(DetectionCsvColumns(), row, csv_row_);
+  csv_.Append(csv_row_);
 }
 
 void DetectionEvaluator::UpdateTracking(const std::vector<GroundTruthView>& truth,

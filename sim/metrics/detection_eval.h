@@ -8,13 +8,17 @@
 
 #include <map>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "core/obstacle.h"
+#include "core/spool.h"
 #include "perception/hungarian.h"
 
 namespace jointsim::sim {
+
+struct DetectionCsvRow;
 
 /// A vehicle as the evaluation sees it in one frame (ego frame, at the time of the scan).
 struct GroundTruthView {
@@ -44,15 +48,17 @@ class DetectionEvaluator {
                 const core::Obstacles& predictions);
 
   nlohmann::ordered_json ToJson() const;
-  const std::string& csv() const { return csv_; }
+  /// detections.csv: the header and every row so far (kept on disk while the run goes).
+  void WriteCsv(std::ostream& out) const { csv_.WriteTo(out); }
 
  private:
   struct RowStats {
     int64_t gt = 0, gt_all = 0, tp = 0, fp = 0;
     double iou_sum = 0.0;
-    std::vector<double> yaw_err_deg, speed_err_mps, velocity_err_mps;
-    std::vector<double> heading_err_deg;  ///< moving ground truth only
+    core::SpooledVector<double> yaw_err_deg, speed_err_mps, velocity_err_mps;
+    core::SpooledVector<double> heading_err_deg;  ///< moving ground truth only
   };
+  void WriteRow(const DetectionCsvRow& row);
   void UpdateTracking(const std::vector<GroundTruthView>& truth,
                       const core::Obstacles& predictions);
 
@@ -65,7 +71,8 @@ class DetectionEvaluator {
   int64_t id_switches_ = 0;
   int64_t fragmentations_ = 0;
   std::map<int, int64_t> frames_per_track_;
-  std::string csv_;
+  core::Spool csv_;
+  std::string csv_row_;  ///< scratch
   int64_t frames_ = 0;
   // Per-frame scratch, reused.
   std::vector<size_t> gt_index_, pred_index_;

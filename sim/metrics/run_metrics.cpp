@@ -39,13 +39,10 @@ RunFacts RunFactsOf(const World& world) {
   return facts;
 }
 
-RunMetrics::RunMetrics(const World& world)
-    : RunMetrics(world.actors(), world.vehicles().front(), world.total_ticks()) {}
+RunMetrics::RunMetrics(const World& world) : RunMetrics(world.actors(), world.vehicles().front()) {}
 
-RunMetrics::RunMetrics(std::vector<Actor> actors, const VehicleState& ego_start, int64_t ticks)
+RunMetrics::RunMetrics(std::vector<Actor> actors, const VehicleState& ego_start)
     : actors_(std::move(actors)), clocks_(actors_.size()) {
-  for (auto* v : {&following_m_, &headway_s_, &ttc_s_, &abs_accel_, &abs_jerk_})
-    v->reserve(static_cast<size_t>(ticks));
   ego_last_position_ = ego_start.T_world_vehicle.translation();
   ego_last_speed_ = ego_start.speed_mps;
 }
@@ -237,12 +234,14 @@ nlohmann::ordered_json RunMetrics::ToJson(const RunFacts& facts) const {
   j["traffic"] = TrafficJson();
   j["safety"] = SafetyJson(facts);
   j["ego"] = EgoJson(facts);
-  Json following = Summary(following_m_, "m");
-  following["histogram_1m"] = Histogram(following_m_, 1.0, kHistogramBins);
+  const std::vector<double> following_m = following_m_.Load();
+  Json following = Summary(following_m, "m");
+  following["histogram_1m"] = Histogram(following_m, 1.0, kHistogramBins);
   j["following_distance"] = following;
-  j["time_headway"] = Summary(headway_s_, "s");
-  j["ttc"] = Summary(ttc_s_, "s");
-  j["comfort"] = {{"accel", Summary(abs_accel_, "mps2")}, {"jerk", Summary(abs_jerk_, "mps3")}};
+  j["time_headway"] = Summary(headway_s_.Load(), "s");
+  j["ttc"] = Summary(ttc_s_.Load(), "s");
+  j["comfort"] = {{"accel", Summary(abs_accel_.Load(), "mps2")},
+                  {"jerk", Summary(abs_jerk_.Load(), "mps3")}};
   return j;
 }
 

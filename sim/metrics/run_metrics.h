@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/hash.h"
+#include "core/spool.h"
 #include "sim/metrics/ego_evaluation.h"
 #include "sim/tick_record.h"
 #include "sim/world.h"
@@ -29,9 +30,8 @@ RunFacts RunFactsOf(const World& world);
 class RunMetrics {
  public:
   explicit RunMetrics(const World& world);
-  /// actors: index == actor id (0 the ego); ego_start: the ego's state before the first tick;
-  /// ticks: the run's length, to reserve the series.
-  RunMetrics(std::vector<Actor> actors, const VehicleState& ego_start, int64_t ticks);
+  /// actors: index == actor id (0 the ego); ego_start: the ego's state before the first tick.
+  RunMetrics(std::vector<Actor> actors, const VehicleState& ego_start);
 
   /// Reads the record of a Step and its ego evaluation.
   void Record(const TickRecord& record, const EgoEvaluation& ego);
@@ -80,11 +80,12 @@ class RunMetrics {
   Eigen::Vector2d ego_last_position_ = Eigen::Vector2d::Zero();
   double ego_last_speed_ = 0.0;
   double ego_last_accel_ = 0.0;
-  std::vector<double> following_m_;
-  std::vector<double> headway_s_;
-  std::vector<double> ttc_s_;
-  std::vector<double> abs_accel_;
-  std::vector<double> abs_jerk_;
+  // Per-tick series, kept on disk (core/spool.h) so a long run's memory stays flat.
+  core::SpooledVector<double> following_m_;
+  core::SpooledVector<double> headway_s_;
+  core::SpooledVector<double> ttc_s_;
+  core::SpooledVector<double> abs_accel_;
+  core::SpooledVector<double> abs_jerk_;
 };
 
 /// Looks up a dotted key ("collisions.npc_npc") in metrics JSON; nullptr if absent.

@@ -38,7 +38,7 @@ bool Has(StageNeeds needs, bool lidar, bool planner) {
 
 std::span<const StepStage> StepStages() { return kStages; }
 
-RunProfile::RunProfile(int64_t ticks, bool has_lidar, bool has_planner) {
+RunProfile::RunProfile(bool has_lidar, bool has_planner) {
   static_assert(std::tuple_size_v<decltype(scalar_stages_)> == kStages.size());
   scalar_stages_.fill(-1);
   perception_stages_.fill(-1);
@@ -51,7 +51,6 @@ RunProfile::RunProfile(int64_t ticks, bool has_lidar, bool has_planner) {
           profiler_.AddStage("perception." + std::string(perception::kPerceptionStageNames[k]));
     }
   }
-  profiler_.Reserve(static_cast<size_t>(ticks));
 }
 
 void RunProfile::Record(const StepProfile& profile) {

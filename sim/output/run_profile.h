@@ -29,7 +29,7 @@ std::span<const StepStage> StepStages();
 
 class RunProfile {
  public:
-  RunProfile(int64_t ticks, bool has_lidar, bool has_planner);
+  RunProfile(bool has_lidar, bool has_planner);
   /// Adds a Step's stage times (stages a Step did not run, NaN, get no sample).
   void Record(const StepProfile& profile);
   core::StageProfiler& profiler() { return profiler_; }

@@ -6,52 +6,49 @@
 
 namespace jointsim::sim {
 
-TickTimingsWriter::TickTimingsWriter(int64_t ticks) : reserved_ticks_(ticks) {
-  ticks_.reserve(static_cast<size_t>(ticks));
-  times_s_.reserve(static_cast<size_t>(ticks));
-}
-
 void TickTimingsWriter::Append(int64_t tick, double time_s, const core::StageProfiler& profiler) {
   constexpr float kNotRun = std::numeric_limits<float>::quiet_NaN();
   const auto stages = static_cast<size_t>(profiler.stage_count());
   while (columns_ms_.size() < stages) {
-    columns_ms_.emplace_back(ticks_.size(), kNotRun);
-    columns_ms_.back().reserve(static_cast<size_t>(reserved_ticks_));
-    samples_seen_.push_back(0);
+    columns_ms_.emplace_back();
+    for (size_t t = 0; t < ticks_.size(); ++t) columns_ms_.back().push_back(kNotRun);
+    seen_.push_back({});
   }
   ticks_.push_back(tick);
   times_s_.push_back(time_s);
   for (size_t k = 0; k < stages; ++k) {
-    const auto& series = profiler.series(static_cast<int>(k));
+    const int stage = static_cast<int>(k);
     float ms = kNotRun;
-    if (series.size() > samples_seen_[k]) {
-      double sum = 0.0;
-      for (size_t i = samples_seen_[k]; i < series.size(); ++i) sum += series[i];
-      ms = static_cast<float>(sum);
-      samples_seen_[k] = series.size();
+    if (profiler.samples(stage) > seen_[k].samples) {
+      ms = static_cast<float>(profiler.total_ms(stage) - seen_[k].total_ms);
+      seen_[k] = {profiler.samples(stage), profiler.total_ms(stage)};
     }
     columns_ms_[k].push_back(ms);
   }
 }
 
-std::string TickTimingsWriter::Csv(const core::StageProfiler& profiler) const {
-  std::string csv = "tick,time_s";
-  for (size_t k = 0; k < columns_ms_.size(); ++k) csv += "," + profiler.name(static_cast<int>(k));
-  csv += '\n';
-  csv.reserve(csv.size() + ticks_.size() * (16 + 9 * columns_ms_.size()));
+void TickTimingsWriter::WriteCsv(std::ostream& out, const core::StageProfiler& profiler) const {
+  out << "tick,time_s";
+  for (size_t k = 0; k < columns_ms_.size(); ++k) out << ',' << profiler.name(static_cast<int>(k));
+  out << '\n';
+  const std::vector<int64_t> ticks = ticks_.Load();
+  const std::vector<double> times_s = times_s_.Load();
+  std::vector<std::vector<float>> columns;
+  for (const auto& column : columns_ms_) columns.push_back(column.Load());
+  std::string row;
   char cell[32];
-  for (size_t t = 0; t < ticks_.size(); ++t) {
-    std::snprintf(cell, sizeof cell, "%lld,%.2f", static_cast<long long>(ticks_[t]), times_s_[t]);
-    csv += cell;
-    for (const auto& column : columns_ms_) {
-      csv += ',';
+  for (size_t t = 0; t < ticks.size(); ++t) {
+    std::snprintf(cell, sizeof cell, "%lld,%.2f", static_cast<long long>(ticks[t]), times_s[t]);
+    row = cell;
+    for (const auto& column : columns) {
+      row += ',';
       if (std::isnan(column[t])) continue;
       std::snprintf(cell, sizeof cell, "%.4f", static_cast<double>(column[t]));
-      csv += cell;
+      row += cell;
     }
-    csv += '\n';
+    row += '\n';
+    out << row;
   }
-  return csv;
 }
 
 }  // namespace jointsim::sim

@@ -51,11 +51,14 @@ TraceRow MakeTraceRow(const TickRecord& record, const EgoEvaluation& ego) {
   return row;
 }
 
-TraceWriter::TraceWriter(int64_t ticks) {
-  csv_.reserve(static_cast<size_t>(ticks + 1) * 160);
-  csv_ += CsvHeader(TraceColumns());
+TraceWriter::TraceWriter() { csv_.Append(CsvHeader(TraceColumns())); }
+
+void TraceWriter::Append(const TraceRow& row) {
+  row_.clear();
+  AppendCsvRow(TraceColumns(), row, row_);
+  csv_.Append(row_);
 }
 
-void TraceWriter::Append(const TraceRow& row) { AppendCsvRow(TraceColumns(), row, csv_); }
+void TraceWriter::WriteCsv(std::ostream& out) const { csv_.WriteTo(out); }
 
 }  // namespace jointsim::sim

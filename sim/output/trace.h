@@ -1,11 +1,14 @@
 #pragma once
-// trace.csv: one row per tick (DESIGN.md "Metrics and outputs"), built in memory and written
-// atomically at the end. Header and row come from one column list (sim/output/csv.h).
+// trace.csv: one row per tick (DESIGN.md "Metrics and outputs"), kept on disk while the run goes
+// (core/spool.h) and written atomically at the end. Header and row come from one column list
+// (sim/output/csv.h).
 
 #include <cstdint>
+#include <ostream>
 #include <span>
 #include <string>
 
+#include "core/spool.h"
 #include "sim/common/csv.h"
 #include "sim/metrics/ego_evaluation.h"
 #include "sim/tick_record.h"
@@ -37,13 +40,14 @@ std::span<const CsvColumn<TraceRow>> TraceColumns();
 
 class TraceWriter {
  public:
-  /// Reserves room for the whole run so appending does not reallocate per tick.
-  explicit TraceWriter(int64_t ticks);
+  TraceWriter();
   void Append(const TraceRow& row);
-  const std::string& csv() const { return csv_; }
+  /// The header and every row appended so far.
+  void WriteCsv(std::ostream& out) const;
 
  private:
-  std::string csv_;
+  core::Spool csv_;
+  std::string row_;  ///< scratch
 };
 
 }  // namespace jointsim::sim

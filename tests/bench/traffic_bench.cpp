@@ -17,7 +17,7 @@ Scenario BenchScenario(const std::string& town) {
 
 void BM_TrafficAndPhysicsTick(benchmark::State& state, const std::string& town) {
   World world(BenchScenario(town));
-  RunProfile profile(1 << 20, false, false);
+  RunProfile profile(false, false);
   for (int i = 0; i < 1200; ++i) world.Step();  // 60 s of warm-up
   for (auto _ : state) {
     profile.Record(world.Step().profile);

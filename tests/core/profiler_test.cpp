@@ -9,7 +9,6 @@ TEST(StageProfiler, NearestRankStatistics) {
   StageProfiler profiler;
   const int a = profiler.AddStage("a");
   const int b = profiler.AddStage("b");
-  profiler.Reserve(100);
   for (int i = 1; i <= 100; ++i) profiler.Record(a, static_cast<double>(i));
   profiler.Record(b, 2.5);
   const auto stats = profiler.Stats();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace jointsim::sim {
 namespace {
@@ -67,7 +68,9 @@ TEST(DetectionEvaluator, GateAndOrientationPeriod) {
   EXPECT_EQ(r20["fp"], 1);
   EXPECT_NEAR(r20["yaw_err_deg_mean"].get<double>(), 0.0, 1e-9);
   // detections.csv: a header, two ground-truth rows and the unmatched prediction.
-  const std::string& csv = eval.csv();
+  std::ostringstream out;
+  eval.WriteCsv(out);
+  const std::string csv = out.str();
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
 }
 

@@ -60,7 +60,7 @@ class RunMetricsTest : public ::testing::Test {
 };
 
 TEST_F(RunMetricsTest, FiguresOfThreeTicks) {
-  RunMetrics metrics(actors_, At(0.0, 20.0), 3);
+  RunMetrics metrics(actors_, At(0.0, 20.0));
   for (int k = 0; k < 3; ++k) {
     TickRecord r = Tick(k);
     if (k == 2) r.contacts.push_back({0.15, 0, -1, SemanticClass::kPole, 1.5});
@@ -87,19 +87,19 @@ TEST_F(RunMetricsTest, FiguresOfThreeTicks) {
 }
 
 TEST_F(RunMetricsTest, StateHashSeesEveryPose) {
-  RunMetrics a(actors_, At(0.0, 20.0), 1), b(actors_, At(0.0, 20.0), 1);
+  RunMetrics a(actors_, At(0.0, 20.0)), b(actors_, At(0.0, 20.0));
   TickRecord r = Tick(0);
   a.Record(r, Following());
   r.vehicles[1].T_world_vehicle.yaw_rad = 1e-12;  // the NPC turned by a hair
   b.Record(r, Following());
   EXPECT_NE(a.state_hash(), b.state_hash());
-  RunMetrics c(actors_, At(0.0, 20.0), 1);
+  RunMetrics c(actors_, At(0.0, 20.0));
   c.Record(Tick(0), EgoEvaluation{});  // evaluation never enters the hash
   EXPECT_EQ(a.state_hash(), c.state_hash());
 }
 
 TEST_F(RunMetricsTest, RedLightTimeIsNotAStop) {
-  RunMetrics metrics(actors_, At(0.0, 0.0), 2);
+  RunMetrics metrics(actors_, At(0.0, 0.0));
   for (int k = 0; k < 2; ++k) {
     TickRecord r = Tick(k);
     r.vehicles[0] = At(0.0, 0.0);

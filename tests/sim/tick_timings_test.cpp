@@ -19,7 +19,7 @@ TEST(TickTimingsWriter, OneRowPerTickWithGapsAndLateStages) {
   core::StageProfiler profiler;
   const int every_tick = profiler.AddStage("tick");
   const int every_other = profiler.AddStage("lidar");
-  TickTimingsWriter writer(4);
+  TickTimingsWriter writer;
   // Tick 1: both stages; tick 2: the lidar twice (summed), a stage added late; tick 3: only
   // "tick" ran.
   profiler.Record(every_tick, 1.5);
@@ -34,7 +34,9 @@ TEST(TickTimingsWriter, OneRowPerTickWithGapsAndLateStages) {
   profiler.Record(every_tick, 1.0);
   writer.Append(3, 0.15, profiler);
 
-  const auto lines = Lines(writer.Csv(profiler));
+  std::ostringstream csv;
+  writer.WriteCsv(csv, profiler);
+  const auto lines = Lines(csv.str());
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0], "tick,time_s,tick,lidar,render");
   EXPECT_EQ(lines[1], "1,0.05,1.5000,0.2500,");
