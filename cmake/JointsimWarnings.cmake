@@ -9,4 +9,12 @@ function(jointsim_set_warnings target)
   if(JOINTSIM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  # GCC's -Wmaybe-uninitialized is flow-sensitive and ASan's instrumentation changes the flow it
+  # sees: GCC 12 reports uninitialized reads inside libstdc++'s <regex> that the plain build
+  # does not (GCC's manual: "these warnings are made optional because GCC may not be able to
+  # determine when the code is correct in spite of appearing to have an error"). The plain build,
+  # which CI runs first, keeps the warning as an error, so no finding of ours goes unseen.
+  if(JOINTSIM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
