@@ -14,7 +14,7 @@ function(jointsim_set_warnings target)
   # does not (GCC's manual: "these warnings are made optional because GCC may not be able to
   # determine when the code is correct in spite of appearing to have an error"). The plain build,
   # which CI runs first, keeps the warning as an error, so no finding of ours goes unseen.
-  if(JOINTSIM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  if((JOINTSIM_SANITIZE OR JOINTSIM_TSAN) AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
   endif()
 endfunction()

@@ -32,8 +32,8 @@ add_test(NAME include_rules_can_fail
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(include_rules include_rules_can_fail PROPERTIES LABELS scripts TIMEOUT 120)
 
-# Benchmarks time the plain build; the sanitized build (JOINTSIM_SANITIZE) skips them.
+# Benchmarks time the plain build; the sanitized builds skip them.
 find_package(benchmark QUIET)
-if(benchmark_FOUND AND NOT JOINTSIM_SANITIZE)
+if(benchmark_FOUND AND NOT JOINTSIM_SANITIZE AND NOT JOINTSIM_TSAN)
   add_subdirectory(bench)
 endif()

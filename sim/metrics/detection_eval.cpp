@@ -28,8 +28,7 @@ double HeadingErrorDeg(double yaw_pred, double yaw_gt) {
   return std::abs(core::WrapAngle(yaw_pred - yaw_gt)) * 180.0 / core::kPi;
 }
 
-nlohmann::ordered_json MeanStd(const core::SpooledVector<double>& spooled) {
-  const std::vector<double> x = spooled.Load();
+nlohmann::ordered_json MeanStd(const std::vector<double>& x) {
   if (x.empty()) return {{"mean", nullptr}, {"std", nullptr}};
   const double n = static_cast<double>(x.size());
   const double mean = std::accumulate(x.begin(), x.end(), 0.0) / n;
@@ -145,10 +144,8 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
       if (!p) continue;
       ++s.tp;
       s.iou_sum += csv_row.iou;
-      s.yaw_err_deg.push_back(csv_row.yaw_err_deg);
-      s.speed_err_mps.push_back(csv_row.speed_err_mps);
-      s.velocity_err_mps.push_back(csv_row.velocity_err_mps);
-      if (moving) s.heading_err_deg.push_back(csv_row.heading_err_deg);
+      s.errors.push_back({csv_row.yaw_err_deg, csv_row.speed_err_mps, csv_row.velocity_err_mps,
+                          moving ? csv_row.heading_err_deg : NAN});
     }
     WriteRow(csv_row);
   }
@@ -225,17 +222,24 @@ nlohmann::ordered_json DetectionEvaluator::ToJson() const {
     row["recall_all"] = ratio(s.tp, s.gt_all);
     row["precision"] = spec.dynamic ? Json(nullptr) : ratio(s.tp, s.tp + s.fp);
     row["miou"] = s.tp > 0 ? Json(s.iou_sum / double(s.tp)) : Json(nullptr);
-    const Json yaw = MeanStd(s.yaw_err_deg);
-    const Json speed = MeanStd(s.speed_err_mps);
+    std::vector<double> yaw_err_deg, speed_err_mps, velocity_err_mps, heading_err_deg;
+    for (const RowStats::Errors& e : s.errors.Load()) {
+      yaw_err_deg.push_back(e.yaw_err_deg);
+      speed_err_mps.push_back(e.speed_err_mps);
+      velocity_err_mps.push_back(e.velocity_err_mps);
+      if (!std::isnan(e.heading_err_deg)) heading_err_deg.push_back(e.heading_err_deg);
+    }
+    const Json yaw = MeanStd(yaw_err_deg);
+    const Json speed = MeanStd(speed_err_mps);
     row["yaw_err_deg_mean"] = yaw["mean"];
     row["yaw_err_deg_std"] = yaw["std"];
     row["speed_err_mean"] = speed["mean"];
     row["speed_err_std"] = speed["std"];
-    const Json heading = MeanStd(s.heading_err_deg);
-    const Json velocity = MeanStd(s.velocity_err_mps);
+    const Json heading = MeanStd(heading_err_deg);
+    const Json velocity = MeanStd(velocity_err_mps);
     row["heading_err_deg_mean"] = heading["mean"];
     row["heading_err_deg_std"] = heading["std"];
-    row["heading_tp"] = s.heading_err_deg.size();
+    row["heading_tp"] = heading_err_deg.size();
     row["velocity_err_mean"] = velocity["mean"];
     row["velocity_err_std"] = velocity["std"];
     rows.push_back(row);

@@ -55,8 +55,12 @@ class DetectionEvaluator {
   struct RowStats {
     int64_t gt = 0, gt_all = 0, tp = 0, fp = 0;
     double iou_sum = 0.0;
-    core::SpooledVector<double> yaw_err_deg, speed_err_mps, velocity_err_mps;
-    core::SpooledVector<double> heading_err_deg;  ///< moving ground truth only
+    /// The errors of one true positive (kept on disk while the run goes).
+    struct Errors {
+      double yaw_err_deg, speed_err_mps, velocity_err_mps;
+      double heading_err_deg;  ///< moving ground truth only, else NaN
+    };
+    core::SpooledVector<Errors> errors;
   };
   void WriteRow(const DetectionCsvRow& row);
   void UpdateTracking(const std::vector<GroundTruthView>& truth,
