@@ -27,8 +27,9 @@ struct ScenarioLimits {
   /// speed (each model's own max_speed_mps is checked as well).
   static constexpr double kMaxSpeedMps = 70.0;
   /// duration_s / dt_s. A run keeps its per-tick records (trace, timings, metrics, detection
-  /// rows) in memory until the end: measured 1.6 kB a tick on a town01 lidar run (scripts/soak,
-  /// 117 MB per simulated hour), so 2,000,000 ticks (27.8 h at dt_s 0.05) need about 3.3 GB.
+  /// rows) in unnamed temporary files until the end (core/spool.h): measured 1.6 kB a tick on a
+  /// town01 lidar run, so 2,000,000 ticks (27.8 h at dt_s 0.05) need about 3.3 GB of temporary
+  /// disk, and the per-tick series read back at the end a few hundred MB of memory.
   static constexpr double kMaxTicks = 2'000'000;
   /// Lidar channels x columns cast every tick unless lidar.allow_expensive: 15x the HDL-64E's
   /// 64 x 1042 = 66,688.
