@@ -85,8 +85,8 @@ int main(int argc, char** argv) {
       options.save_clouds = ParseTickSelection(save_clouds);
     const Scenario scenario = LoadScenario(file, overrides);
     if (validate->parsed()) {
-      ValidateScenario(scenario);
-      const size_t warnings = PrintWarnings(scenario);
+      const size_t town_warnings = ValidateScenario(scenario);
+      const size_t warnings = PrintWarnings(scenario) + town_warnings;
       if (print_config) {
         std::fputs(ScenarioToYaml(scenario).c_str(), stdout);
       } else {

@@ -63,9 +63,12 @@ bool ReportVerdicts(const std::vector<ExpectVerdict>& verdicts) {
 
 }  // namespace
 
-void ValidateScenario(const Scenario& scenario) {
+size_t ValidateScenario(const Scenario& scenario) {
   const World world(scenario);
   CheckExpectKeys(scenario, MetricsSkeleton(world));
+  for (const std::string& warning : world.town().warnings)
+    std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  return world.town().warnings.size();
 }
 
 int RunScenario(const Scenario& scenario, const RunOptions& options) {
@@ -75,6 +78,8 @@ int RunScenario(const Scenario& scenario, const RunOptions& options) {
   CheckExpectKeys(scenario, MetricsSkeleton(world));
   for (const auto& warning : ScenarioWarnings(scenario))
     std::fprintf(stderr, "%s\n", warning.c_str());
+  for (const std::string& warning : world.town().warnings)
+    std::fprintf(stderr, "warning: %s\n", warning.c_str());
   const std::filesystem::path dir = OutputDir(scenario, options);
   RunOutputs outputs(world, options, dir);
   const bool progress = ShowProgress(options);

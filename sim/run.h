@@ -20,8 +20,9 @@ struct RunOptions {
 };
 
 /// Checks everything a run would check before it writes anything: the town, the spawn places
-/// and the expect keys. Throws ScenarioError.
-void ValidateScenario(const Scenario& scenario);
+/// and the expect keys. Throws ScenarioError. Prints the town's warnings (an OpenDRIVE map's
+/// recoverable oddities) to stderr and returns how many there were.
+size_t ValidateScenario(const Scenario& scenario);
 
 /// Runs the scenario and writes metrics.json, trace.csv, timings.json and report.md.
 /// Returns 0 when every expect bound holds, 1 otherwise; 130 / 143 when a SIGINT / SIGTERM

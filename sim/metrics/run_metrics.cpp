@@ -40,7 +40,9 @@ RunFacts RunFactsOf(const World& world) {
 }
 
 RunMetrics::RunMetrics(const World& world)
-    : RunMetrics(world.actors(), world.vehicles().front(), world.total_ticks()) {}
+    : RunMetrics(world.actors(), world.vehicles().front(), world.total_ticks()) {
+  town_warnings_ = world.town().warnings.size();
+}
 
 RunMetrics::RunMetrics(std::vector<Actor> actors, const VehicleState& ego_start, int64_t ticks)
     : actors_(std::move(actors)), clocks_(actors_.size()) {
@@ -227,7 +229,8 @@ nlohmann::ordered_json RunMetrics::ToJson(const RunFacts& facts) const {
   Json j;
   j["scenario"] = sc.name;
   j["seed"] = sc.seed;
-  j["town"] = sc.town.preset;
+  j["town"] = sc.town.opendrive.empty() ? sc.town.preset : sc.town.opendrive;
+  if (!sc.town.opendrive.empty()) j["town_warnings"] = town_warnings_;
   j["dt_s"] = sc.dt_s;
   j["ticks"] = ticks_;
   j["simulated_s"] = static_cast<double>(ticks_) * sc.dt_s;

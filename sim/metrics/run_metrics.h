@@ -47,6 +47,7 @@ class RunMetrics {
   };
 
   std::vector<Actor> actors_;
+  size_t town_warnings_ = 0;  ///< an OpenDRIVE map's recoverable oddities
   void RecordStops(const TickRecord& record);
   void RecordEgo(const TickRecord& record, const EgoEvaluation& status);
   void RecordClearance(const std::vector<VehicleState>& vehicles);

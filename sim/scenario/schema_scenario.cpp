@@ -52,12 +52,46 @@ void CheckActorSpeed(const ReadContext& context, const Field&, const Fields& fie
   CheckModelSpeed(context, fields, "speed_mps", actor.model, actor.speed_mps);
 }
 
+const Schema& LightTimingSchema() {
+  using L = LightTimingConfig;
+  static const Schema schema = MakeSchema<L>(
+      "LightTimingConfig",
+      {Number("green_s", &L::green_s, Positive(), "green of each phase, s"),
+       Number("yellow_s", &L::yellow_s, NonNegative(), "yellow after the green, s"),
+       Number("all_red_s", &L::all_red_s, NonNegative(),
+              "all red between phases (the junction clears), s")});
+  return schema;
+}
+
+void CheckTownSource(const ReadContext& context, const Field&, const Fields& fields,
+                     const void*) {
+  const Field* preset = fields.Find("preset");
+  const Field* map = fields.Find("opendrive");
+  if (preset && map) Fail(context, *preset, "give preset or opendrive, not both");
+}
+
 const Schema& TownSchema() {
+  using T = TownConfig;
   static const Schema schema = [] {
-    Schema s = MakeSchema<TownConfig>(
-        "TownConfig", {String("preset", &TownConfig::preset, "procedural town preset")
-                           .Known(TownPresetNames, "town preset")
-                           .Example("ring")});
+    Schema s = WithCheck(
+        MakeSchema<T>(
+            "TownConfig",
+            {String("preset", &T::preset, "procedural town preset")
+                 .Known(TownPresetNames, "town preset")
+                 .Example("ring"),
+             String("opendrive", &T::opendrive,
+                    "OpenDRIVE map (.xodr) instead of the preset: absolute, or relative to the "
+                    "repository root")
+                 .Example("assets/maps/curves.xodr"),
+             Number("sampling_m", &T::sampling_m, In(0.05, 10),
+                    "OpenDRIVE: largest step between lane samples along s, m (chord error "
+                    "<= 2 cm in any case)"),
+             Number("default_speed_mps", &T::default_speed_mps,
+                    InOpenClosed(0, ScenarioLimits::kMaxSpeedMps),
+                    "OpenDRIVE: posted limit of lanes without a speed record, m/s"),
+             Section("lights", &T::lights, LightTimingSchema(),
+                     "OpenDRIVE: fixed-time cycle of the signals")}),
+        CheckTownSource);
     s.shorthand_key = "preset";
     return s;
   }();

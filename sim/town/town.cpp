@@ -5,15 +5,14 @@
 
 #include "sim/common/enum_names.h"
 #include "sim/town/geometry.h"
+#include "sim/town/opendrive/odr_town.h"
 #include "sim/town/presets.h"
 #include "sim/town/road_network.h"
 
 namespace jointsim::sim {
-namespace {
 
-using town_detail::MeshSet;
+namespace town_detail {
 
-/// The ground covers everything built so far plus a margin, so the lidar never sees past it.
 void AddGround(MeshSet* meshes, Town* town) {
   constexpr double kMarginM = 6.0;
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
@@ -31,7 +30,9 @@ void AddGround(MeshSet* meshes, Town* town) {
                               &(*meshes)[SemanticClass::kGround]);
 }
 
-}  // namespace
+}  // namespace town_detail
+
+using town_detail::MeshSet;
 
 const char* SemanticClassName(SemanticClass c) {
   static constexpr std::array<EnumName<SemanticClass>, 9> kNames = {
@@ -80,6 +81,7 @@ const std::vector<std::string>& TownPresetNames() {
 }
 
 Town BuildTown(const TownConfig& config) {
+  if (!config.opendrive.empty()) return opendrive::BuildOpenDriveTown(config);
   const town_detail::Preset preset = town_detail::MakePreset(config.preset);
   Town town;
   town.name = config.preset;
@@ -92,7 +94,7 @@ Town BuildTown(const TownConfig& config) {
   town_detail::DecorRng rng(/*stream=*/0);
   town_detail::AddRoadGeometry(preset.network, &rng, &meshes, &town);
   town_detail::AddDecorations(preset, &rng, &meshes, &town);
-  AddGround(&meshes, &town);
+  town_detail::AddGround(&meshes, &town);
   for (size_t c = 0; c < meshes.by_class.size(); ++c) {
     TriangleMesh& mesh = meshes.by_class[c];
     if (mesh.triangles.empty()) continue;

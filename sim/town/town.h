@@ -103,6 +103,9 @@ struct Town {
   std::vector<Footprint> footprints;
   Eigen::Vector2d min_corner = Eigen::Vector2d::Zero();  ///< bounds of the ground, world frame
   Eigen::Vector2d max_corner = Eigen::Vector2d::Zero();
+  /// Recoverable oddities of an OpenDRIVE map (`FILE:LINE: what`), one line each; empty for
+  /// presets.
+  std::vector<std::string> warnings;
 
   /// Total length of road (not connector) lanes, m.
   double RoadLaneLength() const;
@@ -134,12 +137,29 @@ struct Town {
 /// Names of the presets BuildTown accepts.
 const std::vector<std::string>& TownPresetNames();
 
-struct TownConfig {
-  std::string preset = "town01";  ///< town01, town10, straight, ring, junction
+/// Fixed-time signal timing of OpenDRIVE towns (each phase green, yellow, then all-red).
+struct LightTimingConfig {
+  double green_s = 15.0;
+  double yellow_s = 3.0;
+  double all_red_s = 2.0;
 };
 
-/// Builds a preset. Throws std::invalid_argument for an unknown preset name.
-/// Deterministic: the same preset always gives the same town (decorations use a fixed seed).
+struct TownConfig {
+  std::string preset = "town01";  ///< town01, town10, straight, ring, junction
+  /// An OpenDRIVE (.xodr) map instead of the preset: absolute, or relative to the repository
+  /// root. Empty: the preset.
+  std::string opendrive;
+  double sampling_m = 1.0;  ///< OpenDRIVE: largest step between lane samples along s, m
+  /// OpenDRIVE: posted limit of lanes without a speed record (30 km/h, a town street), m/s.
+  double default_speed_mps = 8.33;
+  LightTimingConfig lights;  ///< OpenDRIVE: signal timing
+};
+
+/// Builds a preset, or the OpenDRIVE map when config.opendrive is set. Throws
+/// std::invalid_argument for an unknown preset name, and a std::runtime_error reading
+/// `FILE:LINE: what` for a map that cannot be used (sim/town/opendrive/odr_parse.h).
+/// Deterministic: the same preset or map always gives the same town (decorations use a fixed
+/// seed).
 Town BuildTown(const TownConfig& config);
 
 }  // namespace jointsim::sim

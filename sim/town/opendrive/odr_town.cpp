@@ -1,0 +1,46 @@
+#include "sim/town/opendrive/odr_town.h"
+
+#include "sim/town/geometry.h"
+#include "sim/town/opendrive/odr_build.h"
+#include "sim/town/opendrive/odr_parse.h"
+
+namespace jointsim::sim::opendrive {
+
+std::filesystem::path ResolveMapPath(const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return p;
+  return std::filesystem::path(JOINTSIM_REPOSITORY_ROOT) / p;
+}
+
+Town BuildOpenDriveTown(const TownConfig& config) {
+  const Map map = ParseOpenDrive(ResolveMapPath(config.opendrive));
+  Town town;
+  town.name = config.opendrive;
+  town.warnings = map.warnings;
+  OdrBuild build;
+  build.map = &map;
+  build.config = &config;
+  build.town = &town;
+  build.warnings = &town.warnings;
+  SampleRoads(&build);
+  BuildOdrLaneGraph(&build);
+  if (town.lanes.empty()) {
+    throw MapError(map.file + ": no driving lane of the map can carry traffic");
+  }
+  AddOdrTrafficLights(&build);
+
+  town_detail::MeshSet meshes;
+  town_detail::DecorRng rng(/*stream=*/1);
+  AddOdrRoadGeometry(build, &meshes);
+  AddOdrDecorations(build, &rng, &meshes, &town);
+  town_detail::AddGround(&meshes, &town);
+  for (size_t c = 0; c < meshes.by_class.size(); ++c) {
+    TriangleMesh& mesh = meshes.by_class[c];
+    if (mesh.triangles.empty()) continue;
+    mesh.semantic = static_cast<SemanticClass>(c);
+    town.meshes.push_back(std::move(mesh));
+  }
+  return town;
+}
+
+}  // namespace jointsim::sim::opendrive
