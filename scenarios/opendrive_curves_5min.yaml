@@ -6,7 +6,7 @@ seed: 5
 duration_s: 300
 town: {opendrive: assets/maps/curves.xodr}
 traffic:
-  vehicles: 30
+  vehicles: 16
 ego:
   driver: planner
 perception:

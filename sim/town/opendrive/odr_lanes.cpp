@@ -213,6 +213,44 @@ std::vector<Vector2d> TurnaroundCurve(const Vector2d& p0, double h0, const Vecto
   return points;
 }
 
+constexpr double kRunOutM = 8.0;
+
+double PathLength(const std::vector<Vector2d>& points) {
+  double length = 0.0;
+  for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
+/// Cuts the last length_m off a polyline; returns the cut part (from the new end point on).
+std::vector<Vector2d> SplitTail(std::vector<Vector2d>* points, double length_m) {
+  std::vector<Vector2d> tail = {points->back()};
+  double left = length_m;
+  while (points->size() >= 2) {
+    const Vector2d a = (*points)[points->size() - 2], b = points->back();
+    const double d = (b - a).norm();
+    if (d >= left) {
+      const Vector2d cut = b + (a - b) * (left / d);
+      points->back() = cut;
+      tail.push_back(cut);
+      break;
+    }
+    left -= d;
+    points->pop_back();
+    tail.push_back(a);
+  }
+  std::reverse(tail.begin(), tail.end());
+  return tail;
+}
+
+/// Cuts the first length_m off a polyline; returns the cut part (up to the new start point).
+std::vector<Vector2d> SplitHead(std::vector<Vector2d>* points, double length_m) {
+  std::reverse(points->begin(), points->end());
+  std::vector<Vector2d> head = SplitTail(points, length_m);
+  std::reverse(points->begin(), points->end());
+  std::reverse(head.begin(), head.end());
+  return head;
+}
+
 double EndHeading(const std::vector<Vector2d>& points) {
   const Vector2d d = points.back() - points[points.size() - 2];
   return std::atan2(d.y(), d.x());
@@ -242,20 +280,32 @@ void AddTurnarounds(OdrBuild* b) {
       }
     }
     if (best < 0) continue;
+    // The turnaround starts kRunOutM before the dead end and ends kRunOutM into the lane back:
+    // those straights keep a driver waiting at its stop line clear of one swinging out of the
+    // bulb beside it.
+    Piece& in = b->pieces[i];
+    Piece& out = b->pieces[best];
+    const double cut_m =
+        std::min({kRunOutM, 0.4 * PathLength(in.points), 0.4 * PathLength(out.points)});
+    std::vector<Vector2d> tail = SplitTail(&in.points, cut_m);
+    std::vector<Vector2d> head = SplitHead(&out.points, cut_m);
+    const std::vector<Vector2d> bulb =
+        TurnaroundCurve(tail.back(), EndHeading(tail), head.front(), best_w);
     Piece turn;
     turn.road = dead.road;
     turn.section = dead.section;
     turn.lane_id = dead.lane_id;
-    turn.points = TurnaroundCurve(dead.points.back(), EndHeading(dead.points),
-                                  b->pieces[best].points.front(), best_w);
+    turn.points = tail;
+    turn.points.insert(turn.points.end(), bulb.begin() + 1, bulb.end());
+    turn.points.insert(turn.points.end(), head.begin() + 1, head.end());
     turn.width_m = dead.width_m;
     turn.speed_mps = town_detail::kTurnSpeedLimitMps;
     turn.explicit_speed = true;
     turn.turnaround_junction = 0;  // numbered when the junctions are made
     turn.successors = {best};
     const int id = static_cast<int>(b->pieces.size());
-    b->pieces[i].successors.push_back(id);
-    b->pieces[best].predecessors.push_back(id);
+    in.successors.push_back(id);
+    out.predecessors.push_back(id);
     turn.predecessors = {static_cast<int>(i)};
     b->pieces.push_back(std::move(turn));
   }
@@ -483,6 +533,13 @@ void BuildOdrLaneGraph(OdrBuild* build) {
   ConnectorSpeeds(build);
   MakeJunctions(build);
   town_detail::ComputeConflicts(build->town);
+  // A turnaround takes one driver at a time: its way out of the bulb passes its way in.
+  for (const Piece& p : build->pieces) {
+    if (!p.alive || p.turnaround_junction < 0) continue;
+    Lane& lane = build->town->lane(p.town_lane);
+    lane.conflicts.push_back(lane.id);
+    std::sort(lane.conflicts.begin(), lane.conflicts.end());
+  }
 }
 
 }  // namespace jointsim::sim::opendrive
