@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(pugixml REQUIRED)
 include(GoogleTest)
 
 # One GoogleTest executable per *_test.cpp, named after its folder and file
@@ -11,6 +12,9 @@ foreach(source ${JOINTSIM_TEST_SOURCES})
   set(target ${folder}_${stem})
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE jointsim_sim GTest::gtest_main)
+  if(stem MATCHES "^opendrive")  # these tests count map facts from the XML themselves
+    target_link_libraries(${target} PRIVATE pugixml::pugixml)
+  endif()
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   target_compile_definitions(${target} PRIVATE
     JOINTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
