@@ -64,10 +64,11 @@ const Schema& LightTimingSchema() {
 }
 
 void CheckTownSource(const ReadContext& context, const Field&, const Fields& fields,
-                     const void*) {
+                     const void* owner) {
   const Field* preset = fields.Find("preset");
   const Field* map = fields.Find("opendrive");
-  if (preset && map) Fail(context, *preset, "give preset or opendrive, not both");
+  if (preset && map && !static_cast<const TownConfig*>(owner)->opendrive.empty())
+    Fail(context, *preset, "give preset or opendrive, not both");
 }
 
 const Schema& TownSchema() {
@@ -93,6 +94,9 @@ const Schema& TownSchema() {
                      "OpenDRIVE: fixed-time cycle of the signals")}),
         CheckTownSource);
     s.shorthand_key = "preset";
+    s.fields.front().is_printed = [](const void* owner) {  // the preset is unused with a map
+      return static_cast<const TownConfig*>(owner)->opendrive.empty();
+    };
     return s;
   }();
   return schema;

@@ -423,7 +423,8 @@ const ErrorCase kErrorCases[] = {
     {"name: x\ntown:\n  preset: moon\n",
      "bad.yaml:3:3: key 'town.preset': unknown town preset 'moon' (known: "},
     {"name: x\ntown:\n  size: 3\n",
-     "bad.yaml:3:3: key 'town.size': unknown key (allowed keys: preset)"},
+     "bad.yaml:3:3: key 'town.size': unknown key (allowed keys: preset, opendrive, sampling_m, "
+     "default_speed_mps, lights)"},
     {"name: x\ntraffic:\n  models:\n    - sedan\n    - bus\n",
      "bad.yaml:5:7: key 'traffic.models': unknown vehicle model 'bus' (known: sedan, hatchback, "},
     {"name: x\ntraffic:\n  models: []\n",

@@ -51,8 +51,10 @@ struct OdrBuild {
 /// Samples every road's sections (OdrBuild::samples).
 void SampleRoads(OdrBuild* build);
 
-/// Pieces, their links (lane links, road links, junction connections), turnarounds at dead
-/// ends, then Town lanes (chains of pieces merged), junctions and connector conflicts.
+/// Pieces and their links from the map (lane links, road links, junction connections).
+void LinkPieces(OdrBuild* build);
+
+/// LinkPieces, then turnarounds at dead ends, then Town lanes (chains of pieces merged), junctions and connector conflicts.
 void BuildOdrLaneGraph(OdrBuild* build);
 
 /// Traffic lights from dynamic signals of type 1000001, grouped by controllers into phases.

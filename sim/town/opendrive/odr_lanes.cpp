@@ -521,11 +521,15 @@ void SampleRoads(OdrBuild* build) {
   }
 }
 
-void BuildOdrLaneGraph(OdrBuild* build) {
+void LinkPieces(OdrBuild* build) {
   MakePieces(build);
   LinkRoads(build);
   LinkJunctions(build);
   FillPredecessors(build);
+}
+
+void BuildOdrLaneGraph(OdrBuild* build) {
+  LinkPieces(build);
   AddTurnarounds(build);
   PruneDeadEnds(build);
   MakeTownLanes(build);

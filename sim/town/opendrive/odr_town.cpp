@@ -1,5 +1,7 @@
 #include "sim/town/opendrive/odr_town.h"
 
+#include <algorithm>
+
 #include "sim/town/geometry.h"
 #include "sim/town/opendrive/odr_build.h"
 #include "sim/town/opendrive/odr_parse.h"
@@ -41,6 +43,27 @@ Town BuildOpenDriveTown(const TownConfig& config) {
     town.meshes.push_back(std::move(mesh));
   }
   return town;
+}
+
+LinkGaps MeasureLinkGaps(const TownConfig& config) {
+  const Map map = ParseOpenDrive(ResolveMapPath(config.opendrive));
+  Town town;
+  OdrBuild build;
+  build.map = &map;
+  build.config = &config;
+  build.town = &town;
+  build.warnings = &town.warnings;
+  SampleRoads(&build);
+  LinkPieces(&build);
+  LinkGaps gaps;
+  for (const Piece& p : build.pieces) {
+    for (int s : p.successors) {
+      ++gaps.links;
+      gaps.largest_gap_m = std::max(
+          gaps.largest_gap_m, (p.points.back() - build.pieces[s].points.front()).norm());
+    }
+  }
+  return gaps;
 }
 
 }  // namespace jointsim::sim::opendrive

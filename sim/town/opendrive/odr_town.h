@@ -16,4 +16,13 @@ std::filesystem::path ResolveMapPath(const std::string& path);
 /// Throws MapError (`FILE:LINE: what`) for a map that cannot be used.
 Town BuildOpenDriveTown(const TownConfig& config);
 
+/// Every link between driving lanes the map states (inside roads, across road links, through
+/// junction connections), and the largest distance from the end of one lane, as sampled, to
+/// the start of the next.
+struct LinkGaps {
+  int links = 0;
+  double largest_gap_m = 0.0;
+};
+LinkGaps MeasureLinkGaps(const TownConfig& config);
+
 }  // namespace jointsim::sim::opendrive
