@@ -54,12 +54,12 @@ void CheckActorSpeed(const ReadContext& context, const Field&, const Fields& fie
 
 const Schema& LightTimingSchema() {
   using L = LightTimingConfig;
-  static const Schema schema = MakeSchema<L>(
-      "LightTimingConfig",
-      {Number("green_s", &L::green_s, Positive(), "green of each phase, s"),
-       Number("yellow_s", &L::yellow_s, NonNegative(), "yellow after the green, s"),
-       Number("all_red_s", &L::all_red_s, NonNegative(),
-              "all red between phases (the junction clears), s")});
+  static const Schema schema =
+      MakeSchema<L>("LightTimingConfig",
+                    {Number("green_s", &L::green_s, Positive(), "green of each phase, s"),
+                     Number("yellow_s", &L::yellow_s, NonNegative(), "yellow after the green, s"),
+                     Number("all_red_s", &L::all_red_s, NonNegative(),
+                            "all red between phases (the junction clears), s")});
   return schema;
 }
 

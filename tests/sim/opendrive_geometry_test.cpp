@@ -43,9 +43,13 @@ std::pair<double, double> FresnelReference(double a, double L) {
   for (int m = 0; m < 40; ++m) {
     if (m > 0) fact *= m;
     const long double term = std::pow(static_cast<long double>(a), m) *
-                             std::pow(static_cast<long double>(L), 2 * m + 1) / (fact * (2 * m + 1));
+                             std::pow(static_cast<long double>(L), 2 * m + 1) /
+                             (fact * (2 * m + 1));
     const int sign = (m / 2) % 2 == 0 ? 1 : -1;
-    if (m % 2 == 0) x += sign * term; else y += sign * term;
+    if (m % 2 == 0)
+      x += sign * term;
+    else
+      y += sign * term;
   }
   return {static_cast<double>(x), static_cast<double>(y)};
 }
@@ -102,8 +106,7 @@ TEST(OpenDriveGeometryTest, Poly3ReachesTheArcLengthAlongItsCurve) {
   g.poly3 = {0.0, 0.0, 0.0, 0.02, 0.0};
   const RefPoint p = EvaluateGeometry(g, 30.0);
   const double u = p.p.x(), k = 0.04;
-  const double length =
-      0.5 * u * std::sqrt(1 + k * k * u * u) + std::asinh(k * u) / (2.0 * k);
+  const double length = 0.5 * u * std::sqrt(1 + k * k * u * u) + std::asinh(k * u) / (2.0 * k);
   EXPECT_NEAR(length, 30.0, 1e-9);
   EXPECT_NEAR(p.p.y(), 0.02 * u * u, 1e-9);
   EXPECT_NEAR(p.hdg_rad, std::atan(k * u), 1e-9);
@@ -165,7 +168,8 @@ TEST(OpenDriveGeometryTest, SamplingKeepsChordsWithinTwoCentimetresAndStepsWithi
     // Distance of the mid-station point of the outermost border from the chord.
     const double mid = 0.5 * (st.s[j] + st.s[j + 1]);
     const auto point = [&](double s) {
-      return OffsetPoint(ReferencePoint(map.roads[0], s), LaneSpansAt(map.roads[0], 0, s)[1].outer_t_m);
+      return OffsetPoint(ReferencePoint(map.roads[0], s),
+                         LaneSpansAt(map.roads[0], 0, s)[1].outer_t_m);
     };
     const Eigen::Vector2d a = point(st.s[j]), b = point(st.s[j + 1]), m = point(mid);
     const Eigen::Vector2d ab = (b - a).normalized();
@@ -207,7 +211,8 @@ TEST(OpenDriveParseTest, ZeroWidthLaneIsOneWarning) {
   text.replace(text.find("a=\"3.5\""), 7, "a=\"0\"");
   const Map map = ParseOpenDriveText(text, "odd.xodr");
   ASSERT_EQ(map.warnings.size(), 1u);
-  EXPECT_EQ(map.warnings[0], "odd.xodr:11: road 9 lane 1: zero width all along its section (ignored)");
+  EXPECT_EQ(map.warnings[0],
+            "odd.xodr:11: road 9 lane 1: zero width all along its section (ignored)");
 }
 
 TEST(OpenDriveParseTest, SpeedUnitsBecomeMetresPerSecond) {

@@ -3,10 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include <pugixml.hpp>
-
 #include <cmath>
 #include <cstdio>
+#include <pugixml.hpp>
 #include <string>
 
 #include "sim/town/opendrive/odr_town.h"
@@ -64,7 +63,8 @@ XmlFacts CountXml(const std::string& name) {
 
 int TurnaroundCount(const Town& town) {
   int count = 0;
-  for (const Junction& j : town.junctions) count += j.incoming_lanes.size() == 1 && j.connectors.size() == 1;
+  for (const Junction& j : town.junctions)
+    count += j.incoming_lanes.size() == 1 && j.connectors.size() == 1;
   return count;
 }
 
@@ -80,9 +80,10 @@ TEST(OpenDriveTownTest, Town01MatchesItsXml) {
   // Lane centres on arcs are offset from the reference line; the two directions' offsets
   // cancel to within 0.5 % (laneOffset shifts some roads).
   EXPECT_NEAR(town.RoadLaneLength(), xml.driving_length_m, 0.005 * xml.driving_length_m);
-  std::printf("Town01: %zu lanes (%d road), driving-lane length %.1f m (XML %.1f m), %zu junctions\n",
-              town.lanes.size(), road_lanes, town.RoadLaneLength(), xml.driving_length_m,
-              town.junctions.size());
+  std::printf(
+      "Town01: %zu lanes (%d road), driving-lane length %.1f m (XML %.1f m), %zu junctions\n",
+      town.lanes.size(), road_lanes, town.RoadLaneLength(), xml.driving_length_m,
+      town.junctions.size());
   EXPECT_EQ(xml.junctions, 12);
   EXPECT_EQ(static_cast<int>(town.junctions.size()), xml.junctions);  // no turnarounds
   EXPECT_TRUE(town.warnings.empty()) << town.warnings.front();
@@ -104,7 +105,8 @@ TEST(OpenDriveTownTest, Town01MatchesItsXml) {
 }
 
 TEST(OpenDriveTownTest, EveryLaneLinkOfTheShippedMapsMeetsWithinTwoCentimetres) {
-  for (const std::string name : {"Town01.xodr", "fabriksgatan_traffic_lights.xodr", "curves.xodr"}) {
+  for (const std::string name :
+       {"Town01.xodr", "fabriksgatan_traffic_lights.xodr", "curves.xodr"}) {
     TownConfig config;
     config.opendrive = MapPath(name);  // absolute works too
     const opendrive::LinkGaps gaps = opendrive::MeasureLinkGaps(config);
@@ -115,7 +117,8 @@ TEST(OpenDriveTownTest, EveryLaneLinkOfTheShippedMapsMeetsWithinTwoCentimetres) 
     const Town town = BuildTown(config);
     for (const Lane& lane : town.lanes) {
       for (int s : lane.successors)
-        EXPECT_LE((lane.centre.points().back() - town.lane(s).centre.points().front()).norm(), 0.02);
+        EXPECT_LE((lane.centre.points().back() - town.lane(s).centre.points().front()).norm(),
+                  0.02);
     }
   }
 }
@@ -144,7 +147,8 @@ TEST(OpenDriveTownTest, CurvesIsOneTwoWayRoadClosedByTurnarounds) {
 }
 
 TEST(OpenDriveTownTest, DecorationsStandOffEveryLane) {
-  for (const std::string name : {"Town01.xodr", "fabriksgatan_traffic_lights.xodr", "curves.xodr"}) {
+  for (const std::string name :
+       {"Town01.xodr", "fabriksgatan_traffic_lights.xodr", "curves.xodr"}) {
     const Town town = BuildMap(name);
     EXPECT_GT(town.footprints.size(), 100u) << name;
     for (const Footprint& f : town.footprints) {
@@ -170,7 +174,8 @@ TEST(OpenDriveTownTest, BuildingTwiceGivesTheSameTown) {
     EXPECT_EQ(a.lanes[i].conflicts, b.lanes[i].conflicts);
   }
   ASSERT_EQ(a.meshes.size(), b.meshes.size());
-  for (size_t i = 0; i < a.meshes.size(); ++i) EXPECT_EQ(a.meshes[i].vertices, b.meshes[i].vertices);
+  for (size_t i = 0; i < a.meshes.size(); ++i)
+    EXPECT_EQ(a.meshes[i].vertices, b.meshes[i].vertices);
 }
 
 }  // namespace

@@ -92,13 +92,13 @@ SectionSamples SampleSection(const Road& road, size_t k, const SamplingConfig& c
   for (const LaneRecord& lane : road.sections[k].lanes) {
     for (const Cubic& w : lane.widths) breaks.push_back(s0 + w.s0);
   }
-  breaks.erase(std::remove_if(breaks.begin(), breaks.end(),
-                              [&](double s) { return s < s0 || s > s1; }),
-               breaks.end());
+  breaks.erase(
+      std::remove_if(breaks.begin(), breaks.end(), [&](double s) { return s < s0 || s > s1; }),
+      breaks.end());
   std::sort(breaks.begin(), breaks.end());
-  breaks.erase(std::unique(breaks.begin(), breaks.end(),
-                           [](double a, double b) { return b - a < 1e-6; }),
-               breaks.end());
+  breaks.erase(
+      std::unique(breaks.begin(), breaks.end(), [](double a, double b) { return b - a < 1e-6; }),
+      breaks.end());
   if (breaks.back() < s1 - 1e-9) breaks.back() = s1;
   std::vector<Station> stations = {StationAt(road, k, breaks.front())};
   for (size_t i = 0; i + 1 < breaks.size(); ++i) {

@@ -33,8 +33,8 @@ struct SectionSamples {
 };
 
 struct SamplingConfig {
-  double max_step_m = 1.0;     ///< stations at most this far apart along s
-  double chord_error_m = 0.02; ///< every lane centre and border within this of its chords
+  double max_step_m = 1.0;      ///< stations at most this far apart along s
+  double chord_error_m = 0.02;  ///< every lane centre and border within this of its chords
 };
 
 /// Stations at the section's ends, at every geometry, laneOffset and width record inside it,

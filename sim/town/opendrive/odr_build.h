@@ -24,11 +24,11 @@ struct Piece {
   std::vector<Eigen::Vector2d> points;
   double width_m = 0.0;
   double speed_mps = 0.0;
-  bool explicit_speed = false;  ///< from a speed record (else the default)
+  bool explicit_speed = false;                ///< from a speed record (else the default)
   std::vector<int> successors, predecessors;  ///< piece indices
   bool alive = true;
   int town_lane = -1;
-  int chain_index = -1;  ///< position of the piece within its Town lane
+  int chain_index = -1;          ///< position of the piece within its Town lane
   int turnaround_junction = -1;  ///< turnaround pieces: their Town junction
   bool travels_along_s() const { return lane_id < 0; }
 };
@@ -54,7 +54,8 @@ void SampleRoads(OdrBuild* build);
 /// Pieces and their links from the map (lane links, road links, junction connections).
 void LinkPieces(OdrBuild* build);
 
-/// LinkPieces, then turnarounds at dead ends, then Town lanes (chains of pieces merged), junctions and connector conflicts.
+/// LinkPieces, then turnarounds at dead ends, then Town lanes (chains of pieces merged), junctions
+/// and connector conflicts.
 void BuildOdrLaneGraph(OdrBuild* build);
 
 /// Traffic lights from dynamic signals of type 1000001, grouped by controllers into phases.

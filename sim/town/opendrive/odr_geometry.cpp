@@ -18,8 +18,8 @@ using Eigen::Vector2d;
 using town_detail::MeshSet;
 
 constexpr double kSidewalkHeightM = town_detail::kSidewalkHeightM;
-constexpr double kRoadLiftM = 0.01;      ///< lanes just above the ground
-constexpr double kJunctionLiftM = 0.008; ///< junction pads just under the lanes crossing them
+constexpr double kRoadLiftM = 0.01;       ///< lanes just above the ground
+constexpr double kJunctionLiftM = 0.008;  ///< junction pads just under the lanes crossing them
 
 Vector2d Unit(double hdg) { return {std::cos(hdg), std::sin(hdg)}; }
 
@@ -157,7 +157,8 @@ Edge EdgeOf(const Road& road, const std::vector<SectionSamples>& samples, bool r
       edge.sidewalk = edge.sidewalk || sidewalk;
       const Vector2d p = OffsetPoint(st.ref[j], outer);
       if (!edge.points.empty() && (p - edge.points.back()).norm() < 1e-3) continue;
-      edge.arc.push_back(edge.points.empty() ? 0.0 : edge.arc.back() + (p - edge.points.back()).norm());
+      edge.arc.push_back(edge.points.empty() ? 0.0
+                                             : edge.arc.back() + (p - edge.points.back()).norm());
       edge.points.push_back(p);
       const Vector2d left(-std::sin(st.ref[j].hdg_rad), std::cos(st.ref[j].hdg_rad));
       edge.outward.push_back(sign * left);
@@ -185,7 +186,8 @@ void DecorateEdge(const Edge& edge, bool right, const Occupancy& carriageway, Oc
     const double yaw = std::atan2(n.y(), n.x()) + 0.5 * core::kPi;  // along the road
     // Front fence with a 3 m gate.
     for (const auto& [a, b] : {std::pair{u0, um - 1.5}, std::pair{um + 1.5, u0 + kPlotM}}) {
-      const Vector2d pa = edge.PointAt(a) + kFenceOffsetM * n, pb = edge.PointAt(b) + kFenceOffsetM * n;
+      const Vector2d pa = edge.PointAt(a) + kFenceOffsetM * n,
+                     pb = edge.PointAt(b) + kFenceOffsetM * n;
       const Vector2d c = 0.5 * (pa + pb);
       const double hl = 0.5 * (pb - pa).norm();
       const double fyaw = std::atan2((pb - pa).y(), (pb - pa).x());

@@ -90,8 +90,8 @@ void MakePieces(OdrBuild* b) {
         piece.width_m = width_sum / static_cast<double>(samples.s.size());
         if (!piece.travels_along_s()) std::reverse(piece.points.begin(), piece.points.end());
         const LaneRecord* record = road.sections[k].Find(first.id);
-        piece.speed_mps = SpeedOf(road, *record, road.sections[k].s, road.SectionEnd(k),
-                                  &piece.explicit_speed);
+        piece.speed_mps =
+            SpeedOf(road, *record, road.sections[k].s, road.SectionEnd(k), &piece.explicit_speed);
         if (!piece.explicit_speed) piece.speed_mps = b->config->default_speed_mps;
         b->piece_of[{piece.road, piece.section, piece.lane_id}] =
             static_cast<int>(b->pieces.size());
@@ -185,9 +185,9 @@ std::vector<Vector2d> TurnaroundCurve(const Vector2d& p0, double h0, const Vecto
   std::vector<Vector2d> local = {Vector2d::Zero()};
   Vector2d p = Vector2d::Zero();
   double h = 0.0;
-  for (const auto& [curvature, angle] : {std::pair{-1.0 / radius, alpha},
-                                         std::pair{1.0 / radius, core::kPi + 2.0 * alpha},
-                                         std::pair{-1.0 / radius, alpha}}) {
+  for (const auto& [curvature, angle] :
+       {std::pair{-1.0 / radius, alpha}, std::pair{1.0 / radius, core::kPi + 2.0 * alpha},
+        std::pair{-1.0 / radius, alpha}}) {
     if (angle <= 0.0) continue;
     const double length = angle * radius;
     const int steps = std::max(1, static_cast<int>(std::ceil(length / 0.5)));
@@ -202,7 +202,8 @@ std::vector<Vector2d> TurnaroundCurve(const Vector2d& p0, double h0, const Vecto
   std::vector<Vector2d> points;
   const double c = std::cos(h0), s = std::sin(h0);
   const Vector2d end = local.back();
-  const Vector2d target(c * (p1 - p0).x() + s * (p1 - p0).y(), -s * (p1 - p0).x() + c * (p1 - p0).y());
+  const Vector2d target(c * (p1 - p0).x() + s * (p1 - p0).y(),
+                        -s * (p1 - p0).x() + c * (p1 - p0).y());
   for (size_t i = 0; i < local.size(); ++i) {
     // Spread the residual (the map's own, ~0) along the curve so both ends are exact.
     const Vector2d q = local[i] + (target - end) * (static_cast<double>(i) / (local.size() - 1));

@@ -33,11 +33,11 @@ enum class GeometryKind { kLine, kArc, kSpiral, kPoly3, kParamPoly3 };
 struct Geometry {
   GeometryKind kind = GeometryKind::kLine;
   double s = 0.0, x = 0.0, y = 0.0, hdg_rad = 0.0, length_m = 0.0;
-  double curvature = 0.0;                    ///< arc, 1/m
-  double curv_start = 0.0, curv_end = 0.0;   ///< spiral, 1/m, linear in s
-  Cubic poly3;                               ///< poly3: v(u) in the local frame (s0 = 0)
-  Cubic u_poly, v_poly;                      ///< paramPoly3: u(p), v(p) (s0 = 0)
-  bool normalized = false;                   ///< paramPoly3 pRange: p in [0, 1], else [0, length]
+  double curvature = 0.0;                   ///< arc, 1/m
+  double curv_start = 0.0, curv_end = 0.0;  ///< spiral, 1/m, linear in s
+  Cubic poly3;                              ///< poly3: v(u) in the local frame (s0 = 0)
+  Cubic u_poly, v_poly;                     ///< paramPoly3: u(p), v(p) (s0 = 0)
+  bool normalized = false;                  ///< paramPoly3 pRange: p in [0, 1], else [0, length]
   int line = 0;
 };
 
@@ -46,9 +46,9 @@ enum class LaneType { kNone, kDriving, kSidewalk, kShoulder, kBorder, kParking, 
 struct LaneRecord {
   int id = 0;  ///< left positive, right negative, centre 0
   LaneType type = LaneType::kNone;
-  std::vector<Cubic> widths;   ///< s0 = sOffset from the section start
+  std::vector<Cubic> widths;     ///< s0 = sOffset from the section start
   std::vector<int> width_lines;  ///< the line of each width record
-  std::vector<Cubic> borders;  ///< outer border's distance from lane 0, used when no width
+  std::vector<Cubic> borders;    ///< outer border's distance from lane 0, used when no width
   std::optional<int> predecessor, successor;
   std::vector<Cubic> speeds;  ///< a = limit in m/s, s0 = sOffset
   int line = 0;

@@ -1,12 +1,11 @@
 #include "sim/town/opendrive/odr_parse.h"
 
-#include <pugixml.hpp>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <pugixml.hpp>
 #include <sstream>
 
 namespace jointsim::sim::opendrive {
@@ -274,7 +273,8 @@ Road ReadRoad(const Reader& r, const pugi::xml_node& node) {
   if (road.geometries.empty()) r.Fail(node, "road " + road.id + " has no planView geometry");
   for (size_t i = 1; i < road.geometries.size(); ++i) {
     if (road.geometries[i].s < road.geometries[i - 1].s) {
-      r.Fail(road.geometries[i].line, "road " + road.id + ": geometries out of order (s decreases)");
+      r.Fail(road.geometries[i].line,
+             "road " + road.id + ": geometries out of order (s decreases)");
     }
   }
   for (const pugi::xml_node& e : node.child("elevationProfile").children("elevation")) {
@@ -373,7 +373,8 @@ Map ParseOpenDriveText(const std::string& text, const std::string& file) {
   const Reader r{file, lines, &map};
   pugi::xml_document doc;
   const pugi::xml_parse_result result = doc.load_buffer(text.data(), text.size());
-  if (!result) r.Fail(lines.Of(result.offset), std::string("malformed XML: ") + result.description());
+  if (!result)
+    r.Fail(lines.Of(result.offset), std::string("malformed XML: ") + result.description());
   const pugi::xml_node root = doc.child("OpenDRIVE");
   if (!root) r.Fail(1, "not an OpenDRIVE file (no <OpenDRIVE> root element)");
   for (const pugi::xml_node& node : root.children("road")) {

@@ -59,8 +59,8 @@ LinkGaps MeasureLinkGaps(const TownConfig& config) {
   for (const Piece& p : build.pieces) {
     for (int s : p.successors) {
       ++gaps.links;
-      gaps.largest_gap_m = std::max(
-          gaps.largest_gap_m, (p.points.back() - build.pieces[s].points.front()).norm());
+      gaps.largest_gap_m =
+          std::max(gaps.largest_gap_m, (p.points.back() - build.pieces[s].points.front()).norm());
     }
   }
   return gaps;

@@ -37,8 +37,9 @@ Vector2d Rotate(double hdg, double u, double v) {
 RefPoint Spiral(const Geometry& g, double ds) {
   const double rate = g.length_m > 0.0 ? (g.curv_end - g.curv_start) / g.length_m : 0.0;
   const auto heading = [&](double u) { return g.hdg_rad + u * (g.curv_start + 0.5 * rate * u); };
-  const Vector2d d = Integrate([&](double u) { return Vector2d(std::cos(heading(u)), std::sin(heading(u))); },
-                ds, 2.0, Vector2d(0.0, 0.0));
+  const Vector2d d =
+      Integrate([&](double u) { return Vector2d(std::cos(heading(u)), std::sin(heading(u))); }, ds,
+                2.0, Vector2d(0.0, 0.0));
   return {Vector2d(g.x, g.y) + d, heading(ds)};
 }
 
