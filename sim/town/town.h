@@ -8,6 +8,7 @@
 #include <cassert>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/polyline.h"
@@ -154,6 +155,13 @@ struct TownConfig {
   double default_speed_mps = 8.33;
   LightTimingConfig lights;  ///< OpenDRIVE: signal timing
 };
+
+/// The config of a preset (the other fields at their defaults).
+inline TownConfig TownPreset(std::string name) {
+  TownConfig config;
+  config.preset = std::move(name);
+  return config;
+}
 
 /// Builds a preset, or the OpenDRIVE map when config.opendrive is set. Throws
 /// std::invalid_argument for an unknown preset name, and a std::runtime_error reading

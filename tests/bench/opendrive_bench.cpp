@@ -20,7 +20,7 @@ BENCHMARK(BM_BuildTown01FromOpenDrive)->Unit(benchmark::kMillisecond);
 
 void BM_BuildProceduralTown01(benchmark::State& state) {
   for (auto _ : state) {
-    jointsim::sim::Town town = jointsim::sim::BuildTown({"town01"});
+    jointsim::sim::Town town = jointsim::sim::BuildTown(jointsim::sim::TownPreset("town01"));
     benchmark::DoNotOptimize(town.lanes.data());
   }
 }

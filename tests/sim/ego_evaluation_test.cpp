@@ -32,7 +32,7 @@ void StraightPath(planning::PathResult& path) {
 
 class EgoEvaluationTest : public ::testing::Test {
  protected:
-  EgoEvaluationTest() : town_(BuildTown({"straight"})) {
+  EgoEvaluationTest() : town_(BuildTown(TownPreset("straight"))) {
     for (int id = 0; id < 3; ++id)
       actors_.push_back({id, id == 0 ? ActorRole::kEgo : ActorRole::kNpc, &Sedan()});
     context_.town = &town_;
@@ -136,7 +136,7 @@ TEST_F(EgoEvaluationTest, IdmEgoTakesTheDriversLead) {
 }
 
 TEST(EgoEvaluation, EnteredOnRedOnlyWhenLeavingASignalisedLaneOnRed) {
-  const Town town = BuildTown({"town01"});  // its 4-way junctions are signalised
+  const Town town = BuildTown(TownPreset("town01"));  // its 4-way junctions are signalised
   ASSERT_FALSE(town.traffic_lights.empty());
   const Junction& junction = town.junction(town.traffic_lights[0].junction_id);
   const int incoming = junction.incoming_lanes.front();

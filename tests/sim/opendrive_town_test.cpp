@@ -100,7 +100,9 @@ TEST(OpenDriveTownTest, Town01MatchesItsXml) {
   // Roads posted 25 mph; connecting roads without a record take the roads' limit.
   for (const Lane& lane : town.lanes) {
     EXPECT_FALSE(lane.successors.empty());
-    if (lane.kind == LaneKind::kRoad) EXPECT_NEAR(lane.speed_limit_mps, 25 * 0.44704, 1e-9);
+    if (lane.kind == LaneKind::kRoad) {
+      EXPECT_NEAR(lane.speed_limit_mps, 25 * 0.44704, 1e-9);
+    }
   }
 }
 
@@ -111,7 +113,9 @@ TEST(OpenDriveTownTest, EveryLaneLinkOfTheShippedMapsMeetsWithinTwoCentimetres) 
     config.opendrive = MapPath(name);  // absolute works too
     const opendrive::LinkGaps gaps = opendrive::MeasureLinkGaps(config);
     std::printf("%s: %d links, largest gap %.3g m\n", name.c_str(), gaps.links, gaps.largest_gap_m);
-    if (name != "curves.xodr") EXPECT_GT(gaps.links, 0);  // curves: one road, one section
+    if (name != "curves.xodr") {  // curves: one road of one section, no links
+      EXPECT_GT(gaps.links, 0);
+    }
     EXPECT_LE(gaps.largest_gap_m, 0.02) << name;
     // And in the Town every successor starts where its lane ends.
     const Town town = BuildTown(config);
@@ -159,7 +163,9 @@ TEST(OpenDriveTownTest, DecorationsStandOffEveryLane) {
         const double d = lane.centre.Project(f.centre).distance_m;
         // The footprint's bounding circle may not reach into the lane.
         ASSERT_GT(d, 0.5 * lane.width_m) << name << " lane " << lane.id;
-        if (f.shape == Footprint::Shape::kCircle) ASSERT_GT(d - reach, 0.5 * lane.width_m);
+        if (f.shape == Footprint::Shape::kCircle) {
+          ASSERT_GT(d - reach, 0.5 * lane.width_m);
+        }
       }
     }
   }

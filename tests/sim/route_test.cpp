@@ -15,7 +15,7 @@ void ExpectConnected(const Town& town, const std::vector<int>& path) {
 }
 
 TEST(FindLanePath, ConnectsEveryRoadLaneInTown01) {
-  const Town town = BuildTown({"town01"});
+  const Town town = BuildTown(TownPreset("town01"));
   int checked = 0;
   for (const Lane& to : town.lanes) {
     if (to.kind != LaneKind::kRoad || to.id == 0) continue;
@@ -30,7 +30,7 @@ TEST(FindLanePath, ConnectsEveryRoadLaneInTown01) {
 }
 
 TEST(FindLanePath, IsShortestOnTheRing) {
-  const Town town = BuildTown({"ring"});
+  const Town town = BuildTown(TownPreset("ring"));
   // A one-lane-each-way ring: from a lane to itself is the lane alone, and the path to any
   // successor is one step.
   const int lane = 0;
@@ -42,7 +42,7 @@ TEST(FindLanePath, IsShortestOnTheRing) {
 }
 
 TEST(Route, WaypointsEveryTwoMetresAlongTheLanes) {
-  const Town town = BuildTown({"town01"});
+  const Town town = BuildTown(TownPreset("town01"));
   const auto path = FindLanePath(town, 0, town.lanes[0].successors.front());
   ASSERT_TRUE(path.has_value());
   const Route route = MakeRoute(town, *path, 5.0, town.lane(path->back()).centre.length() - 1.0);

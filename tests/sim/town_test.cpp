@@ -15,7 +15,7 @@
 namespace jointsim::sim {
 namespace {
 
-Town Build(const std::string& preset) { return BuildTown(TownConfig{preset}); }
+Town Build(const std::string& preset) { return BuildTown(TownPreset(preset)); }
 
 /// Lanes reachable from `start` following successors (or predecessors when reverse).
 std::vector<bool> Reachable(const Town& town, int start, bool reverse) {

@@ -40,7 +40,7 @@ TEST(Traffic, ConflictingConnectorsAreNeverOccupiedTogether) {
 }
 
 TEST(Traffic, SweptConflictsIncludeTheTownsAndTruckOverhangs) {
-  const Town town = BuildTown({"junction"});
+  const Town town = BuildTown(TownPreset("junction"));
   const auto conflicts = ConnectorConflicts(town, 7.8, 2.8);
   size_t town_pairs = 0, swept_pairs = 0;
   for (const Lane& lane : town.lanes) {
