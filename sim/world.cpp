@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "core/random.h"
@@ -29,13 +30,28 @@ const char* EgoCaseName(EgoCase c) {
   return EnumNameOf(kNames, c).data();  // the names are literals: NUL-terminated
 }
 
+namespace {
+
+/// The scenario's town; a map that cannot be used is an error of the scenario's
+/// town.opendrive key, its message the map's own `FILE:LINE: what`.
+Town BuildScenarioTown(const Scenario& scenario) {
+  if (scenario.town.opendrive.empty()) return BuildTown(scenario.town);
+  try {
+    return BuildTown(scenario.town);
+  } catch (const std::runtime_error& e) {
+    throw MakeScenarioError(scenario, "town.opendrive", e.what());
+  }
+}
+
+}  // namespace
+
 size_t World::SpawnCapacity(const Town& town, double spawn_gap_m) {
   return SpawnSlots(town, spawn_gap_m).size();
 }
 
 World::World(const Scenario& scenario, int threads)
     : scenario_(scenario),
-      town_(BuildTown(scenario.town)),
+      town_(BuildScenarioTown(scenario)),
       traffic_(town_, scenario.traffic.idm, scenario.seed),
       physics_(town_) {
   total_ticks_ = static_cast<int64_t>(std::llround(scenario_.duration_s / scenario_.dt_s));

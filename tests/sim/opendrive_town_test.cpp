@@ -134,9 +134,17 @@ TEST(OpenDriveTownTest, FabriksgatanHasOneSignalisedJunctionAndTurnsRoundAtItsOp
   ASSERT_EQ(town.traffic_lights.size(), 1u);
   // No controllers in the file: one phase per approach of the 4-way junction.
   EXPECT_EQ(town.traffic_lights[0].phases.size(), 4u);
-  EXPECT_EQ(town.junction(town.traffic_lights[0].junction_id).connectors.size(), 12u);
-  EXPECT_EQ(TurnaroundCount(town), 4);
-  EXPECT_TRUE(town.warnings.empty());
+  // Three long arms end open and get a turnaround each; road 1 is a 16.9 m stub, too short to
+  // turn round in: its lane in and the three connectors into it are dropped, one warning each
+  // (12 connectors in the file, 9 used), and its lane out still enters the junction.
+  EXPECT_EQ(TurnaroundCount(town), 3);
+  EXPECT_EQ(town.junction(town.traffic_lights[0].junction_id).connectors.size(), 9u);
+  EXPECT_EQ(town.junction(town.traffic_lights[0].junction_id).incoming_lanes.size(), 4u);
+  ASSERT_EQ(town.warnings.size(), 4u);
+  EXPECT_NE(town.warnings[0].find("fabriksgatan_traffic_lights.xodr:122: road 1 lane -1 leads "
+                                  "nowhere"),
+            std::string::npos)
+      << town.warnings[0];
 }
 
 TEST(OpenDriveTownTest, CurvesIsOneTwoWayRoadClosedByTurnarounds) {

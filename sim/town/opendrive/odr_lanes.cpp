@@ -215,6 +215,7 @@ std::vector<Vector2d> TurnaroundCurve(const Vector2d& p0, double h0, const Vecto
 }
 
 constexpr double kRunOutM = 8.0;
+constexpr double kMinTurnaroundLaneM = 25.0;
 
 double PathLength(const std::vector<Vector2d>& points) {
   double length = 0.0;
@@ -264,6 +265,9 @@ void AddTurnarounds(OdrBuild* b) {
   for (size_t i = 0; i < n; ++i) {
     if (!b->pieces[i].successors.empty()) continue;
     const Piece dead = b->pieces[i];
+    // A stub too short to hold a driver besides the turnaround's run-out would let one car in
+    // it starve the junction it hangs from; such lanes are dropped instead.
+    if (PathLength(dead.points) < kMinTurnaroundLaneM) continue;
     int best = -1;
     double best_w = INFINITY;
     for (size_t j = 0; j < n; ++j) {
@@ -275,7 +279,8 @@ void AddTurnarounds(OdrBuild* b) {
       const double h = EndHeading(dead.points);
       const Vector2d d = o.points.front() - dead.points.back();
       const double w = -std::sin(h) * d.x() + std::cos(h) * d.y();  // to the left
-      if (w > 0.5 && w < best_w && (o.points.front() - dead.points.back()).norm() < w + 0.5) {
+      if (w > 0.5 && w < best_w && (o.points.front() - dead.points.back()).norm() < w + 0.5 &&
+          PathLength(o.points) >= kMinTurnaroundLaneM) {
         best = static_cast<int>(j);
         best_w = w;
       }
@@ -336,7 +341,9 @@ void PruneDeadEnds(OdrBuild* b) {
       const Road& road = b->map->roads[p.road];
       b->Warn(road.sections[p.section].line, "road " + road.id + " lane " +
                                                  std::to_string(p.lane_id) +
-                                                 " leads nowhere (not used by traffic)");
+                                                 " leads nowhere (a dead end without a lane "
+                                                 "back, or shorter than 25 m to turn round "
+                                                 "in): not used by traffic");
     }
   }
   FillPredecessors(b);
