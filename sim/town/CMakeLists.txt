@@ -11,6 +11,7 @@ target_sources(jointsim_sim PRIVATE
   opendrive/reference_line.cpp
   opendrive/lane_geometry.cpp
   opendrive/odr_lanes.cpp
+  opendrive/odr_turnarounds.cpp
   opendrive/odr_lights.cpp
   opendrive/odr_geometry.cpp
   opendrive/odr_town.cpp

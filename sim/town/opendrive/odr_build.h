@@ -54,6 +54,9 @@ void SampleRoads(OdrBuild* build);
 /// Pieces and their links from the map (lane links, road links, junction connections).
 void LinkPieces(OdrBuild* build);
 
+/// A turnaround for every dead-end piece with a lane back (odr_turnarounds.cpp).
+void AddTurnarounds(OdrBuild* build);
+
 /// LinkPieces, then turnarounds at dead ends, then Town lanes (chains of pieces merged), junctions
 /// and connector conflicts.
 void BuildOdrLaneGraph(OdrBuild* build);
