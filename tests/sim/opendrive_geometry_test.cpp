@@ -179,6 +179,19 @@ TEST(OpenDriveGeometryTest, SamplingKeepsChordsWithinTwoCentimetresAndStepsWithi
   EXPECT_GT(worst, 0.005) << "the border of radius ~14 m at 1 m steps bends ~1 cm per chord";
 }
 
+TEST(OpenDriveGeometryTest, BorderRecordsPlaceTheOuterBorderFromLaneZero) {
+  std::string text = kTwoLaneRoad;
+  const std::string width = R"(<width sOffset="0" a="3.5" b="0" c="0" d="0"/>)";
+  text.replace(text.find(width), width.size(),
+               R"(<border sOffset="0" a="3.0" b="0.02" c="0" d="0"/>)");
+  const Map map = ParseOpenDriveText(text, "border.xodr");
+  const std::vector<LaneSpan> spans = LaneSpansAt(map.roads[0], 0, 40.0);
+  const double t0 = 0.5 + 0.01 * 40.0;
+  EXPECT_EQ(spans[2].id, 1);
+  EXPECT_NEAR(spans[2].inner_t_m, t0, 1e-12);
+  EXPECT_NEAR(spans[2].outer_t_m, t0 + 3.0 + 0.02 * 40.0, 1e-12);
+}
+
 std::string ErrorOf(const std::string& text) {
   try {
     ParseOpenDriveText(text, "bad.xodr");

@@ -192,5 +192,62 @@ TEST(OpenDriveTownTest, BuildingTwiceGivesTheSameTown) {
     EXPECT_EQ(a.meshes[i].vertices, b.meshes[i].vertices);
 }
 
+/// A straight 120 m two-way road rising 5 % from 2 m, with a traffic-light signal but no
+/// junction for it to control, written to a temporary file.
+std::string WriteHillRoad() {
+  const std::string path = ::testing::TempDir() + "/hill_road.xodr";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs(R"(<?xml version="1.0"?>
+<OpenDRIVE>
+  <road id="1" length="120" junction="-1">
+    <planView>
+      <geometry s="0" x="0" y="0" hdg="0" length="120"><line/></geometry>
+    </planView>
+    <elevationProfile><elevation s="0" a="2" b="0.05" c="0" d="0"/></elevationProfile>
+    <lanes>
+      <laneSection s="0">
+        <left><lane id="1" type="driving"><width sOffset="0" a="3.5" b="0" c="0" d="0"/></lane></left>
+        <center><lane id="0" type="none"/></center>
+        <right><lane id="-1" type="driving"><width sOffset="0" a="3.5" b="0" c="0" d="0"/></lane></right>
+      </laneSection>
+    </lanes>
+    <signals>
+      <signal id="5" s="60" t="-4" dynamic="yes" type="1000001" orientation="+"/>
+    </signals>
+  </road>
+</OpenDRIVE>
+)",
+             f);
+  std::fclose(f);
+  return path;
+}
+
+TEST(OpenDriveTownTest, ElevationLiftsTheRoadMeshAndAnUnusedSignalIsAWarning) {
+  TownConfig config;
+  config.opendrive = WriteHillRoad();
+  const Town town = BuildTown(config);
+  // Vehicles stay planar: lanes are 2-D; the road surface follows z = 2 + 0.05 x (+1 cm).
+  const TriangleMesh* road = nullptr;
+  for (const TriangleMesh& mesh : town.meshes) {
+    if (mesh.semantic == SemanticClass::kRoad) road = &mesh;
+  }
+  ASSERT_NE(road, nullptr);
+  double worst = 0.0, highest = 0.0;
+  for (const Eigen::Vector3f& v : road->vertices) {
+    if (std::abs(v.y()) > 3.6 || v.x() < -1e-3 || v.x() > 120.001) continue;  // the road strip
+    worst = std::max(worst, std::abs(v.z() - (2.0 + 0.05 * v.x() + 0.01)));
+    highest = std::max(highest, static_cast<double>(v.z()));
+  }
+  EXPECT_LT(worst, 0.03);  // a strip quad takes its stations' mean height: within one step's rise
+  EXPECT_NEAR(highest, 8.01, 0.03);
+  // Two lanes joined by two turnarounds, and the signal controls nothing.
+  EXPECT_EQ(town.lanes.size(), 4u);
+  EXPECT_TRUE(town.traffic_lights.empty());
+  ASSERT_EQ(town.warnings.size(), 1u);
+  EXPECT_NE(town.warnings[0].find("hill_road.xodr:16: signal 5 on road 1 controls no lane"),
+            std::string::npos)
+      << town.warnings[0];
+}
+
 }  // namespace
 }  // namespace jointsim::sim

@@ -33,6 +33,11 @@ struct Piece {
   bool travels_along_s() const { return lane_id < 0; }
 };
 
+/// Turnarounds start this far before a dead end and end this far into the lane back.
+constexpr double kTurnaroundRunOutM = 8.0;
+/// Dead-end lanes (and lanes back) shorter than this get no turnaround.
+constexpr double kMinTurnaroundLaneM = 25.0;
+
 struct OdrBuild {
   const Map* map = nullptr;
   const TownConfig* config = nullptr;

@@ -61,13 +61,14 @@ void AddStrip(const SectionSamples& st, size_t lane, LaneType type, MeshSet* mes
   }
 }
 
-/// Points of a lane's two borders (centre +- half width), for hulls.
-void AddBorderPoints(const Lane& lane, double extra_m, std::vector<Vector2d>* out) {
+/// Points of a lane's two borders (centre +- half width) between two arc lengths, for hulls.
+void AddBorderPoints(const Lane& lane, double from_s_m, double to_s_m, std::vector<Vector2d>* out) {
   const core::Polyline& c = lane.centre;
   for (size_t i = 0; i < c.points().size(); ++i) {
+    if (c.arc_lengths()[i] < from_s_m - 1e-9 || c.arc_lengths()[i] > to_s_m + 1e-9) continue;
     const double h = c.HeadingAt(c.arc_lengths()[i], 0.0);
     const Vector2d left(-std::sin(h), std::cos(h));
-    const double half = 0.5 * lane.width_m + extra_m;
+    const double half = 0.5 * lane.width_m;
     out->push_back(c.points()[i] + half * left);
     out->push_back(c.points()[i] - half * left);
   }
@@ -233,9 +234,30 @@ void AddOdrRoadGeometry(const OdrBuild& build, MeshSet* meshes) {
   const Town& town = *build.town;
   for (const Junction& junction : town.junctions) {
     std::vector<Vector2d> points;
-    for (int c : junction.connectors) AddBorderPoints(town.lane(c), 0.0, &points);
+    double z_sum = 0.0;
+    int z_count = 0;
+    for (int c : junction.connectors) {
+      for (const Piece& p : build.pieces) {  // the pad at the mean height of its roads
+        if (!p.alive || p.town_lane != c) continue;
+        const std::vector<double>& zs = build.samples[p.road][p.section].z_m;
+        if (p.turnaround_junction >= 0) {
+          // The bulb beyond the road end, at the end's height (the run-outs lie on the road).
+          AddBorderPoints(town.lane(c), kTurnaroundRunOutM,
+                          town.lane(c).centre.length() - kTurnaroundRunOutM, &points);
+          z_sum += p.travels_along_s() ? zs.back() : zs.front();
+          ++z_count;
+          continue;
+        }
+        AddBorderPoints(town.lane(c), 0.0, town.lane(c).centre.length(), &points);
+        for (const double z : zs) {
+          z_sum += z;
+          ++z_count;
+        }
+      }
+    }
     if (points.size() < 3) continue;
-    town_detail::AddFlatPolygon(town_detail::ConvexHull(points), kJunctionLiftM,
+    const double z = z_count > 0 ? z_sum / z_count : 0.0;
+    town_detail::AddFlatPolygon(town_detail::ConvexHull(points), z + kJunctionLiftM,
                                 &(*meshes)[SemanticClass::kRoad]);
   }
 }

@@ -52,9 +52,6 @@ std::vector<Vector2d> TurnaroundCurve(const Vector2d& p0, double h0, const Vecto
   return points;
 }
 
-constexpr double kRunOutM = 8.0;
-constexpr double kMinTurnaroundLaneM = 25.0;
-
 double PathLength(const std::vector<Vector2d>& points) {
   double length = 0.0;
   for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
@@ -125,13 +122,13 @@ void AddTurnarounds(OdrBuild* b) {
       }
     }
     if (best < 0) continue;
-    // The turnaround starts kRunOutM before the dead end and ends kRunOutM into the lane back:
-    // those straights keep a driver waiting at its stop line clear of one swinging out of the
-    // bulb beside it.
+    // The turnaround starts kTurnaroundRunOutM before the dead end and ends kTurnaroundRunOutM into
+    // the lane back: those straights keep a driver waiting at its stop line clear of one swinging
+    // out of the bulb beside it.
     Piece& in = b->pieces[i];
     Piece& out = b->pieces[best];
     const double cut_m =
-        std::min({kRunOutM, 0.4 * PathLength(in.points), 0.4 * PathLength(out.points)});
+        std::min({kTurnaroundRunOutM, 0.4 * PathLength(in.points), 0.4 * PathLength(out.points)});
     std::vector<Vector2d> tail = SplitTail(&in.points, cut_m);
     std::vector<Vector2d> head = SplitHead(&out.points, cut_m);
     const std::vector<Vector2d> bulb =
