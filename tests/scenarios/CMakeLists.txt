@@ -13,6 +13,15 @@ foreach(scenario ${JOINTSIM_BAD_SCENARIOS})
   set_tests_properties(scenario_bad_${stem} PROPERTIES LABELS scenario TIMEOUT 60)
 endforeach()
 
+# A run on a bad OpenDRIVE map stops before writing anything (check_bad_map_run.cmake).
+add_test(NAME scenario_bad_map_run_writes_nothing
+  COMMAND ${CMAKE_COMMAND}
+    -DJOINTSIM=$<TARGET_FILE:jointsim>
+    -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/bad/opendrive_missing_road.yaml
+    -DOUT=${CMAKE_BINARY_DIR}/bad_map_run_out
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_map_run.cmake)
+set_tests_properties(scenario_bad_map_run_writes_nothing PROPERTIES LABELS scenario TIMEOUT 60)
+
 # ----------------------------------------------------------------------------------------------
 # Scenario regressions (added by the lead)
 # Every scenarios/ci/*.yaml runs to the end and must meet its `expect:` bounds (exit status 0).
