@@ -26,10 +26,22 @@ bool Exits(const Piece& p, bool at_section_start) {
   return p.travels_along_s() ? !at_section_start : at_section_start;
 }
 
+/// Where a piece's end at its section's start or end lies.
+Vector2d EndPoint(const Piece& p, bool at_section_start) {
+  return at_section_start == p.travels_along_s() ? p.points.front() : p.points.back();
+}
+
 /// Links two lane ends that touch: traffic leaves one and enters the other. Ends that both
-/// leave or both enter (a link of two lanes of opposite directions) carry no traffic.
-void Join(OdrBuild* b, const End& x, const End& y) {
+/// leave or both enter (a link of two lanes of opposite directions) carry no traffic. An
+/// implied link (no link written; the same lane id across a section boundary) is taken only
+/// where the two ends meet (within 5 cm), so a lane opening beside it is not mistaken for it.
+void Join(OdrBuild* b, const End& x, const End& y, bool implied = false) {
   if (x.piece < 0 || y.piece < 0) return;
+  if (implied && (EndPoint(b->pieces[x.piece], x.at_section_start) -
+                  EndPoint(b->pieces[y.piece], y.at_section_start))
+                         .norm() > 0.05) {
+    return;
+  }
   const bool x_exits = Exits(b->pieces[x.piece], x.at_section_start);
   const bool y_exits = Exits(b->pieces[y.piece], y.at_section_start);
   if (x_exits == y_exits) return;
@@ -114,11 +126,11 @@ void LinkRoads(OdrBuild* b) {
         if (piece < 0) continue;
         if (k < last) {  // to the next section; the same id when the link is not written
           const int next = lane.successor.value_or(lane.id);
-          Join(b, {piece, false}, {PieceOf(*b, ri, k + 1, next), true});
+          Join(b, {piece, false}, {PieceOf(*b, ri, k + 1, next), true}, !lane.successor);
         }
         if (k > 0) {
           const int previous = lane.predecessor.value_or(lane.id);
-          Join(b, {piece, true}, {PieceOf(*b, ri, k - 1, previous), false});
+          Join(b, {piece, true}, {PieceOf(*b, ri, k - 1, previous), false}, !lane.predecessor);
         }
         const auto link_to_road = [&](const std::optional<RoadLink>& link,
                                       const std::optional<int>& other_lane, bool at_start) {

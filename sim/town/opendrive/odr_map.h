@@ -107,7 +107,8 @@ struct LaneLink {
 };
 
 struct Connection {
-  std::string incoming_road, connecting_road;
+  std::string incoming_road;
+  std::string connecting_road;  ///< or, in a direct junction, the linkedRoad
   bool contact_start = true;
   std::vector<LaneLink> lane_links;
   int line = 0;

@@ -305,7 +305,10 @@ JunctionRecord ReadJunction(const Reader& r, const pugi::xml_node& node) {
     Connection connection;
     connection.line = r.LineOf(c);
     connection.incoming_road = r.Text(c, "incomingRoad");
-    connection.connecting_road = r.Text(c, "connectingRoad");
+    // A direct junction (OpenDRIVE 1.7) links the incoming road's lanes straight to a
+    // linkedRoad's, without a connecting road.
+    connection.connecting_road =
+        c.attribute("connectingRoad") ? r.Text(c, "connectingRoad") : r.Text(c, "linkedRoad");
     const std::string contact = r.Text(c, "contactPoint", "start");
     if (contact != "start" && contact != "end") {
       r.Fail(c, "contactPoint '" + contact + "' is not start or end");

@@ -106,16 +106,19 @@ void AddTurnarounds(OdrBuild* b) {
     if (PathLength(dead.points) < kMinTurnaroundLaneM) continue;
     int best = -1;
     double best_w = INFINITY;
+    // The lane back: a lane that starts beside the dead end (at most 2 m before or after it,
+    // up to 40 m to its left, e.g. the other carriageway of a divided road) heading the other
+    // way, and that nothing else leads into.
+    const double h = EndHeading(dead.points);
+    const Vector2d forward(std::cos(h), std::sin(h)), left(-std::sin(h), std::cos(h));
     for (size_t j = 0; j < n; ++j) {
       const Piece& o = b->pieces[j];
-      if (o.road != dead.road || o.section != dead.section ||
-          o.travels_along_s() == dead.travels_along_s() || !o.predecessors.empty()) {
-        continue;
-      }
-      const double h = EndHeading(dead.points);
+      if (j == i || !o.predecessors.empty() || o.points.size() < 2) continue;
+      const Vector2d start_dir = o.points[1] - o.points[0];
+      if (start_dir.normalized().dot(forward) > -0.94) continue;  // not within ~20 deg of back
       const Vector2d d = o.points.front() - dead.points.back();
-      const double w = -std::sin(h) * d.x() + std::cos(h) * d.y();  // to the left
-      if (w > 0.5 && w < best_w && (o.points.front() - dead.points.back()).norm() < w + 0.5 &&
+      const double w = d.dot(left);
+      if (w > 0.5 && w < 40.0 && w < best_w && std::abs(d.dot(forward)) < 2.0 &&
           PathLength(o.points) >= kMinTurnaroundLaneM) {
         best = static_cast<int>(j);
         best_w = w;
@@ -131,8 +134,8 @@ void AddTurnarounds(OdrBuild* b) {
         std::min({kTurnaroundRunOutM, 0.4 * PathLength(in.points), 0.4 * PathLength(out.points)});
     std::vector<Vector2d> tail = SplitTail(&in.points, cut_m);
     std::vector<Vector2d> head = SplitHead(&out.points, cut_m);
-    const std::vector<Vector2d> bulb =
-        TurnaroundCurve(tail.back(), EndHeading(tail), head.front(), best_w);
+    const std::vector<Vector2d> bulb = TurnaroundCurve(tail.back(), EndHeading(tail), head.front(),
+                                                       (head.front() - tail.back()).dot(left));
     Piece turn;
     turn.road = dead.road;
     turn.section = dead.section;
