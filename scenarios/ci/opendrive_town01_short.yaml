@@ -11,5 +11,5 @@ expect:
   collisions.npc_static: {max: 0}
   collisions.ego_total: {max: 0}
   traffic.vehicles_stopped_over_90s: {max: 0}
-  traffic.npc_mean_speed_mps: {min: 3.0}
+  traffic.npc_mean_speed_mps: {min: 2.5}  # 3.0 m/s measured: every junction signalised, 3 phases
   town_warnings: {max: 0}

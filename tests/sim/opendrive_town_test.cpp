@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <pugixml.hpp>
@@ -104,6 +105,32 @@ TEST(OpenDriveTownTest, Town01MatchesItsXml) {
       EXPECT_NEAR(lane.speed_limit_mps, 25 * 0.44704, 1e-9);
     }
   }
+}
+
+TEST(OpenDriveTownTest, Town01SiblingConnectorsThatStartSideBySideTakeTurns) {
+  // Town01.xodr's connecting roads run straight for ~5 m before they turn: a driver going
+  // straight would close on a slow one turning off beside it, so such siblings conflict.
+  const Town town = BuildMap("Town01.xodr");
+  int siblings = 0, conflicting = 0;
+  for (const Junction& junction : town.junctions) {
+    for (int a : junction.connectors) {
+      for (int b : junction.connectors) {
+        if (a >= b || town.lane(a).predecessors != town.lane(b).predecessors) continue;
+        ++siblings;
+        const auto& conflicts = town.lane(a).conflicts;
+        const bool conflict = std::find(conflicts.begin(), conflicts.end(), b) != conflicts.end();
+        conflicting += conflict;
+        const double s =
+            std::min({8.0, town.lane(a).centre.length(), town.lane(b).centre.length()});
+        const double apart =
+            (town.lane(a).centre.PointAt(s) - town.lane(b).centre.PointAt(s)).norm();
+        EXPECT_EQ(conflict, apart < 3.0) << a << " " << b << " " << apart;
+      }
+    }
+  }
+  EXPECT_EQ(siblings, 36);  // 12 T junctions, three approaches with two movements each
+  std::printf("Town01: %d of %d sibling connector pairs conflict\n", conflicting, siblings);
+  EXPECT_GT(conflicting, 0);
 }
 
 TEST(OpenDriveTownTest, EveryLaneLinkOfTheShippedMapsMeetsWithinTwoCentimetres) {

@@ -388,6 +388,33 @@ void MakeJunctions(OdrBuild* b) {
   }
 }
 
+/// Connectors from the same lane that run side by side for their first metres conflict too:
+/// traffic's leader search follows a driver's own path only, so one going straight would close
+/// on a slow one turning off through the sibling before they part (Town01.xodr's connecting
+/// roads run straight for ~5 m before they turn). They then take turns like crossing ones.
+void AddSiblingConflicts(Town* town) {
+  constexpr double kAlongM = 8.0;  ///< a car length and a half into the junction
+  constexpr double kApartM = 3.0;  ///< centre lines this far apart: two trucks side by side
+  for (const Junction& junction : town->junctions) {
+    for (size_t i = 0; i < junction.connectors.size(); ++i) {
+      for (size_t j = i + 1; j < junction.connectors.size(); ++j) {
+        Lane& a = town->lane(junction.connectors[i]);
+        Lane& b = town->lane(junction.connectors[j]);
+        if (a.predecessors != b.predecessors) continue;
+        const double s = std::min({kAlongM, a.centre.length(), b.centre.length()});
+        if ((a.centre.PointAt(s) - b.centre.PointAt(s)).norm() >= kApartM) continue;
+        a.conflicts.push_back(b.id);
+        b.conflicts.push_back(a.id);
+      }
+    }
+  }
+  for (Lane& lane : town->lanes) {
+    std::sort(lane.conflicts.begin(), lane.conflicts.end());
+    lane.conflicts.erase(std::unique(lane.conflicts.begin(), lane.conflicts.end()),
+                         lane.conflicts.end());
+  }
+}
+
 }  // namespace
 
 void SampleRoads(OdrBuild* build) {
@@ -416,6 +443,7 @@ void BuildOdrLaneGraph(OdrBuild* build) {
   ConnectorSpeeds(build);
   MakeJunctions(build);
   town_detail::ComputeConflicts(build->town);
+  AddSiblingConflicts(build->town);
   // A turnaround takes one driver at a time: its way out of the bulb passes its way in.
   for (const Piece& p : build->pieces) {
     if (!p.alive || p.turnaround_junction < 0) continue;
