@@ -28,9 +28,9 @@ void AddRoadGeometry(const NetworkSpec& spec, DecorRng* rng, MeshSet* meshes, To
 /// Buildings, fences and trees for the preset's style, inside the blocks or the infield.
 void AddDecorations(const Preset& preset, DecorRng* rng, MeshSet* meshes, Town* town);
 
-/// The ground covers everything built so far plus a margin, so the lidar never sees past it;
-/// sets the town's bounds.
-void AddGround(MeshSet* meshes, Town* town);
+/// Adds the ground — everything built so far plus a margin, so the lidar never sees past it —
+/// sets the town's bounds, and moves every non-empty class mesh into town->meshes.
+void FinishMeshes(MeshSet* meshes, Town* town);
 
 // Solids that also get a footprint.
 void AddBoxObstacle(SemanticClass semantic, const Eigen::Vector2d& centre, double yaw_rad,

@@ -13,7 +13,7 @@ namespace jointsim::sim {
 
 namespace town_detail {
 
-void AddGround(MeshSet* meshes, Town* town) {
+void FinishMeshes(MeshSet* meshes, Town* town) {
   constexpr double kMarginM = 6.0;
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;
@@ -28,6 +28,12 @@ void AddGround(MeshSet* meshes, Town* town) {
   const Eigen::Vector2d a = town->min_corner, b = town->max_corner;
   town_detail::AddFlatPolygon({a, {b.x(), a.y()}, b, {a.x(), b.y()}}, 0.0,
                               &(*meshes)[SemanticClass::kGround]);
+  for (size_t c = 0; c < meshes->by_class.size(); ++c) {
+    TriangleMesh& mesh = meshes->by_class[c];
+    if (mesh.triangles.empty()) continue;
+    mesh.semantic = static_cast<SemanticClass>(c);
+    town->meshes.push_back(std::move(mesh));
+  }
 }
 
 }  // namespace town_detail
@@ -94,13 +100,7 @@ Town BuildTown(const TownConfig& config) {
   town_detail::DecorRng rng(/*stream=*/0);
   town_detail::AddRoadGeometry(preset.network, &rng, &meshes, &town);
   town_detail::AddDecorations(preset, &rng, &meshes, &town);
-  town_detail::AddGround(&meshes, &town);
-  for (size_t c = 0; c < meshes.by_class.size(); ++c) {
-    TriangleMesh& mesh = meshes.by_class[c];
-    if (mesh.triangles.empty()) continue;
-    mesh.semantic = static_cast<SemanticClass>(c);
-    town.meshes.push_back(std::move(mesh));
-  }
+  town_detail::FinishMeshes(&meshes, &town);
   return town;
 }
 

@@ -14,17 +14,27 @@ std::filesystem::path ResolveMapPath(const std::string& path) {
   return std::filesystem::path(JOINTSIM_REPOSITORY_ROOT) / p;
 }
 
+namespace {
+
+// A build of map into town with its roads sampled, the step every use starts with.
+OdrBuild SampledBuild(const Map& map, const TownConfig& config, Town* town) {
+  OdrBuild build;
+  build.map = &map;
+  build.config = &config;
+  build.town = town;
+  build.warnings = &town->warnings;
+  SampleRoads(&build);
+  return build;
+}
+
+}  // namespace
+
 Town BuildOpenDriveTown(const TownConfig& config) {
   const Map map = ParseOpenDrive(ResolveMapPath(config.opendrive));
   Town town;
   town.name = config.opendrive;
   town.warnings = map.warnings;
-  OdrBuild build;
-  build.map = &map;
-  build.config = &config;
-  build.town = &town;
-  build.warnings = &town.warnings;
-  SampleRoads(&build);
+  OdrBuild build = SampledBuild(map, config, &town);
   BuildOdrLaneGraph(&build);
   if (town.lanes.empty()) {
     throw MapError(map.file + ": no driving lane of the map can carry traffic");
@@ -35,25 +45,14 @@ Town BuildOpenDriveTown(const TownConfig& config) {
   town_detail::DecorRng rng(/*stream=*/1);
   AddOdrRoadGeometry(build, &meshes);
   AddOdrDecorations(build, &rng, &meshes, &town);
-  town_detail::AddGround(&meshes, &town);
-  for (size_t c = 0; c < meshes.by_class.size(); ++c) {
-    TriangleMesh& mesh = meshes.by_class[c];
-    if (mesh.triangles.empty()) continue;
-    mesh.semantic = static_cast<SemanticClass>(c);
-    town.meshes.push_back(std::move(mesh));
-  }
+  town_detail::FinishMeshes(&meshes, &town);
   return town;
 }
 
 LinkGaps MeasureLinkGaps(const TownConfig& config) {
   const Map map = ParseOpenDrive(ResolveMapPath(config.opendrive));
   Town town;
-  OdrBuild build;
-  build.map = &map;
-  build.config = &config;
-  build.town = &town;
-  build.warnings = &town.warnings;
-  SampleRoads(&build);
+  OdrBuild build = SampledBuild(map, config, &town);
   LinkPieces(&build);
   LinkGaps gaps;
   for (const Piece& p : build.pieces) {
