@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace jointsim::core {
 
@@ -30,7 +29,7 @@ std::vector<StageStats> StageProfiler::Stats() const {
     StageStats s;
     s.name = names_[i];
     s.samples = sorted.size();
-    s.total_ms = std::accumulate(sorted.begin(), sorted.end(), 0.0);
+    s.total_ms = totals_ms_[i];
     s.mean_ms = sorted.empty() ? 0.0 : s.total_ms / static_cast<double>(sorted.size());
     s.p50_ms = Percentile(sorted, 0.50);
     s.p99_ms = Percentile(sorted, 0.99);
