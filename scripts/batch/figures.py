@@ -18,6 +18,7 @@ class Figure:
 def _table2(row, name):
     return (
         Figure(f"detection.by_row.{row}.recall", f"recall {name}", "higher", 0.02),
+        Figure(f"detection.by_row.{row}.precision", f"precision {name}", "higher", 0.02),
         Figure(f"detection.by_row.{row}.miou", f"mIoU {name}", "higher", 0.02),
         Figure(f"detection.by_row.{row}.yaw_err_deg_mean", f"E_θ {name} (deg)", "lower", 0.5),
         Figure(f"detection.by_row.{row}.speed_err_mean", f"E_v {name} (m/s)", "lower", 0.1),
@@ -30,6 +31,9 @@ HEADLINE = (
     Figure("ttc.min_s", "min TTC (s)", "higher", 0.5),
     Figure("following_distance.mean_m", "following distance mean (m)", "higher", 0.5),
     Figure("following_distance.p5_m", "following distance p5 (m)", "higher", 0.5),
+    Figure("safety.phantom_blocking_ticks", "phantom blocking ticks", "lower", 20.0),
+    Figure("safety.missed_blocking_ticks", "missed blocking ticks", "lower", 20.0),
+    Figure("ego.mean_speed_mps", "ego mean speed (m/s)", "", 0.0),
     *_table2("r20", "R=20"),
     *_table2("r15", "R=15"),
     *_table2("dyn_r20", "Dyn R=20"),

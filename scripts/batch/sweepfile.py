@@ -174,7 +174,8 @@ def _read_axes(doc, section):
             fail(mark, key, f"expected a list of values, got {values!r}")
         if not values:
             fail(mark, key, "an axis needs at least one value")
-        if len(set(map(repr, values))) != len(values):
+        # A grid axis repeats no value; a zip column may (its rows must differ: _check_axes).
+        if section == "grid" and len(set(map(repr, values))) != len(values):
             fail(mark, key, "repeated values")
         axes.append(Axis(path, list(values), list(values.item_marks), section))
     return axes
@@ -193,6 +194,14 @@ def _check_axes(doc, sweep):
     if len(lengths) > 1:
         detail = ", ".join(f"{a.path}: {len(a.values)}" for a in sweep.zip)
         fail(mark_of(doc, "zip"), "zip", f"zip axes must have the same length ({detail})")
+    rows = {}
+    for i in range(len(sweep.zip[0].values) if sweep.zip else 0):
+        row = tuple(repr(a.values[i]) for a in sweep.zip)
+        if row in rows:
+            fail(sweep.zip[0].marks[i], "zip",
+                 f"rows {rows[row] + 1} and {i + 1} are the same run: "
+                 + ", ".join(f"{a.path}={a.values[i]!r}" for a in sweep.zip))
+        rows[row] = i
 
 
 def _read_seeds(doc, sweep):

@@ -11,6 +11,8 @@
 //  - weather (fog V = 100 m and rain 10 mm/h with their false returns) against clear air, and
 //    the materials model against the idealised sensor: `cost_vs_clear` and
 //    `cost_vs_ideal`, thread CPU time ratios of scans interleaved in the same run;
+//  - all three effects (spin, materials, fog 100 m + rain 25 mm/h) against today's idealised
+//    sensor: `vs_today` (issue 14's bar: <= 1.25);
 //  - moving 50 instances and recommitting the top level, per tick;
 //  - building the static town scene (target: < 1 s).
 
@@ -273,6 +275,48 @@ void BM_LidarWeather(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LidarWeather)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Issue 14's cost bar: one revolution with all three effects (the spin over a motion-blurred
+// scene, materials, fog V = 100 m with rain 25 mm/h and their false returns; Arg 1) against
+// today's idealised sensor (a frozen revolution, CARLA's intensity, clear air; Arg 0).
+// `vs_today`: their thread CPU time ratio, scans interleaved in the same run (1 thread).
+void BM_LidarRealism(benchmark::State& state) {
+  auto& town = Town01();
+  LidarConfig today, realism;
+  today.motion_distortion = false;
+  today.materials.enabled = false;
+  realism.weather.fog_visibility_m = 100.0;
+  realism.weather.rain_mm_per_h = 25.0;
+  Lidar lidar_today(today, 1), lidar_realism(realism, 1);
+  const core::Pose2 T_end = town.T_world_ego();
+  const EgoSweep sweep{StateBefore(town.world->vehicles()[0], 0.05).T_world_vehicle, T_end, 0.05};
+  const LidarScene& blurred = Town01Blurred();
+  std::vector<LidarPoint> points;
+  const bool on = state.range(0) != 0;
+  LidarScanStats stats;
+  int64_t tick = 0;
+  for (auto _ : state) {
+    stats = on ? lidar_realism.Scan(blurred, sweep, tick++, 1, &points)
+               : lidar_today.Scan(*town.scene, T_end, tick++, 1, &points);
+    benchmark::DoNotOptimize(points.data());
+  }
+  state.SetItemsProcessed(state.iterations() * stats.rays);
+  state.counters["points"] = static_cast<double>(stats.points);
+  state.counters["weather_points"] = static_cast<double>(stats.weather);
+  if (!on) return;
+  double today_s = 0.0, realism_s = 0.0;
+  for (int k = 0; k < 30; ++k) {
+    const double t0 = ThreadSeconds();
+    lidar_today.Scan(*town.scene, T_end, k, 1, &points);
+    const double t1 = ThreadSeconds();
+    lidar_realism.Scan(blurred, sweep, k, 1, &points);
+    const double t2 = ThreadSeconds();
+    today_s += t1 - t0;
+    realism_s += t2 - t1;
+  }
+  state.counters["vs_today"] = realism_s / today_s;
+}
+BENCHMARK(BM_LidarRealism)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_BareIntersect16Revolution(benchmark::State& state) {
   auto& town = Town01();

@@ -6,7 +6,8 @@
 //    (the CI lidar scenario's scene, tests/sim/traffic_scenario.h), the planner-driven ego's
 //    speed and yaw rate with each, processed in order as in the closed loop.
 // Reports the mean and p99 of every stage over the frames as counters (ms), and the stage's
-// share of the total.
+// share of the total. BM_PerceptionRealism: the pipeline with de-skew and the weather filter on
+// the realistic sensor's clouds against the pipeline before them on the idealised sensor's.
 
 #include <benchmark/benchmark.h>
 
@@ -67,25 +68,51 @@ const Frames& TownFrames() {
 }
 
 // 10 s of the closed loop in town01 (after a 5 s start), one cloud per tick as the lidar
-// produced it, with the ego's speed and yaw rate the pipeline received.
+// produced it, with the ego's speed and yaw rate the pipeline received; `adjust` changes the
+// scenario (the sensor's effects) first.
+template <typename Adjust>
+Frames RecordTown01(const Adjust& adjust) {
+  sim::Scenario sc = sim::testing::TrafficScenario("perception_bench", "town01", 50, 7, 15.0);
+  sc.perception.source = sim::PerceptionSource::kLidar;
+  adjust(sc);
+  sim::World world(sc, 2);
+  Frames f;
+  while (!world.done()) {
+    world.Step();
+    if (world.time_s() <= 5.0) continue;
+    core::PointCloud cloud;
+    sim::ToPerceptionCloud(world.sensing()->cloud(), sc.lidar.motion_distortion ? sc.dt_s : 0.0,
+                           cloud);
+    const auto& ego = world.planner_ego()->state();
+    f.Add(std::move(cloud), ego.speed_mps, ego.yaw_rate_radps);
+  }
+  f.Finish();
+  return f;
+}
+
+// The default sensor (the spin, materials, clear air).
 const Frames& Town01LidarFrames() {
-  static const Frames frames = [] {
-    sim::Scenario sc = sim::testing::TrafficScenario("perception_bench", "town01", 50, 7, 15.0);
-    sc.perception.source = sim::PerceptionSource::kLidar;
-    sim::World world(sc, 2);
-    Frames f;
-    while (!world.done()) {
-      world.Step();
-      if (world.time_s() <= 5.0) continue;
-      core::PointCloud cloud;
-      sim::ToPerceptionCloud(world.sensing()->cloud(), sc.lidar.motion_distortion ? sc.dt_s : 0.0,
-                             cloud);
-      const auto& ego = world.planner_ego()->state();
-      f.Add(std::move(cloud), ego.speed_mps, ego.yaw_rate_radps);
-    }
-    f.Finish();
-    return f;
-  }();
+  static const Frames frames = RecordTown01([](sim::Scenario&) {});
+  return frames;
+}
+
+// Before issue 14: a frozen revolution, CARLA's intensity, clear air.
+const Frames& Town01TodayFrames() {
+  static const Frames frames = RecordTown01([](sim::Scenario& sc) {
+    sc.lidar.motion_distortion = false;
+    sc.lidar.materials.enabled = false;
+    sc.perception.pipeline.deskew = false;
+    sc.perception.pipeline.weather_filter.enabled = false;
+  });
+  return frames;
+}
+
+// All the sensor's effects with fog V = 100 m and rain 25 mm/h.
+const Frames& Town01WeatherFrames() {
+  static const Frames frames = RecordTown01([](sim::Scenario& sc) {
+    sc.lidar.weather.fog_visibility_m = 100.0;
+    sc.lidar.weather.rain_mm_per_h = 25.0;
+  });
   return frames;
 }
 
@@ -147,6 +174,45 @@ void BM_PerceptionPipelineTown01Lidar(benchmark::State& state) {
 BENCHMARK(BM_PerceptionPipelineTown01Lidar)
     ->Arg(1)
     ->Arg(2)
+    ->Iterations(200)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Issue 14's cost bar: the pipeline as it is now (de-skew, moving tracks' de-skew, the weather
+// filter) on the default sensor's clouds (Arg 0: clear air) or with fog 100 m + rain 25 mm/h
+// (Arg 1), against the pipeline before (no de-skew, no filter) on the idealised sensor's
+// clouds. `vs_today`: the ratio of their per-frame times, frames interleaved (one thread).
+void BM_PerceptionRealism(benchmark::State& state) {
+  const Frames& today = Town01TodayFrames();
+  const Frames& realism = state.range(0) == 0 ? Town01LidarFrames() : Town01WeatherFrames();
+  PipelineConfig before;
+  before.deskew = false;
+  before.deskew_tracks.enabled = false;
+  before.weather_filter.enabled = false;
+  Pipeline pipeline_today(before, 1), pipeline_realism({}, 1);
+  double today_ms = 0.0, realism_ms = 0.0;
+  size_t k = 0;
+  for (auto _ : state) {
+    const size_t i = k % today.clouds.size(), j = k % realism.clouds.size();
+    const PerceptionFrame a =
+        pipeline_today.Process(today.clouds[i], today.speeds_mps[i], today.yaw_rates_radps[i], kDt);
+    const PerceptionFrame b = pipeline_realism.Process(realism.clouds[j], realism.speeds_mps[j],
+                                                       realism.yaw_rates_radps[j], kDt);
+    benchmark::DoNotOptimize(a.obstacles.data());
+    benchmark::DoNotOptimize(b.obstacles.data());
+    today_ms += a.times.ms[kStageTotal];
+    realism_ms += b.times.ms[kStageTotal];
+    ++k;
+  }
+  state.counters["today_ms"] = today_ms / static_cast<double>(k);
+  state.counters["realism_ms"] = realism_ms / static_cast<double>(k);
+  state.counters["vs_today"] = realism_ms / today_ms;
+  state.counters["points_today"] = today.mean_points;
+  state.counters["points_realism"] = realism.mean_points;
+}
+BENCHMARK(BM_PerceptionRealism)
+    ->Arg(0)
+    ->Arg(1)
     ->Iterations(200)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
