@@ -8,6 +8,7 @@ endfunction()
 
 jointsim_batch_test(units units_test.py 120)
 jointsim_batch_test(bad_sweeps bad_sweeps_test.py 300)
+jointsim_batch_test(realism_study realism_study_test.py 120)
 # These run simulations two at a time; RESOURCE_LOCK keeps them from running together.
 jointsim_batch_test(ci_suite suite_test.py 900 RESOURCE_LOCK batch_runs)
 jointsim_batch_test(resume resume_test.py 600 RESOURCE_LOCK batch_runs)

@@ -54,6 +54,16 @@ class ExpansionTest(SweepCase):
         self.assertEqual(first, ["x=1,y=true,z=low", "x=1,y=false,z=high",
                                  "x=2,y=true,z=low", "x=2,y=false,z=high"])
 
+    def test_zip_columns_may_repeat_values_but_not_rows(self):
+        runs = expand.expand(self.sweep("zip:\n  a.x: [false, true, true]\n"
+                                        "  b.y: [false, false, true]\n"))
+        self.assertEqual([r.id for r in runs],
+                         ["x=false,y=false", "x=true,y=false", "x=true,y=true"])
+        with self.assertRaises(sweepfile.SweepError):
+            self.sweep("zip:\n  a.x: [1, 2, 1]\n  b.y: [0, 0, 0]\n")
+        with self.assertRaises(sweepfile.SweepError):
+            self.sweep("grid:\n  a.x: [1, 1]\n")
+
     def test_ambiguous_last_keys_use_the_full_path(self):
         runs = expand.expand(self.sweep("grid: {a.v: [1], b.v: [2]}\n"))
         self.assertEqual(runs[0].id, "a.v=1,b.v=2")
