@@ -115,8 +115,8 @@ std::vector<VehicleMesh> LoadVehicleMeshes(const std::vector<VehicleModel>& mode
 }
 
 LidarScene::LidarScene(const Town& town, const std::vector<VehicleMesh>& prototypes,
-                       bool motion_blur)
-    : impl_(std::make_unique<Impl>()), motion_blur_(motion_blur) {
+                       bool motion_blur, const ReflectivityTable& reflectivity)
+    : impl_(std::make_unique<Impl>()), motion_blur_(motion_blur), reflectivity_(reflectivity) {
   const lidar_detail::ScopedFlushToZero ftz;
   Impl& d = *impl_;
   // Static town: medium quality (Embree's builds are deterministic below RTC_BUILD_QUALITY_HIGH).
@@ -129,7 +129,7 @@ LidarScene::LidarScene(const Town& town, const std::vector<VehicleMesh>& prototy
     if (id >= static_semantic_.size()) static_semantic_.resize(id + 1, SemanticClass::kNone);
     static_semantic_[id] = mesh.semantic;
     if (id >= static_reflectivity_.size()) static_reflectivity_.resize(id + 1, 0.0f);
-    static_reflectivity_[id] = static_cast<float>(StaticReflectivity(mesh.semantic));
+    static_reflectivity_[id] = static_cast<float>(StaticReflectivity(reflectivity_, mesh.semantic));
     static_triangle_count_ += mesh.triangles.size();
   }
   rtcCommitScene(d.static_scene.get());
@@ -146,7 +146,8 @@ LidarScene::LidarScene(const Town& town, const std::vector<VehicleMesh>& prototy
     std::vector<float>& parts = part_reflectivity_.emplace_back(mesh.triangles.size(), -1.0f);
     for (size_t k = 0; k < mesh.parts.size() && k < parts.size(); ++k) {
       if (mesh.parts[k] != VehiclePart::kPaint) {
-        parts[k] = static_cast<float>(VehiclePartReflectivity(mesh.parts[k], PaintColour::kSilver));
+        parts[k] = static_cast<float>(
+            VehiclePartReflectivity(reflectivity_, mesh.parts[k], PaintColour::kSilver));
       }
     }
   }
@@ -197,6 +198,10 @@ void LidarScene::SetVehicleMotion(int actor_id, const core::Pose2& T_start,
   const size_t id = kStaticInstanceId + 1 + index;
   if (id >= labels_.size()) labels_.resize(id + 1);
   InstanceLabel& label = labels_[id];
+  if (label.actor_id != actor_id) {  // a new vehicle: silver until SetVehiclePaint
+    label.paint_reflectivity =
+        static_cast<float>(PaintReflectivity(reflectivity_, PaintColour::kSilver));
+  }
   label.actor_id = actor_id;
   label.semantic = SemanticClass::kVehicle;
   label.cos_yaw = static_cast<float>(std::cos(T_end.yaw_rad));
@@ -212,7 +217,7 @@ void LidarScene::SetVehiclePaint(int actor_id, PaintColour paint) {
     throw std::invalid_argument("lidar scene: paint for actor " + std::to_string(actor_id) +
                                 ", which has no pose yet");
   }
-  labels_[id].paint_reflectivity = static_cast<float>(PaintReflectivity(paint));
+  labels_[id].paint_reflectivity = static_cast<float>(PaintReflectivity(reflectivity_, paint));
 }
 
 void LidarScene::Commit() {

@@ -37,14 +37,16 @@ class LidarScene {
     float yaw_start_rad = 0.0f;        ///< at ray time 0 (motion blur only)
     float yaw_change_rad = 0.0f;       ///< from ray time 0 to 1, in (-pi, pi] (motion blur only)
     int32_t prototype = -1;            ///< vehicles: the model's prototype (its face parts)
-    float paint_reflectivity = 0.55f;  ///< vehicles: their paint's (silver until set)
+    float paint_reflectivity = 0.55f;  ///< vehicles: their paint's (the table's silver until set)
   };
 
   /// Commits the town's non-empty meshes (world frame) once, and one prototype scene per
   /// vehicle mesh (body frame, matched to models by name). Throws std::runtime_error on an
   /// Embree error. `motion_blur`: vehicles move during the revolution (SetVehicleMotion).
-  LidarScene(const Town& town, const std::vector<VehicleMesh>& prototypes,
-             bool motion_blur = false);
+  /// `reflectivity`: each surface class's (materials.h), baked into the static geometry and the
+  /// vehicle parts here and used for the paints by SetVehiclePaint.
+  LidarScene(const Town& town, const std::vector<VehicleMesh>& prototypes, bool motion_blur = false,
+             const ReflectivityTable& reflectivity = {});
   ~LidarScene();
   LidarScene(const LidarScene&) = delete;
   LidarScene& operator=(const LidarScene&) = delete;
@@ -61,13 +63,15 @@ class LidarScene {
   /// (the chord of a 50 ms arc: millimetres). A scene without motion blur places it at T_end.
   void SetVehicleMotion(int actor_id, const core::Pose2& T_start, const core::Pose2& T_end,
                         const VehicleModel& model);
-  /// The actor's paint (materials.h); a vehicle keeps silver until this is called.
+  /// The actor's paint (materials.h), its reflectivity from the scene's table; a vehicle keeps
+  /// silver until this is called.
   void SetVehiclePaint(int actor_id, PaintColour paint);
   /// Rebuilds the top level over the moved instances (the static and prototype BVHs stay).
   void Commit();
 
   size_t vehicle_count() const { return vehicle_count_; }
   bool motion_blur() const { return motion_blur_; }
+  const ReflectivityTable& reflectivity() const { return reflectivity_; }
   size_t static_triangle_count() const { return static_triangle_count_; }
 
   // For the scan (sim/lidar):
@@ -98,6 +102,7 @@ class LidarScene {
   size_t vehicle_count_ = 0;
   size_t static_triangle_count_ = 0;
   bool motion_blur_ = false;
+  ReflectivityTable reflectivity_;
 };
 
 }  // namespace jointsim::sim

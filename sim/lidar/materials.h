@@ -1,11 +1,13 @@
 #pragma once
-// Surface reflectivity at the lidar's wavelength (905 nm) per surface class: one table, with its
-// sources in materials.cpp and in the README ("Lidar weather and materials"). The return model
+// Surface reflectivity at the lidar's wavelength (905 nm) per surface class: one table
+// (ReflectivityTable, `lidar.materials.reflectivity`), with its defaults' sources in
+// return_model_config.h and in the README ("Lidar weather and materials"). The return model
 // (return_model.h) turns a reflectivity into received power and the reported intensity.
 
 #include <cstdint>
 #include <string_view>
 
+#include "sim/lidar/return_model_config.h"
 #include "sim/town/town.h"
 #include "sim/vehicle/vehicle_mesh.h"
 
@@ -24,11 +26,12 @@ enum class PaintColour : uint8_t {
 inline constexpr int kPaintColourCount = 7;
 const char* PaintColourName(PaintColour colour);
 
-/// Diffuse reflectivity (Lambertian-equivalent, 0..1; retro-reflectors above 1) at 905 nm.
-double StaticReflectivity(SemanticClass semantic);
-double PaintReflectivity(PaintColour colour);
+/// Diffuse reflectivity (Lambertian-equivalent, 0..1; retro-reflectors above 1) at 905 nm, from
+/// the table's entry for the class.
+double StaticReflectivity(const ReflectivityTable& table, SemanticClass semantic);
+double PaintReflectivity(const ReflectivityTable& table, PaintColour colour);
 /// kPaint takes the paint's reflectivity; the other parts their own.
-double VehiclePartReflectivity(VehiclePart part, PaintColour paint);
+double VehiclePartReflectivity(const ReflectivityTable& table, VehiclePart part, PaintColour paint);
 
 /// Share of new cars of each colour (sums to 1); PaintFromUniform maps u in [0, 1) onto the
 /// colours by these shares, so a vehicle's colour is a pure function of one seeded draw.

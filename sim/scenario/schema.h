@@ -246,8 +246,9 @@ const Schema& ActorSchema();
 const Schema& EventSchema();
 const Schema& PerceptionSchema();
 const Schema& LidarSchema();
-const Schema& WeatherSchema();    ///< lidar.weather
-const Schema& MaterialsSchema();  ///< lidar.materials
+const Schema& WeatherSchema();       ///< lidar.weather
+const Schema& MaterialsSchema();     ///< lidar.materials
+const Schema& ReflectivitySchema();  ///< lidar.materials.reflectivity
 const Schema& PlannerSchema();
 const Schema& ControlSchema();
 const Schema& RenderSchema();

@@ -66,7 +66,8 @@ LidarSensing::LidarSensing(const Scenario& scenario, const Town& town, int threa
     : seed_(scenario.seed),
       latency_ticks_(scenario.perception.latency_ticks),
       revolution_s_(scenario.lidar.motion_distortion ? scenario.dt_s : 0.0),
-      scene_(town, LoadVehicleMeshes(VehicleModels()), scenario.lidar.motion_distortion),
+      scene_(town, LoadVehicleMeshes(VehicleModels()), scenario.lidar.motion_distortion,
+             scenario.lidar.materials.reflectivity),
       lidar_(scenario.lidar, threads),
       pipeline_(PipelineConfigOf(scenario), threads) {
   if (latency_ticks_ < 0 || latency_ticks_ > kMaxLatencyTicks) {

@@ -105,7 +105,7 @@ TEST(ReturnModel, WallVanishesAtTheClosedFormRangeInFog) {
   config.weather.fog_visibility_m = 100.0;
   config.weather.false_returns = false;  // the surface alone
   const double p_min = DetectionThreshold(config.materials);
-  const double r_max = MaxDetectableRange(StaticReflectivity(SemanticClass::kBuilding), 1.0,
+  const double r_max = MaxDetectableRange(StaticReflectivity({}, SemanticClass::kBuilding), 1.0,
                                           FogExtinctionPerM(100.0), p_min);
   EXPECT_TRUE(Column0Returns(Scan(LidarScene(WallAt(r_max - 0.05), {}), config)));
   EXPECT_FALSE(Column0Returns(Scan(LidarScene(WallAt(r_max + 0.05), {}), config)));

@@ -1,7 +1,8 @@
 # Scenario files run through the jointsim binary.
 
-# Malformed scenarios: each bad/*.yaml must make `jointsim validate` exit with status 2 and an
-# error on stderr matching the regex on its first line (`# expect: <regex>`).
+# Malformed scenarios: each bad/*.yaml must make `jointsim validate` and `jointsim run` exit with
+# status 2 and an error on stderr matching the regex on its first line (`# expect: <regex>`), and
+# the run must write nothing (check_bad_scenario.cmake).
 file(GLOB JOINTSIM_BAD_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.yaml)
 foreach(scenario ${JOINTSIM_BAD_SCENARIOS})
   get_filename_component(stem ${scenario} NAME_WE)
@@ -9,6 +10,7 @@ foreach(scenario ${JOINTSIM_BAD_SCENARIOS})
     COMMAND ${CMAKE_COMMAND}
       -DJOINTSIM=$<TARGET_FILE:jointsim>
       -DSCENARIO=${scenario}
+      -DOUT=${CMAKE_BINARY_DIR}/bad_scenario_out/${stem}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_scenario.cmake)
   set_tests_properties(scenario_bad_${stem} PROPERTIES LABELS scenario TIMEOUT 60)
 endforeach()

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/ego/ground_truth.h"
@@ -289,6 +291,35 @@ TEST(LidarSensing, CloudBytesIdenticalForOneAndTwoThreads) {
               0)
         << "tick " << tick;
     EXPECT_EQ(EncodePcd(one.cloud()), EncodePcd(two.cloud()));
+  }
+}
+
+TEST(LidarSensing, ScenarioReflectivityReachesTheCloud) {
+  // lidar.materials.reflectivity.road doubled: every road return of the default cloud is
+  // returned again at twice its 8-bit intensity (within the rounding), and more of the road is
+  // detected (the threshold reaches further).
+  const auto road_returns = [](const Scenario& sc) {
+    const Town town = BuildTown(sc.town);
+    LidarSensing sensing(sc, town, 1);
+    sensing.Scan(core::Pose2{100.0, kLaneY, 0.0}, 0);
+    std::map<std::pair<int, float>, int> out;  // (ring, azimuth) -> intensity x 255
+    for (const LidarPoint& p : sensing.cloud()) {
+      if (p.semantic == SemanticClass::kRoad && p.actor_id < 0) {
+        out[{p.ring, p.azimuth_rad}] = static_cast<int>(std::lround(p.intensity * 255.0f));
+      }
+    }
+    return out;
+  };
+  Scenario sc = StraightLidarScenario();
+  sc.lidar.range_stddev_m = 0.0;
+  const auto base = road_returns(sc);
+  sc.lidar.materials.reflectivity.road = 0.20;
+  const auto doubled = road_returns(sc);
+  ASSERT_GT(base.size(), 1000u);
+  EXPECT_GT(doubled.size(), base.size());
+  for (const auto& [ray, value] : base) {
+    ASSERT_TRUE(doubled.count(ray)) << "ring " << ray.first << " azimuth " << ray.second;
+    EXPECT_LE(std::abs(doubled.at(ray) - 2 * value), 1);
   }
 }
 
