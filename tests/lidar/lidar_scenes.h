@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "sim/lidar/lidar_config.h"
 #include "sim/lidar/lidar_scene.h"
 #include "sim/world.h"
 #include "tests/sim/traffic_scenario.h"
@@ -42,6 +43,18 @@ inline TriangleMesh Box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
   m.semantic = semantic;
   AddBox(lo, hi, &m);
   return m;
+}
+
+/// One horizontal ring without range noise: every column meets a wall facing the sensor at
+/// normal incidence (column 0) or obliquely.
+inline LidarConfig OneRing() {
+  LidarConfig c;
+  c.pattern = BeamPatternKind::kUniform;
+  c.channels = 1;
+  c.upper_fov_deg = 0.0;
+  c.lower_fov_deg = 0.0;
+  c.range_stddev_m = 0.0;
+  return c;
 }
 
 inline Town TownOf(std::vector<TriangleMesh> meshes) {

@@ -19,6 +19,7 @@ namespace jointsim::sim {
 namespace {
 
 using lidar_scenes::Box;
+using lidar_scenes::OneRing;
 using lidar_scenes::TownOf;
 
 TEST(Reflectivity, DefaultsAreThePublishedConstants) {
@@ -55,17 +56,6 @@ TEST(Reflectivity, EachEntryServesItsClassOnly) {
   EXPECT_EQ(VehiclePartReflectivity(t, VehiclePart::kPlate, PaintColour::kBlue), 7.0);
   EXPECT_EQ(VehiclePartReflectivity(t, VehiclePart::kPaint, PaintColour::kBlue), 0.6);
   EXPECT_EQ(VehiclePartReflectivity(t, VehiclePart::kPaint, PaintColour::kGrey), 0.30);
-}
-
-// One horizontal ring without range noise, sensor at the origin 1.9 m up.
-LidarConfig OneRing() {
-  LidarConfig c;
-  c.pattern = BeamPatternKind::kUniform;
-  c.channels = 1;
-  c.upper_fov_deg = 0.0;
-  c.lower_fov_deg = 0.0;
-  c.range_stddev_m = 0.0;
-  return c;
 }
 
 /// The 8-bit intensity of each building hit, by column azimuth.

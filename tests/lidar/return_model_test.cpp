@@ -17,21 +17,10 @@ namespace jointsim::sim {
 namespace {
 
 using lidar_scenes::Box;
+using lidar_scenes::OneRing;
 using lidar_scenes::TownOf;
 
 constexpr double kTol = 1e-12;
-
-// One horizontal ring: every column meets a wall facing the sensor at normal incidence
-// (column 0) or obliquely.
-LidarConfig OneRing() {
-  LidarConfig c;
-  c.pattern = BeamPatternKind::kUniform;
-  c.channels = 1;
-  c.upper_fov_deg = 0.0;
-  c.lower_fov_deg = 0.0;
-  c.range_stddev_m = 0.0;
-  return c;
-}
 
 // A building wall facing -x at x = distance (the sensor sits at the origin, 1.9 m up).
 Town WallAt(double distance_m) {
