@@ -91,19 +91,25 @@ def share_of_ticks(metrics, key):
     return None if not ticks or value is None else 100.0 * value / ticks
 
 
+def is_off(v, key):
+    """A boolean axis's value in runs.csv (false / False) is off."""
+    return str(v.get(key, "")).lower() == "false"
+
+
 def condition_name(values):
     v = dict(values)
-    if v.get(SPIN) == "False":
+    if is_off(v, SPIN):
         return "spin off"
-    if v.get(DESKEW) == "False":
+    if is_off(v, DESKEW):
         return "spin, no de-skew"
     parts = []
     if float(v.get(FOG, 0) or 0) > 0:
         parts.append(f"fog {float(v[FOG]):g} m")
     if float(v.get(RAIN, 0) or 0) > 0:
         parts.append(f"rain {float(v[RAIN]):g} mm/h")
-    name = ", ".join(parts) or "clear (spin, de-skew)"
-    if v.get(FILTER) == "False":
+    weather = FOG in v or RAIN in v
+    name = ", ".join(parts) or ("clear (spin, de-skew)" if weather else "spin, de-skew")
+    if is_off(v, FILTER):
         name += ", no filter"
     return name
 
@@ -163,8 +169,8 @@ def weather_figure(conditions, path):
         chosen = [(dict(v), m) for v, m in conditions if predicate(dict(v))]
         return chosen
 
-    spin_on = lambda v: v.get(SPIN) != "False" and v.get(DESKEW) != "False"
-    filtered = lambda v: v.get(FILTER) != "False"
+    spin_on = lambda v: not is_off(v, SPIN) and not is_off(v, DESKEW)
+    filtered = lambda v: not is_off(v, FILTER)
     clear = pick(lambda v: spin_on(v) and filtered(v) and float(v[FOG]) == 0
                  and float(v[RAIN]) == 0)
     fog = sorted(pick(lambda v: spin_on(v) and filtered(v) and float(v[FOG]) > 0
@@ -200,9 +206,9 @@ def speed_figure(conditions, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    variants = (("spin off", lambda v: v[SPIN] == "False", "o-"),
-                ("spin, no de-skew", lambda v: v[SPIN] == "True" and v[DESKEW] == "False", "s-"),
-                ("spin, de-skew", lambda v: v[SPIN] == "True" and v[DESKEW] == "True", "^-"))
+    variants = (("spin off", lambda v: is_off(v, SPIN), "o-"),
+                ("spin, no de-skew", lambda v: not is_off(v, SPIN) and is_off(v, DESKEW), "s-"),
+                ("spin, de-skew", lambda v: not is_off(v, SPIN) and not is_off(v, DESKEW), "^-"))
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     for label, predicate, style in variants:
         cases = sorted(((dict(v), m) for v, m in conditions if predicate(dict(v))),

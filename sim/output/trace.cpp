@@ -6,7 +6,7 @@ namespace jointsim::sim {
 namespace {
 
 using Column = CsvColumn<TraceRow>;
-const std::array<Column, 13> kColumns = {{
+const std::array<Column, 16> kColumns = {{
     {"time_s", [](const TraceRow& r, std::string& o) { AppendFixed(o, r.time_s, 2); }},
     {"ego_x_m", [](const TraceRow& r, std::string& o) { AppendFixed(o, r.ego_x_m, 4); }},
     {"ego_y_m", [](const TraceRow& r, std::string& o) { AppendFixed(o, r.ego_y_m, 4); }},
@@ -25,6 +25,11 @@ const std::array<Column, 13> kColumns = {{
      [](const TraceRow& r, std::string& o) { AppendFixed(o, r.time_headway_s, 4); }},
     {"ttc_s", [](const TraceRow& r, std::string& o) { AppendFixed(o, r.ttc_s, 4); }},
     {"collision", [](const TraceRow& r, std::string& o) { AppendInt(o, r.collision ? 1 : 0); }},
+    {"blocking_id", [](const TraceRow& r, std::string& o) { AppendInt(o, r.blocking_id, true); }},
+    {"phantom_blocking",
+     [](const TraceRow& r, std::string& o) { AppendInt(o, r.phantom_blocking ? 1 : 0); }},
+    {"missed_blocking",
+     [](const TraceRow& r, std::string& o) { AppendInt(o, r.missed_blocking ? 1 : 0); }},
 }};
 
 }  // namespace
@@ -42,6 +47,9 @@ TraceRow MakeTraceRow(const TickRecord& record, const EgoEvaluation& ego) {
   row.target_speed_mps = record.ego.target_speed_mps;
   row.speed_case = record.ego.speed_case;
   for (const ContactEvent& c : record.contacts) row.collision = row.collision || c.actor_a == 0;
+  if (record.planned) row.blocking_id = record.plan.result.path.collision.blocking.id;
+  row.phantom_blocking = ego.phantom_blocking;
+  row.missed_blocking = ego.missed_blocking;
   if (ego.lead_actor < 0) return row;
   row.lead_id = ego.lead_actor;
   row.lead_speed_mps = ego.lead_speed_mps;

@@ -30,6 +30,12 @@ struct TraceRow {
   double time_headway_s = NAN;  ///< gap / ego speed, above 1 m/s
   double ttc_s = NAN;           ///< gap / closing speed, above 0.1 m/s
   bool collision = false;       ///< the ego began a contact this tick
+  /// The obstacle blocking the planned path (a track id with lidar perception, an actor id with
+  /// ground truth; -1: none, empty) and whether that blocking was phantom or a true blocker was
+  /// missed (lidar perception: EgoEvaluation).
+  int blocking_id = -1;
+  bool phantom_blocking = false;
+  bool missed_blocking = false;
 };
 
 /// The row of a tick from its record and the ego's evaluation.

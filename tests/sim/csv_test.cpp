@@ -39,13 +39,14 @@ TEST(Csv, TraceHeaderAndRowsAgree) {
   const std::string header = CsvHeader(TraceColumns());
   EXPECT_EQ(header,
             "time_s,ego_x_m,ego_y_m,ego_yaw_rad,ego_speed_mps,target_speed_mps,speed_case,"
-            "lead_id,lead_speed_mps,following_distance_m,time_headway_s,ttc_s,collision\n");
+            "lead_id,lead_speed_mps,following_distance_m,time_headway_s,ttc_s,collision,"
+            "blocking_id,phantom_blocking,missed_blocking\n");
   TraceRow free_row;  // no lead: its cells are empty
   free_row.time_s = 0.05;
   free_row.ego_speed_mps = 3.0;
   std::string row;
   AppendCsvRow(TraceColumns(), free_row, row);
-  EXPECT_EQ(row, "0.05,0.0000,0.0000,0.00000,3.0000,0.0000,free,,,,,,0\n");
+  EXPECT_EQ(row, "0.05,0.0000,0.0000,0.00000,3.0000,0.0000,free,,,,,,0,,0,0\n");
   EXPECT_EQ(Cells(row), Cells(header));
 }
 
