@@ -10,7 +10,7 @@ using Column = CsvColumn<Row>;
 
 // Positions to 0.1 mm, headings to 1e-5 rad, sizes to 1 mm; ranges, IoU and errors to 1e-9 so
 // scripts/recompute_detection.py reproduces metrics.json to 1e-6.
-const std::array<Column, 29> kColumns = {{
+const std::array<Column, 31> kColumns = {{
     {"frame", [](const Row& r, std::string& o) { AppendInt(o, r.frame); }},
     {"time_s", [](const Row& r, std::string& o) { AppendFixed(o, r.time_s, 2); }},
     {"gt_id", [](const Row& r, std::string& o) { AppendInt(o, r.gt_id, true); }},
@@ -43,6 +43,8 @@ const std::array<Column, 29> kColumns = {{
     {"heading_err_deg", [](const Row& r, std::string& o) { AppendFixed(o, r.heading_err_deg, 9); }},
     {"velocity_err_mps",
      [](const Row& r, std::string& o) { AppendFixed(o, r.velocity_err_mps, 9); }},
+    {"pred_age_frames", [](const Row& r, std::string& o) { AppendInt(o, r.pred_age_frames, true); }},
+    {"centre_dist_m", [](const Row& r, std::string& o) { AppendFixed(o, r.centre_dist_m, 9); }},
 }};
 
 }  // namespace

@@ -29,12 +29,16 @@ struct DetectionCsvRow {
   double pred_speed_mps = NAN;
   double pred_range_m = NAN;
   Eigen::Vector2d pred_velocity_mps{NAN, NAN};
+  /// Frames, up to and including this one, the track was a confirmed prediction within 50 m
+  /// (the score sAMOTA / AMOTA rank predictions by).
+  int64_t pred_age_frames = -1;
   // Errors of a matched pair.
   double iou = NAN;
   double yaw_err_deg = NAN;  ///< orientation, period pi
   double speed_err_mps = NAN;
   double heading_err_deg = NAN;  ///< direction of travel, period 2 pi; moving ground truth only
   double velocity_err_mps = NAN;
+  double centre_dist_m = NAN;  ///< BEV centre distance of the pair (MOTP)
 };
 
 /// detections.csv's columns, in file order.

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <numeric>
 
 #include "core/pose2.h"
 #include "sim/metrics/bev_iou.h"
 #include "sim/metrics/detection_csv.h"
+#include "sim/metrics/mot_eval.h"
 
 namespace jointsim::sim {
 namespace {
@@ -37,8 +39,10 @@ nlohmann::ordered_json MeanStd(const std::vector<double>& x) {
   return {{"mean", mean}, {"std", std::sqrt(var / n)}};
 }
 
-void SetPrediction(const core::Obstacle& p, double range_m, DetectionCsvRow& row) {
+void SetPrediction(const core::Obstacle& p, double range_m, int64_t age_frames,
+                   DetectionCsvRow& row) {
   row.pred_id = p.id;
+  row.pred_age_frames = age_frames;
   row.pred_box = p.box;
   row.pred_speed_mps = p.speed_mps();
   row.pred_range_m = range_m;
@@ -63,8 +67,9 @@ DetectionCsvRow GroundTruthRow(int64_t frame, double time_s, const GroundTruthVi
 // The matched prediction and the pair's errors (METRICS.md: IoU, E_theta, E_v, heading error
 // for moving ground truth, velocity-vector error).
 void AddPairErrors(const GroundTruthView& g, const core::Obstacle& p, bool moving,
-                   double pred_range_m, DetectionCsvRow& row) {
-  SetPrediction(p, pred_range_m, row);
+                   double pred_range_m, int64_t age_frames, DetectionCsvRow& row) {
+  SetPrediction(p, pred_range_m, age_frames, row);
+  row.centre_dist_m = (p.box.centre - g.box.centre).norm();
   row.iou = BevIoU(g.box, p.box);
   row.yaw_err_deg = OrientationErrorDeg(p.box.yaw_rad, g.box.yaw_rad);
   row.speed_err_mps = std::abs(p.speed_mps() - g.speed_mps());
@@ -102,6 +107,9 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
     if (predictions[j].confirmed && range(predictions[j].box) <= kMaxRangeM)
       pred_index_.push_back(j);
   }
+  // Track ages (the sAMOTA score): frames each id was handed on within the widest row so far.
+  age_.clear();
+  for (size_t j : pred_index_) age_.push_back(++frames_per_track_[predictions[j].id]);
   // One Hungarian matching per frame on centre distance, gated at 2 m; every row counts the
   // pairs whose ground truth it holds (so all rows are recomputable from detections.csv).
   const int rows = static_cast<int>(gt_index_.size());
@@ -134,7 +142,7 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
         col >= 0 ? &predictions[pred_index_[static_cast<size_t>(col)]] : nullptr;
     DetectionCsvRow csv_row = GroundTruthRow(frame, time_s, g, r_gt);
     const bool moving = g.speed_mps() > kDynamicSpeedMps;
-    if (p) AddPairErrors(g, *p, moving, range(p->box), csv_row);
+    if (p) AddPairErrors(g, *p, moving, range(p->box), age_[static_cast<size_t>(col)], csv_row);
     for (size_t k = 0; k < specs.size(); ++k) {
       if (r_gt > specs[k].range_m || (specs[k].dynamic && !moving)) continue;
       RowStats& s = rows_[k];
@@ -166,8 +174,25 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
     csv_row.frame = frame;
     csv_row.time_s = time_s;
     csv_row.range_m = r_p;
-    SetPrediction(p, r_p, csv_row);
+    SetPrediction(p, r_p, age_[static_cast<size_t>(c)], csv_row);
     WriteRow(csv_row);
+  }
+  // The frame for the tracking figures: the matching's candidates, in its order.
+  for (size_t i : gt_index_) {
+    const GroundTruthView& g = truth[i];
+    const double r_gt = range(g.box);
+    uint32_t in_rows = 0;
+    for (size_t k = 0; k < specs.size(); ++k) {
+      if (r_gt <= specs[k].range_m && (!specs[k].dynamic || g.speed_mps() > kDynamicSpeedMps))
+        in_rows |= uint32_t{1} << k;
+    }
+    mot_records_.push_back({frames_, 0, g.actor, g.box.centre.x(), g.box.centre.y(), r_gt, 0,
+                            in_rows});
+  }
+  for (int c = 0; c < cols; ++c) {
+    const core::Obstacle& p = predictions[pred_index_[static_cast<size_t>(c)]];
+    mot_records_.push_back({frames_, 1, p.id, p.box.centre.x(), p.box.centre.y(), range(p.box),
+                            age_[static_cast<size_t>(c)], 0});
   }
 }
 
@@ -179,8 +204,6 @@ void DetectionEvaluator::WriteRow(const DetectionCsvRow& row) {
 
 void DetectionEvaluator::UpdateTracking(const std::vector<GroundTruthView>& truth,
                                         const core::Obstacles& predictions) {
-  for (size_t c = 0; c < pred_index_.size(); ++c)
-    ++frames_per_track_[predictions[pred_index_[c]].id];
   for (size_t r = 0; r < gt_index_.size(); ++r) {
     const auto actor = static_cast<size_t>(truth[gt_index_[r]].actor);
     if (actor >= last_match_id_.size()) {
@@ -200,6 +223,22 @@ void DetectionEvaluator::UpdateTracking(const std::vector<GroundTruthView>& trut
   }
 }
 
+std::vector<MotFrame> DetectionEvaluator::LoadMotFrames() const {
+  std::vector<MotFrame> frames;
+  int64_t current = std::numeric_limits<int64_t>::min();
+  for (const MotRecord& r : mot_records_.Load()) {
+    if (frames.empty() || r.frame != current) {
+      frames.emplace_back();
+      current = r.frame;
+    }
+    if (r.kind == 0)
+      frames.back().truth.push_back({r.id, {r.x, r.y}, r.rows});
+    else
+      frames.back().predictions.push_back({r.id, {r.x, r.y}, r.range_m, r.age_frames});
+  }
+  return frames;
+}
+
 void DetectionEvaluator::AddWeather(int64_t weather_points, int64_t removed,
                                     int64_t removed_weather) {
   weather_points_ += weather_points;
@@ -213,6 +252,11 @@ nlohmann::ordered_json DetectionEvaluator::ToJson() const {
   Json by_row;
   const auto ratio = [](int64_t a, int64_t b) {
     return b > 0 ? Json(double(a) / double(b)) : Json(nullptr);
+  };
+  const std::vector<MotRowFigures> mot = EvaluateMot(LoadMotFrames(), DetectionRows(), kGateM);
+  const auto num = [](double x) { return std::isnan(x) ? Json(nullptr) : Json(x); };
+  const auto per_1000_frames = [&](int64_t n) {
+    return frames_ > 0 ? Json(1000.0 * double(n) / double(frames_)) : Json(nullptr);
   };
   for (size_t k = 0; k < rows_.size(); ++k) {
     const RowStats& s = rows_[k];
@@ -249,6 +293,27 @@ nlohmann::ordered_json DetectionEvaluator::ToJson() const {
     row["heading_tp"] = heading_err_deg.size();
     row["velocity_err_mean"] = velocity["mean"];
     row["velocity_err_std"] = velocity["std"];
+    // CLEAR-MOT, IDF1, sAMOTA / AMOTA (mot_eval.h); FP-dependent figures are null on Dyn. rows.
+    const MotRowFigures& f = mot[k];
+    const bool fp_known = !spec.dynamic;
+    Json t;
+    t["score"] = "track_age_frames";
+    t["mota"] = num(f.mota);
+    t["motp_m"] = num(f.motp_m);
+    t["motp_iou"] = row["miou"];
+    t["fn"] = f.fn;
+    t["idsw"] = f.idsw;
+    t["idsw_per_1000_frames"] = per_1000_frames(f.idsw);
+    t["fragmentations"] = f.fragmentations;
+    t["fragmentations_per_1000_frames"] = per_1000_frames(f.fragmentations);
+    t["idtp"] = fp_known ? Json(f.idtp) : Json(nullptr);
+    t["idfp"] = fp_known ? Json(f.idfp) : Json(nullptr);
+    t["idfn"] = fp_known ? Json(f.idfn) : Json(nullptr);
+    t["idf1"] = num(f.idf1);
+    t["samota"] = num(f.samota);
+    t["amota"] = num(f.amota);
+    t["recall_points"] = fp_known && f.gt > 0 ? Json(f.recall_points) : Json(nullptr);
+    row["tracking"] = t;
     rows.push_back(row);
     by_row[spec.id] = row;
   }

@@ -3,8 +3,9 @@
 // tracking"): the vehicles the lidar hit, the confirmed tracks perception handed on, one
 // Hungarian matching on BEV centre distance (gate 2 m) per frame, and per range row recall,
 // precision, mIoU, orientation and speed errors, heading error of moving vehicles and the
-// velocity vector's error. detections.csv holds every (frame, ground
-// truth, prediction) row those figures are computed from.
+// velocity vector's error, and the tracking figures (CLEAR-MOT, IDF1, sAMOTA / AMOTA;
+// sim/metrics/mot_eval.h). detections.csv holds every (frame, ground truth, prediction) row
+// those figures are computed from.
 
 #include <map>
 #include <nlohmann/json.hpp>
@@ -15,10 +16,12 @@
 #include "core/obstacle.h"
 #include "core/spool.h"
 #include "perception/hungarian.h"
+#include "sim/metrics/mot_eval.h"
 
 namespace jointsim::sim {
 
 struct DetectionCsvRow;
+
 
 /// A vehicle as the evaluation sees it in one frame (ego frame, at the time of the scan).
 struct GroundTruthView {
@@ -66,7 +69,17 @@ class DetectionEvaluator {
     };
     core::SpooledVector<Errors> errors;
   };
+  /// One visible ground truth (kind 0) or confirmed prediction (kind 1) of a frame, in the
+  /// order the frame's matching took them, for the tracking figures (kept on disk).
+  struct MotRecord {
+    int64_t frame;
+    int32_t kind, id;
+    double x, y, range_m;
+    int64_t age_frames;  ///< predictions: the sAMOTA score
+    uint32_t rows;       ///< ground truth: bit k set when in row k's G
+  };
   void WriteRow(const DetectionCsvRow& row);
+  std::vector<MotFrame> LoadMotFrames() const;
   void UpdateTracking(const std::vector<GroundTruthView>& truth,
                       const core::Obstacles& predictions);
 
@@ -79,6 +92,7 @@ class DetectionEvaluator {
   int64_t id_switches_ = 0;
   int64_t fragmentations_ = 0;
   std::map<int, int64_t> frames_per_track_;
+  core::SpooledVector<MotRecord> mot_records_;
   core::Spool csv_;
   std::string csv_row_;  ///< scratch
   int64_t frames_ = 0;
@@ -87,6 +101,7 @@ class DetectionEvaluator {
   std::vector<size_t> gt_index_, pred_index_;
   std::vector<double> cost_;
   std::vector<int> match_;
+  std::vector<int64_t> age_;  ///< per prediction column: its track age in frames
   perception::HungarianWorkspace workspace_;
 };
 

@@ -82,15 +82,17 @@ TEST(Csv, DetectionHeaderAndRowsAgree) {
             "frame,time_s,gt_id,range_m,visible,gt_points,gt_speed_mps,gt_x_m,gt_y_m,gt_yaw_rad,"
             "gt_length_m,gt_width_m,pred_id,pred_x_m,pred_y_m,pred_yaw_rad,pred_length_m,"
             "pred_width_m,pred_speed_mps,iou,yaw_err_deg,speed_err_mps,pred_range_m,gt_vx_mps,"
-            "gt_vy_mps,pred_vx_mps,pred_vy_mps,heading_err_deg,velocity_err_mps\n");
+            "gt_vy_mps,pred_vx_mps,pred_vy_mps,heading_err_deg,velocity_err_mps,pred_age_frames,"
+            "centre_dist_m\n");
   DetectionCsvRow prediction_only;
   prediction_only.frame = 4;
   prediction_only.time_s = 0.2;
   prediction_only.range_m = 12.5;
   prediction_only.pred_id = 7;
+  prediction_only.pred_age_frames = 3;
   std::string row;
   AppendCsvRow(DetectionCsvColumns(), prediction_only, row);
-  EXPECT_EQ(row, "4,0.20,,12.500000000,,,,,,,,,7,,,,,,,,,,,,,,,,\n");
+  EXPECT_EQ(row, "4,0.20,,12.500000000,,,,,,,,,7,,,,,,,,,,,,,,,,,3,\n");
   EXPECT_EQ(Cells(row), Cells(header));
 }
 

@@ -123,5 +123,151 @@ TEST(DetectionEvaluator, IdSwitchesAndFragmentations) {
               1e-12);  // (3 + 1) / 2
 }
 
+// The tracking figures of a row (METRICS.md "CLEAR-MOT", "IDF1", "sAMOTA / AMOTA").
+const nlohmann::ordered_json& Mot(const nlohmann::ordered_json& j, const std::string& id) {
+  return j["by_row"][id]["tracking"];
+}
+double D(const nlohmann::ordered_json& v) { return v.get<double>(); }
+
+TEST(DetectionEvaluatorMot, PerfectTrackerScoresOne) {
+  DetectionEvaluator eval({0.0, 0.0});
+  // Two parked vehicles tracked by 4 and 5 for 20 frames, 0.1 m and 0.2 m off.
+  const std::vector<GroundTruthView> truth = {Truth(1, 10.0, 0.0, 0.0, 80),
+                                              Truth(2, 0.0, 10.0, 0.0, 80)};
+  for (int f = 0; f < 20; ++f) {
+    eval.AddFrame(f, 0.1 * f, truth,
+                  {Prediction(4, 10.1, 0.0, 0.0, 0.0), Prediction(5, 0.0, 10.2, 0.0, 0.0)});
+  }
+  const auto j = eval.ToJson();
+  const auto& t = Mot(j, "r20");
+  EXPECT_EQ(t["score"], "track_age_frames");
+  EXPECT_NEAR(D(t["mota"]), 1.0, 1e-12);
+  EXPECT_NEAR(D(t["motp_m"]), 0.15, 1e-9);  // (0.1 + 0.2) / 2
+  EXPECT_NEAR(D(t["motp_iou"]), D(j["by_row"]["r20"]["miou"]), 1e-12);
+  EXPECT_EQ(t["idsw"], 0);
+  EXPECT_EQ(t["fragmentations"], 0);
+  EXPECT_EQ(t["idtp"], 40);
+  EXPECT_EQ(t["idfp"], 0);
+  EXPECT_EQ(t["idfn"], 0);
+  EXPECT_NEAR(D(t["idf1"]), 1.0, 1e-12);
+  // |G| = 40: target recall k/40 takes the k-th highest score (ages 20, 20, 19, 19, ...); the
+  // kept predictions are all true positives and reach at least that recall: every sMOTA_r = 1.
+  EXPECT_EQ(t["recall_points"], 40);
+  EXPECT_NEAR(D(t["samota"]), 1.0, 1e-12);
+  // MOTA_r = TP_r / 40 with TP_r = 2 ceil(k / 2): AMOTA = 2 (2 + 4 + ... + 40) / 1600 = 0.525.
+  EXPECT_NEAR(D(t["amota"]), 0.525, 1e-12);
+  // A Dyn. row holds no parked vehicle: no figure, and no false-positive-dependent one.
+  EXPECT_TRUE(Mot(j, "dyn_r20")["mota"].is_null());
+  EXPECT_TRUE(Mot(j, "dyn_r20")["motp_m"].is_null());
+}
+
+TEST(DetectionEvaluatorMot, OneIdSwitchInTheMiddle) {
+  DetectionEvaluator eval({0.0, 0.0});
+  // One vehicle moving at 5 m/s, followed by track 4 for frames 0-4 and by track 9 for 5-9.
+  const std::vector<GroundTruthView> truth = {Truth(1, 10.0, 0.0, 5.0, 80)};
+  for (int f = 0; f < 10; ++f)
+    eval.AddFrame(f, 0.1 * f, truth, {Prediction(f < 5 ? 4 : 9, 10.3, 0.0, 0.0, 5.0)});
+  const auto j = eval.ToJson();
+  const auto& t = Mot(j, "r20");
+  // |G| = 10, TP = 10, FN = FP = 0, IDSW = 1: MOTA = 1 - 1/10 = 0.9.
+  EXPECT_EQ(t["idsw"], 1);
+  EXPECT_NEAR(D(t["idsw_per_1000_frames"]), 100.0, 1e-9);  // 1 in 10 frames
+  EXPECT_EQ(t["fragmentations"], 0);
+  EXPECT_NEAR(D(t["mota"]), 0.9, 1e-12);
+  EXPECT_NEAR(D(t["motp_m"]), 0.3, 1e-9);
+  // Ristani: (1, 4) and (1, 9) share 5 frames each; one of them is assigned: IDTP = 5,
+  // IDFN = 10 - 5, IDFP = 10 - 5, IDF1 = 2*5 / (2*5 + 5 + 5) = 0.5.
+  EXPECT_EQ(t["idtp"], 5);
+  EXPECT_EQ(t["idfn"], 5);
+  EXPECT_EQ(t["idfp"], 5);
+  EXPECT_NEAR(D(t["idf1"]), 0.5, 1e-12);
+  // The Dyn. row counts the switch too; it has no false positives, so no MOTA or IDF1.
+  const auto& dyn = Mot(j, "dyn_r20");
+  EXPECT_EQ(dyn["idsw"], 1);
+  EXPECT_NEAR(D(dyn["motp_m"]), 0.3, 1e-9);
+  EXPECT_TRUE(dyn["mota"].is_null());
+  EXPECT_TRUE(dyn["idf1"].is_null());
+  EXPECT_TRUE(dyn["samota"].is_null());
+}
+
+TEST(DetectionEvaluatorMot, MissesAndFalsePositives) {
+  DetectionEvaluator eval({0.0, 0.0});
+  const std::vector<GroundTruthView> truth = {Truth(1, 10.0, 0.0, 0.0, 80),
+                                              Truth(2, 0.0, 12.0, 0.0, 80)};
+  const core::Obstacle a = Prediction(4, 10.2, 0.0, 0.0, 0.0);
+  const core::Obstacle b = Prediction(5, 0.0, 12.4, 0.0, 0.0);
+  const core::Obstacle ghost = Prediction(6, -14.0, 0.0, 0.0, 0.0);
+  const core::Obstacle ghost2 = Prediction(7, 0.0, -8.0, 0.0, 0.0);
+  eval.AddFrame(0, 0.0, truth, {a, b});
+  eval.AddFrame(1, 0.1, truth, {a, ghost});          // 2 missed, a false positive
+  eval.AddFrame(2, 0.2, truth, {a, b});              // 2 found again: a fragmentation
+  eval.AddFrame(3, 0.3, truth, {b, ghost, ghost2});  // 1 missed, two false positives
+  const auto j = eval.ToJson();
+  for (const char* row : {"r20", "r15"}) {
+    const auto& t = Mot(j, row);
+    // |G| = 8, TP = 6, FN = 2, FP = 3, IDSW = 0: MOTA = 1 - (2 + 3 + 0) / 8 = 0.375.
+    EXPECT_EQ(j["by_row"][row]["tp"], 6);
+    EXPECT_EQ(j["by_row"][row]["fp"], 3);
+    EXPECT_EQ(t["fn"], 2);
+    EXPECT_NEAR(D(t["mota"]), 0.375, 1e-12) << row;
+    EXPECT_NEAR(D(t["motp_m"]), (3 * 0.2 + 3 * 0.4) / 6.0, 1e-9);
+    EXPECT_EQ(t["fragmentations"], 1);
+    // IDTP = 3 (1, 4) + 3 (2, 5); track frames = TP + FP = 9: IDFN = 2, IDFP = 3,
+    // IDF1 = 12 / (12 + 3 + 2) = 12/17.
+    EXPECT_EQ(t["idtp"], 6);
+    EXPECT_EQ(t["idfp"], 3);
+    EXPECT_EQ(t["idfn"], 2);
+    EXPECT_NEAR(D(t["idf1"]), 12.0 / 17.0, 1e-12);
+  }
+  EXPECT_NEAR(D(Mot(j, "r20")["fragmentations_per_1000_frames"]), 250.0, 1e-9);
+}
+
+TEST(DetectionEvaluatorMot, ScaledAmotaByHand) {
+  DetectionEvaluator eval({0.0, 0.0});
+  // One vehicle tracked by 4 in all 40 frames (ages 1..40) and a ghost track 8 in the last 20
+  // (ages 1..20). |G| = 40; target recall k/40 takes threshold 41 - k, which keeps k frames of
+  // track 4 (FN = 40 - k = (1 - r) |G|) and max(0, k - 20) frames of the ghost:
+  //   sMOTA_k = 1 - max(0, k - 20) / k,  MOTA_k = (k - max(0, k - 20)) / 40,
+  //   sAMOTA = (20 + 20 (H_40 - H_20)) / 40 = 0.5 + 0.5 * 0.680803... = 0.840401...,
+  //   AMOTA = (1 + ... + 20 + 20 * 20) / 1600 = 610 / 1600 = 0.38125.
+  const std::vector<GroundTruthView> truth = {Truth(1, 10.0, 0.0, 0.0, 80)};
+  for (int f = 0; f < 40; ++f) {
+    core::Obstacles predictions = {Prediction(4, 10.1, 0.0, 0.0, 0.0)};
+    if (f >= 20) predictions.push_back(Prediction(8, -10.0, 5.0, 0.0, 0.0));
+    eval.AddFrame(f, 0.1 * f, truth, predictions);
+  }
+  const auto t = Mot(eval.ToJson(), "r20");
+  double harmonic = 0.0;  // H_40 - H_20
+  for (int k = 21; k <= 40; ++k) harmonic += 1.0 / k;
+  EXPECT_NEAR(harmonic, 0.680803, 1e-6);
+  EXPECT_NEAR(D(t["mota"]), 0.5, 1e-12);  // 1 - 20 FP / 40
+  EXPECT_EQ(t["recall_points"], 40);
+  EXPECT_NEAR(D(t["samota"]), 0.5 + 0.5 * harmonic, 1e-12);
+  EXPECT_NEAR(D(t["samota"]), 0.840401, 1e-6);
+  EXPECT_NEAR(D(t["amota"]), 0.38125, 1e-12);
+}
+
+TEST(DetectionEvaluatorMot, IdentityCountsFramesWithinTheGateNotOnlyMatches) {
+  DetectionEvaluator eval({0.0, 0.0});
+  // Vehicle 1 at x = 10; track 4 on it (0.1 m) in frames 0-2; track 5 1 m off in frames 0-4,
+  // matched only in 3-4 when 4 is gone (a false positive in 0-2, an ID switch at 3).
+  // Ristani counts a pair's frames within the gate: (1,4) 3, (1,5) 5 (matched only: 2), so
+  // the assignment takes (1,5): IDTP = 5, IDFN = 5 - 5 = 0, IDFP = (5 TP + 3 FP) - 5 = 3,
+  // IDF1 = 10 / 13. MOTA = 1 - (0 + 3 + 1) / 5 = 0.2.
+  const std::vector<GroundTruthView> truth = {Truth(1, 10.0, 0.0, 0.0, 80)};
+  for (int f = 0; f < 5; ++f) {
+    core::Obstacles predictions = {Prediction(5, 11.0, 0.0, 0.0, 0.0)};
+    if (f < 3) predictions.push_back(Prediction(4, 10.1, 0.0, 0.0, 0.0));
+    eval.AddFrame(f, 0.1 * f, truth, predictions);
+  }
+  const auto t = Mot(eval.ToJson(), "r20");
+  EXPECT_EQ(t["idsw"], 1);
+  EXPECT_EQ(t["idtp"], 5);
+  EXPECT_EQ(t["idfn"], 0);
+  EXPECT_EQ(t["idfp"], 3);
+  EXPECT_NEAR(D(t["idf1"]), 10.0 / 13.0, 1e-12);
+  EXPECT_NEAR(D(t["mota"]), 0.2, 1e-12);
+}
+
 }  // namespace
 }  // namespace jointsim::sim
