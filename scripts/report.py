@@ -272,6 +272,8 @@ def details_html(runs, labels, skipped, link):
                                        caption="Heading (period 2π, moving vehicles only; deg) "
                                        "and velocity-vector errors (m/s)"))
         parts.append(texts(runs, "detection", 1))
+        parts.append(page.merged_table("mot", group(runs, "mot"), labels,
+                                       caption=tables.TRACKING_CAPTION.rstrip(":")))
         parts.append(range_html(runs))
     links = "".join(f'<li>{page.esc(r["label"])}: <a href="{page.esc(source_md(r, link))}">'
                     "report.md</a></li>" for r in runs)

@@ -161,6 +161,24 @@ def heading(d):
             num(r["velocity_err_std"])) for r in d["rows"]])
 
 
+TRACKING_HEADER = ["range", "MOTA", "MOTP (m)", "MOTP (IoU)", "IDSW", "IDSW / 1000 frames",
+                   "frag.", "frag. / 1000 frames", "IDF1", "sAMOTA", "AMOTA"]
+TRACKING_CAPTION = ("Tracking per row (CLEAR-MOT, IDF1, sAMOTA / AMOTA over recall 1/40 … 1; "
+                    "score: track age in frames; Dyn. rows count no false positives, so no MOTA, "
+                    "IDF1 or sAMOTA):")
+
+
+def mot(d):
+    def cells(t):
+        return [num(t.get("mota"), 3), num(t.get("motp_m"), 3), num(t.get("motp_iou"), 3),
+                integer(t.get("idsw")), num(t.get("idsw_per_1000_frames"), 1),
+                integer(t.get("fragmentations")),
+                num(t.get("fragmentations_per_1000_frames"), 1), num(t.get("idf1"), 3),
+                num(t.get("samota"), 3), num(t.get("amota"), 3)]
+    return Table("mot", TRACKING_HEADER,
+                 [row(r["name"], *cells(r.get("tracking") or {})) for r in d["rows"]])
+
+
 def tracking_text(d):
     tr = d["tracking"]
     return (f"{d['frames']} frames; one Hungarian matching per frame on BEV centre distance "
@@ -207,7 +225,7 @@ def run_tables(m, t, facts):
         sections.append(Section(
             "detection", "## Lidar perception against ground truth (the paper's Table II layout)",
             [table2(d), "Heading (period 2π, moving vehicles only) and velocity-vector errors:",
-             heading(d), tracking_text(d)]))
+             heading(d), tracking_text(d), TRACKING_CAPTION, mot(d)]))
     sections.append(Section("time", "## Time per step (ms)", [table1(t), rtf_text(t)]))
     verdicts = facts["verdicts"]
     sections.append(Section("expect", "## Expectations",

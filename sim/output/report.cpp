@@ -112,6 +112,27 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
        << tr["id_switches"].get<int64_t>() << " ID switches, "
        << tr["fragmentations"].get<int64_t>() << " fragmentations, " << tr["tracks"].get<size_t>()
        << " tracks, mean lifetime " << Num(tr["mean_track_lifetime_frames"], 1) << " frames.\n\n";
+    md << "Tracking per row (CLEAR-MOT, IDF1, sAMOTA / AMOTA over recall 1/40 … 1; score: track "
+          "age in frames; Dyn. rows count no false positives, so no MOTA, IDF1 or sAMOTA):\n\n"
+          "| range | MOTA | MOTP (m) | MOTP (IoU) | IDSW | IDSW / 1000 frames | frag. | "
+          "frag. / 1000 frames | IDF1 | sAMOTA | AMOTA |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& r : m["detection"]["rows"]) {
+      const auto get = [&r](const char* key) {
+        return r.contains("tracking") && r["tracking"].contains(key) ? r["tracking"][key]
+                                                                     : nlohmann::ordered_json();
+      };
+      const auto count = [](const nlohmann::ordered_json& v) {
+        return v.is_number_integer() ? v.dump() : std::string("–");
+      };
+      md << "| " << r["name"].get<std::string>() << " | " << Num(get("mota"), 3) << " | "
+         << Num(get("motp_m"), 3) << " | " << Num(get("motp_iou"), 3) << " | "
+         << count(get("idsw")) << " | " << Num(get("idsw_per_1000_frames"), 1) << " | "
+         << count(get("fragmentations")) << " | " << Num(get("fragmentations_per_1000_frames"), 1)
+         << " | " << Num(get("idf1"), 3) << " | " << Num(get("samota"), 3) << " | "
+         << Num(get("amota"), 3) << " |\n";
+    }
+    md << "\n";
   }
 
   md << "## Time per step (ms)\n\n| stage | mean | p50 | p99 | max |\n|---|---|---|---|---|\n";

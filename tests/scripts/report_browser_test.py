@@ -41,7 +41,7 @@ METRIC_OF = {"recall": ("recall", 3), "precision": ("precision", 3), "mIoU": ("m
              "E_v avg (m/s)": ("speed_err_mean", 2), "E_v std (m/s)": ("speed_err_std", 2)}
 MD_TABLE_KEYS = {"Safety": ["safety"], "Traffic": ["traffic"], "Following distance": ["following"],
                  "Lidar perception against ground truth (the paper's Table II layout)":
-                 ["table2", "heading"], "Time per step (ms)": ["table1"],
+                 ["table2", "heading", "mot"], "Time per step (ms)": ["table1"],
                  "Expectations": ["expect"]}
 WIDTH, HEIGHT = 1280, 2000
 
