@@ -43,7 +43,8 @@ const std::array<Column, 31> kColumns = {{
     {"heading_err_deg", [](const Row& r, std::string& o) { AppendFixed(o, r.heading_err_deg, 9); }},
     {"velocity_err_mps",
      [](const Row& r, std::string& o) { AppendFixed(o, r.velocity_err_mps, 9); }},
-    {"pred_age_frames", [](const Row& r, std::string& o) { AppendInt(o, r.pred_age_frames, true); }},
+    {"pred_age_frames",
+     [](const Row& r, std::string& o) { AppendInt(o, r.pred_age_frames, true); }},
     {"centre_dist_m", [](const Row& r, std::string& o) { AppendFixed(o, r.centre_dist_m, 9); }},
 }};
 

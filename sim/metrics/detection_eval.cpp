@@ -186,8 +186,8 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
       if (r_gt <= specs[k].range_m && (!specs[k].dynamic || g.speed_mps() > kDynamicSpeedMps))
         in_rows |= uint32_t{1} << k;
     }
-    mot_records_.push_back({frames_, 0, g.actor, g.box.centre.x(), g.box.centre.y(), r_gt, 0,
-                            in_rows});
+    mot_records_.push_back(
+        {frames_, 0, g.actor, g.box.centre.x(), g.box.centre.y(), r_gt, 0, in_rows});
   }
   for (int c = 0; c < cols; ++c) {
     const core::Obstacle& p = predictions[pred_index_[static_cast<size_t>(c)]];

@@ -22,7 +22,6 @@ namespace jointsim::sim {
 
 struct DetectionCsvRow;
 
-
 /// A vehicle as the evaluation sees it in one frame (ego frame, at the time of the scan).
 struct GroundTruthView {
   int actor = -1;

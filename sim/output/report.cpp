@@ -126,11 +126,10 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
         return v.is_number_integer() ? v.dump() : std::string("–");
       };
       md << "| " << r["name"].get<std::string>() << " | " << Num(get("mota"), 3) << " | "
-         << Num(get("motp_m"), 3) << " | " << Num(get("motp_iou"), 3) << " | "
-         << count(get("idsw")) << " | " << Num(get("idsw_per_1000_frames"), 1) << " | "
-         << count(get("fragmentations")) << " | " << Num(get("fragmentations_per_1000_frames"), 1)
-         << " | " << Num(get("idf1"), 3) << " | " << Num(get("samota"), 3) << " | "
-         << Num(get("amota"), 3) << " |\n";
+         << Num(get("motp_m"), 3) << " | " << Num(get("motp_iou"), 3) << " | " << count(get("idsw"))
+         << " | " << Num(get("idsw_per_1000_frames"), 1) << " | " << count(get("fragmentations"))
+         << " | " << Num(get("fragmentations_per_1000_frames"), 1) << " | " << Num(get("idf1"), 3)
+         << " | " << Num(get("samota"), 3) << " | " << Num(get("amota"), 3) << " |\n";
     }
     md << "\n";
   }
