@@ -114,9 +114,10 @@ def in_row(t, radius, dynamic):
 def rematch(truth, preds, min_age):
     """The frame's matching redone with the predictions scoring at least min_age."""
     kept = [i for i, p in enumerate(preds) if p[4] >= min_age]
-    cost = [[(lambda d: d if d < GATE else FORBIDDEN)(math.hypot(t[1] - preds[i][1],
-                                                                 t[2] - preds[i][2]))
-             for i in kept] for t in truth]
+    cost = []
+    for t in truth:
+        d = [math.hypot(t[1] - preds[i][1], t[2] - preds[i][2]) for i in kept]
+        cost.append([x if x < GATE else FORBIDDEN for x in d])
     cols = assign(cost, len(truth), len(kept))
     return [kept[c] if c is not None and cost[r][c] < FORBIDDEN else None
             for r, c in enumerate(cols)]
@@ -227,7 +228,12 @@ def tracking(frames, radius, dynamic, miou, n_frames):
 def recompute(path, n_frames=None):
     with open(path, newline="") as f:
         records = list(csv.DictReader(f))
-    frames = frames_of(records)
+    # detections.csv of runs before the tracking figures lacks their columns: skip them.
+    with_tracking = not records or "pred_age_frames" in records[0]
+    if not with_tracking:
+        print("detections.csv has no pred_age_frames column: tracking figures not recomputed",
+              file=sys.stderr)
+    frames = frames_of(records) if with_tracking else []
     table = {}
     for row_id, radius, dynamic in ROWS:
         gt = gt_all = tp = fp = 0
@@ -271,8 +277,9 @@ def recompute(path, n_frames=None):
             "heading_err_deg_mean": hm, "heading_err_deg_std": hs, "heading_tp": len(heading),
             "velocity_err_mean": vm, "velocity_err_std": vs,
         }
-        table[row_id]["tracking"] = tracking(frames, radius, dynamic, table[row_id]["miou"],
-                                             n_frames)
+        if with_tracking:
+            table[row_id]["tracking"] = tracking(frames, radius, dynamic,
+                                                 table[row_id]["miou"], n_frames)
     return table
 
 
