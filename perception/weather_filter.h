@@ -9,7 +9,8 @@
 //   (3) isolated: fewer than min_neighbours other points within the dynamic radius
 //       max(min_radius_m, radius_multiplier x r x azimuth_step_rad) -- DROR, the dynamic
 //       radius outlier removal of Charron, Phillips and Waslander (CRV 2018), whose radius
-//       grows with range as the beams' spacing does.
+//       grows with range as the beams' spacing does -- or, with require_bright_neighbour,
+//       among dim neighbours only (dense fog's echoes form clumps that pass DROR).
 // Why DROR and intensity together (as LIOR, Park et al., IEEE Access 2020, does for snow): a
 // radius test alone cannot tell a sparse far object from clutter, which DROR's range-scaled
 // radius solves, and an intensity test alone would delete the dim grazing faces of black cars
@@ -27,14 +28,21 @@ namespace jointsim::perception {
 
 struct WeatherFilterConfig {
   bool enabled = true;
-  double max_range_m = 15.0;  ///< horizontal, from the sensor; farther points are kept
+  /// Horizontal, from the sensor; farther points are kept. 7 m holds the false returns: fog
+  /// echoes peak at the receiver's overlap range (3 m) and lie within 4 m beyond it with
+  /// probability 0.9985 (Gamma(2) x 0.45 m), and a drop must be this near to fill enough of
+  /// the beam (a detectable drop at 7 m is 7 mm across: none in Marshall-Palmer rain).
+  double max_range_m = 7.0;
   /// Candidates are dimmer than this; 1.5 / 255: the HDL-64E's 8-bit values 0 and 1.
   double max_intensity = 1.5 / 255.0;
   double radius_multiplier = 3.0;  ///< DROR's beta_d (Charron et al. use 3)
   double min_radius_m = 0.04;      ///< DROR's minimum search radius
   int min_neighbours = 3;          ///< DROR's k_min: fewer other points within the radius
-  /// ... or none of them brighter than max_intensity: dense fog's echoes neighbour each other.
-  bool require_bright_neighbour = false;
+  /// ... or none of them brighter than max_intensity: dense fog's echoes neighbour each other,
+  /// and the clumps DROR alone leaves became tracks (a 5-minute town01 drive in V = 100 m fog:
+  /// one such clump held the ego for 24 s). Costs real dim points within max_range_m in heavy
+  /// rain (asphalt reads 0-1 there), which ground removal would drop anyway.
+  bool require_bright_neighbour = true;
   double azimuth_step_rad = 0.00603;                        ///< set from lidar.columns
   Eigen::Vector2d sensor_xy_ego = Eigen::Vector2d::Zero();  ///< set from the lidar mount
 };

@@ -19,6 +19,14 @@ void AddPatch(float x, float y, float intensity, core::PointCloud* cloud) {
   }
 }
 
+// DROR and the intensity gate alone (the bright-neighbour rule off), out to 15 m.
+WeatherFilterConfig DrorOnly() {
+  WeatherFilterConfig config;
+  config.require_bright_neighbour = false;
+  config.max_range_m = 15.0;
+  return config;
+}
+
 TEST(WeatherFilter, RemovesOnlyNearDimIsolatedPoints) {
   core::PointCloud cloud;
   cloud.push_back({3.0f, 0.0f, 1.5f, kDim});     // 0: isolated, dim, near: removed
@@ -26,7 +34,7 @@ TEST(WeatherFilter, RemovesOnlyNearDimIsolatedPoints) {
   cloud.push_back({3.0f, 2.0f, 1.5f, kBright});  // 2: isolated but bright: kept
   cloud.push_back({20.0f, 0.0f, 1.5f, kDim});    // 3: isolated, dim, beyond 15 m: kept
   AddPatch(6.0f, 1.0f, kDim, &cloud);            // 4..28: dim but dense (a black car): kept
-  const WeatherFilterConfig config;
+  const WeatherFilterConfig config = DrorOnly();
   WeatherFilterWorkspace ws;
   core::PointCloud out;
   std::vector<int32_t> removed;
@@ -41,7 +49,7 @@ TEST(WeatherFilter, RadiusGrowsWithRange) {
   // A row of four dim points 0.15 m apart, with k_min = 1. At 4 m the radius is
   // max(0.04, 3 x 4 x 0.00603) = 0.072 m < 0.15 m: every point is isolated. At 12 m it is
   // 3 x 12 x 0.00603 = 0.217 m > 0.15 m: every point has a neighbour.
-  WeatherFilterConfig config;
+  WeatherFilterConfig config = DrorOnly();
   config.min_neighbours = 1;
   for (const float range : {4.0f, 12.0f}) {
     core::PointCloud cloud;
@@ -54,14 +62,18 @@ TEST(WeatherFilter, RadiusGrowsWithRange) {
   }
 }
 
-TEST(WeatherFilter, BrightNeighbourOptionRemovesDenseDimClumps) {
+TEST(WeatherFilter, BrightNeighbourRuleRemovesDenseDimClumps) {
   // A dense clump of dim points (fog echoes that happen to neighbour each other) survives
-  // DROR; with require_bright_neighbour it goes, unless a bright point lies within the radius.
+  // DROR; with require_bright_neighbour (the default) it goes, unless a bright point lies
+  // within the radius; beyond max_range_m (7 m) nothing is tested.
   core::PointCloud cloud;
   AddPatch(4.0f, 0.0f, kDim, &cloud);              // 0..24: dim only
   AddPatch(4.0f, 2.0f, kDim, &cloud);              // 25..49: dim ...
   cloud.push_back({4.0f, 2.04f, 1.02f, kBright});  // 50: ... with a bright point among them
-  WeatherFilterConfig config;
+  AddPatch(8.0f, 0.0f, kDim, &cloud);              // 51..75: dim only, beyond 7 m: kept
+  WeatherFilterConfig config = DrorOnly();
+  config.max_range_m = WeatherFilterConfig{}.max_range_m;
+  EXPECT_TRUE(WeatherFilterConfig{}.require_bright_neighbour);
   WeatherFilterWorkspace ws;
   core::PointCloud out;
   std::vector<int32_t> removed;
