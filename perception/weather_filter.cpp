@@ -1,6 +1,7 @@
 #include "perception/weather_filter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "perception/parallel.h"
@@ -26,7 +27,8 @@ struct Grid {
 };
 
 double HorizontalRange(const core::CloudPoint& p, const Eigen::Vector2d& sensor) {
-  return std::hypot(p.x_m - sensor.x(), p.y_m - sensor.y());
+  const double dx = p.x_m - sensor.x(), dy = p.y_m - sensor.y();
+  return std::sqrt(dx * dx + dy * dy);  // not std::hypot: a third of the filter's time
 }
 
 double Radius(double range_m, const WeatherFilterConfig& c) {
@@ -67,10 +69,12 @@ Grid BuildGrid(const core::PointCloud& in, const WeatherFilterConfig& c,
   for (size_t k = 1; k <= cells; ++k) ws.cell_start[k] += ws.cell_start[k - 1];
   ws.cell_points.resize(static_cast<size_t>(ws.cell_start[cells]));
   ws.cursor.assign(ws.cell_start.begin(), ws.cell_start.end() - 1);
+  if (c.require_bright_neighbour) ws.cell_bright.assign(cells, 0);
   for (size_t i = 0; i < in.size(); ++i) {
     if (ws.cell_of[i] < 0) continue;
-    ws.cell_points[static_cast<size_t>(ws.cursor[static_cast<size_t>(ws.cell_of[i])]++)] =
-        static_cast<int32_t>(i);
+    const auto cell = static_cast<size_t>(ws.cell_of[i]);
+    ws.cell_points[static_cast<size_t>(ws.cursor[cell]++)] = static_cast<int32_t>(i);
+    if (c.require_bright_neighbour && in[i].intensity >= c.max_intensity) ws.cell_bright[cell] = 1;
   }
   return g;
 }
@@ -83,24 +87,38 @@ bool HasNeighbours(const core::PointCloud& in, size_t i, const Grid& g,
   const double r2 = r * r;
   const int cell = ws.cell_of[i];
   const int ix = cell % g.nx, iy = (cell / g.nx) % g.ny, iz = cell / (g.nx * g.ny);
+  // The (up to) 27 cells around the point's: the radius is below a cell.
+  std::array<int64_t, 27> around;
+  size_t n = 0;
+  bool bright_around = false;
+  for (int dz = -1; dz <= 1; ++dz) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (iz + dz < 0 || iz + dz >= g.nz || iy + dy < 0 || iy + dy >= g.ny || ix + dx < 0 ||
+            ix + dx >= g.nx) {
+          continue;
+        }
+        const auto k = static_cast<size_t>(((iz + dz) * g.ny + iy + dy) * g.nx + ix + dx);
+        around[n++] = static_cast<int64_t>(k);
+        bright_around = bright_around || (c.require_bright_neighbour && ws.cell_bright[k]);
+      }
+    }
+  }
+  // No bright point in any of them: none within the radius either.
+  if (c.require_bright_neighbour && !bright_around) return false;
   int found = 0;
   bool bright = !c.require_bright_neighbour;
-  for (int dz = -1; dz <= 1; ++dz) {
-    if (iz + dz < 0 || iz + dz >= g.nz) continue;
-    for (int dy = -1; dy <= 1; ++dy) {
-      if (iy + dy < 0 || iy + dy >= g.ny) continue;
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (ix + dx < 0 || ix + dx >= g.nx) continue;
-        const auto k = static_cast<size_t>(((iz + dz) * g.ny + iy + dy) * g.nx + ix + dx);
-        for (int32_t j = ws.cell_start[k]; j < ws.cell_start[k + 1]; ++j) {
-          const auto q = static_cast<size_t>(ws.cell_points[static_cast<size_t>(j)]);
-          if (q == i) continue;
-          const double ddx = in[q].x_m - p.x_m, ddy = in[q].y_m - p.y_m, ddz = in[q].z_m - p.z_m;
-          if (ddx * ddx + ddy * ddy + ddz * ddz > r2) continue;
-          bright = bright || in[q].intensity >= c.max_intensity;
-          if (++found >= c.min_neighbours && bright) return true;
-        }
-      }
+  for (size_t a = 0; a < n; ++a) {
+    const auto k = static_cast<size_t>(around[a]);
+    // Enough neighbours already: only a bright one can still change the answer.
+    if (c.require_bright_neighbour && found >= c.min_neighbours && !ws.cell_bright[k]) continue;
+    for (int32_t j = ws.cell_start[k]; j < ws.cell_start[k + 1]; ++j) {
+      const auto q = static_cast<size_t>(ws.cell_points[static_cast<size_t>(j)]);
+      if (q == i) continue;
+      const double ddx = in[q].x_m - p.x_m, ddy = in[q].y_m - p.y_m, ddz = in[q].z_m - p.z_m;
+      if (ddx * ddx + ddy * ddy + ddz * ddz > r2) continue;
+      bright = bright || in[q].intensity >= c.max_intensity;
+      if (++found >= c.min_neighbours && bright) return true;
     }
   }
   return false;
