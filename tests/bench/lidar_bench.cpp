@@ -277,16 +277,19 @@ void BM_LidarWeather(benchmark::State& state) {
 BENCHMARK(BM_LidarWeather)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Issue 14's cost bar: one revolution with all three effects (the spin over a motion-blurred
-// scene, materials, fog V = 100 m with rain 25 mm/h and their false returns; Arg 1) against
-// today's idealised sensor (a frozen revolution, CARLA's intensity, clear air; Arg 0).
-// `vs_today`: their thread CPU time ratio, scans interleaved in the same run (1 thread).
+// scene, materials, fog V = 100 m with rain 25 mm/h and their false returns; Arg 1), or the
+// spin and materials in clear air (the defaults; Arg 2), against today's idealised sensor (a
+// frozen revolution, CARLA's intensity, clear air; Arg 0). `vs_today`: their thread CPU time
+// ratio, scans interleaved in the same run (1 thread).
 void BM_LidarRealism(benchmark::State& state) {
   auto& town = Town01();
   LidarConfig today, realism;
   today.motion_distortion = false;
   today.materials.enabled = false;
-  realism.weather.fog_visibility_m = 100.0;
-  realism.weather.rain_mm_per_h = 25.0;
+  if (state.range(0) == 1) {
+    realism.weather.fog_visibility_m = 100.0;
+    realism.weather.rain_mm_per_h = 25.0;
+  }
   Lidar lidar_today(today, 1), lidar_realism(realism, 1);
   const core::Pose2 T_end = town.T_world_ego();
   const EgoSweep sweep{StateBefore(town.world->vehicles()[0], 0.05).T_world_vehicle, T_end, 0.05};
@@ -316,7 +319,7 @@ void BM_LidarRealism(benchmark::State& state) {
   }
   state.counters["vs_today"] = realism_s / today_s;
 }
-BENCHMARK(BM_LidarRealism)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LidarRealism)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_BareIntersect16Revolution(benchmark::State& state) {
   auto& town = Town01();
