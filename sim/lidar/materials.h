@@ -1,7 +1,7 @@
 #pragma once
 // Surface reflectivity at the lidar's wavelength (905 nm) per surface class: one table
 // (ReflectivityTable, `lidar.materials.reflectivity`), with its defaults' sources in
-// return_model_config.h and in the README ("Lidar weather and materials"). The return model
+// return_model_config.h and in the README ("Sensor realism"). The return model
 // (return_model.h) turns a reflectivity into received power and the reported intensity.
 
 #include <cstdint>

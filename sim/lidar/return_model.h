@@ -1,6 +1,6 @@
 #pragma once
 // The lidar's return model: what a ray's echo looks like after the weather and the surface
-// (README, "Lidar weather and materials"). Received power, normalised so that a Lambertian
+// (README, "Sensor realism"). Received power, normalised so that a Lambertian
 // target of reflectivity rho at normal incidence and range r in clear air gives rho / r^2:
 //   P = rho cos(theta) / r^2 * exp(-2 alpha r)                    (two-way Beer-Lambert)
 //   alpha = 3.912 / V (fog, Koschmieder) + 0.01 R^0.6 (rain, Goodin et al. 2019)
