@@ -54,7 +54,7 @@ struct WeatherFilterWorkspace {
   std::vector<int32_t> cell_points;
   std::vector<int32_t> cursor;
   std::vector<uint8_t> cell_bright;  ///< per cell: 1 when a point in it is bright
-  std::vector<uint8_t> outlier;  ///< per input point: 1 when removed
+  std::vector<uint8_t> outlier;      ///< per input point: 1 when removed
 };
 
 /// Returns how many points it removed, with their input indices in `removed`. When that is
