@@ -88,7 +88,7 @@ bool HasNeighbours(const core::PointCloud& in, size_t i, const Grid& g,
   const int cell = ws.cell_of[i];
   const int ix = cell % g.nx, iy = (cell / g.nx) % g.ny, iz = cell / (g.nx * g.ny);
   // The (up to) 27 cells around the point's: the radius is below a cell.
-  std::array<int64_t, 27> around;
+  std::array<size_t, 27> around;
   size_t n = 0;
   bool bright_around = false;
   for (int dz = -1; dz <= 1; ++dz) {
@@ -99,7 +99,7 @@ bool HasNeighbours(const core::PointCloud& in, size_t i, const Grid& g,
           continue;
         }
         const auto k = static_cast<size_t>(((iz + dz) * g.ny + iy + dy) * g.nx + ix + dx);
-        around[n++] = static_cast<int64_t>(k);
+        around[n++] = k;
         bright_around = bright_around || (c.require_bright_neighbour && ws.cell_bright[k]);
       }
     }
@@ -109,7 +109,7 @@ bool HasNeighbours(const core::PointCloud& in, size_t i, const Grid& g,
   int found = 0;
   bool bright = !c.require_bright_neighbour;
   for (size_t a = 0; a < n; ++a) {
-    const auto k = static_cast<size_t>(around[a]);
+    const size_t k = around[a];
     // Enough neighbours already: only a bright one can still change the answer.
     if (c.require_bright_neighbour && found >= c.min_neighbours && !ws.cell_bright[k]) continue;
     for (int32_t j = ws.cell_start[k]; j < ws.cell_start[k + 1]; ++j) {

@@ -166,8 +166,7 @@ def weather_figure(conditions, path):
     import matplotlib.pyplot as plt
 
     def pick(predicate):
-        chosen = [(dict(v), m) for v, m in conditions if predicate(dict(v))]
-        return chosen
+        return [(dict(v), m) for v, m in conditions if predicate(dict(v))]
 
     spin_on = lambda v: not is_off(v, SPIN) and not is_off(v, DESKEW)
     filtered = lambda v: not is_off(v, FILTER)
@@ -237,18 +236,14 @@ def main():
     parser.add_argument("--figures", metavar="DIR", help="write the figure here")
     args = parser.parse_args()
     axes, runs = load_runs(args.out)
-    conditions = group(axes, runs)
-    if args.study == "weather":
-        named = [(condition_name(zip(axes, v)), m) for v, m in conditions]
-        print_tables(named, "condition")
-    else:
-        named = [(f"{condition_name(zip(axes, v))}, speed factor {dict(zip(axes, v))[SPEED]}", m)
-                 for v, m in conditions]
-        print_tables(named, "condition")
+    keyed = [(tuple(zip(axes, v)), m) for v, m in group(axes, runs)]
+    weather = args.study == "weather"
+    named = [(condition_name(k) if weather
+              else f"{condition_name(k)}, speed factor {dict(k)[SPEED]}", m) for k, m in keyed]
+    print_tables(named, "condition")
     if args.figures:
         os.makedirs(args.figures, exist_ok=True)
-        keyed = [(tuple(zip(axes, v)), m) for v, m in conditions]
-        if args.study == "weather":
+        if weather:
             weather_figure(keyed, os.path.join(args.figures, "weather_recall_miou.png"))
         else:
             speed_figure(keyed, os.path.join(args.figures, "speed_yaw_miou.png"))

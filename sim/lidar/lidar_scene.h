@@ -71,7 +71,6 @@ class LidarScene {
 
   size_t vehicle_count() const { return vehicle_count_; }
   bool motion_blur() const { return motion_blur_; }
-  const ReflectivityTable& reflectivity() const { return reflectivity_; }
   size_t static_triangle_count() const { return static_triangle_count_; }
 
   // For the scan (sim/lidar):

@@ -92,6 +92,10 @@ DetectionEvaluator::DetectionEvaluator(const Eigen::Vector2d& lidar_xy_ego)
   csv_.Append(CsvHeader(DetectionCsvColumns()));
 }
 
+bool DetectionRowSpec::HoldsTruth(double range_m_gt, double speed_mps) const {
+  return range_m_gt <= range_m && (!dynamic || speed_mps > kDynamicSpeedMps);
+}
+
 void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
                                   const std::vector<GroundTruthView>& truth,
                                   const core::Obstacles& predictions) {
@@ -144,7 +148,7 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
     const bool moving = g.speed_mps() > kDynamicSpeedMps;
     if (p) AddPairErrors(g, *p, moving, range(p->box), age_[static_cast<size_t>(col)], csv_row);
     for (size_t k = 0; k < specs.size(); ++k) {
-      if (r_gt > specs[k].range_m || (specs[k].dynamic && !moving)) continue;
+      if (!specs[k].HoldsTruth(r_gt, g.speed_mps())) continue;
       RowStats& s = rows_[k];
       ++s.gt_all;
       if (g.points == 0) continue;
@@ -183,8 +187,7 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
     const double r_gt = range(g.box);
     uint32_t in_rows = 0;
     for (size_t k = 0; k < specs.size(); ++k) {
-      if (r_gt <= specs[k].range_m && (!specs[k].dynamic || g.speed_mps() > kDynamicSpeedMps))
-        in_rows |= uint32_t{1} << k;
+      if (specs[k].HoldsTruth(r_gt, g.speed_mps())) in_rows |= uint32_t{1} << k;
     }
     mot_records_.push_back(
         {frames_, 0, g.actor, g.box.centre.x(), g.box.centre.y(), r_gt, 0, in_rows});

@@ -38,6 +38,8 @@ struct DetectionRowSpec {
   std::string name;  ///< as the paper's table writes it
   double range_m = 20.0;
   bool dynamic = false;  ///< only ground truth faster than 0.5 m/s
+  /// Whether a ground-truth vehicle at this range and speed is in the row's set G.
+  bool HoldsTruth(double range_m_gt, double speed_mps) const;
 };
 const std::vector<DetectionRowSpec>& DetectionRows();
 

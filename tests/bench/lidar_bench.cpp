@@ -159,40 +159,48 @@ LidarScene& Town01Blurred() {
   return *scene;
 }
 
-// One revolution with the spin (Arg 1: motion_distortion, the ego driving the last tick along
-// its velocity, instances moving) or without it (Arg 0: today's sensor). With the spin, the
-// cost relative to the idealised sensor is timed interleaved in the same run, in thread CPU
-// time: `vs_off`, the on/off time ratio (1 thread).
-void BM_LidarRevolutionMotion(benchmark::State& state) {
+// One revolution of `spinning` (the ego driving the last tick along its velocity over the
+// motion-blurred town) when `on`, else of `frozen` (the whole revolution at the tick's end over
+// the static town); with `on`, the cost ratio spinning / frozen, timed interleaved in the same
+// run in thread CPU time, as the counter `ratio_name` (1 thread).
+void TimeSpinningAgainstFrozen(benchmark::State& state, const LidarConfig& spinning,
+                               const LidarConfig& frozen, bool on, const char* ratio_name) {
   auto& town = Town01();
-  const bool on = state.range(0) != 0;
-  LidarConfig config_on, config_off;
-  config_off.motion_distortion = false;
-  Lidar lidar_on(config_on, 1), lidar_off(config_off, 1);
+  Lidar lidar_on(spinning, 1), lidar_off(frozen, 1);
   const core::Pose2 T_end = town.T_world_ego();
   const EgoSweep sweep{StateBefore(town.world->vehicles()[0], 0.05).T_world_vehicle, T_end, 0.05};
+  const LidarScene& blurred = Town01Blurred();
   std::vector<LidarPoint> points;
   LidarScanStats stats;
   int64_t tick = 0;
   for (auto _ : state) {
-    stats = on ? lidar_on.Scan(Town01Blurred(), sweep, tick++, 1, &points)
+    stats = on ? lidar_on.Scan(blurred, sweep, tick++, 1, &points)
                : lidar_off.Scan(*town.scene, T_end, tick++, 1, &points);
     benchmark::DoNotOptimize(points.data());
   }
   state.SetItemsProcessed(state.iterations() * stats.rays);
   state.counters["points"] = static_cast<double>(stats.points);
+  state.counters["weather_points"] = static_cast<double>(stats.weather);
   if (!on) return;
   double on_s = 0.0, off_s = 0.0;
   for (int k = 0; k < 30; ++k) {
     const double t0 = ThreadSeconds();
-    lidar_on.Scan(Town01Blurred(), sweep, k, 1, &points);
+    lidar_on.Scan(blurred, sweep, k, 1, &points);
     const double t1 = ThreadSeconds();
     lidar_off.Scan(*town.scene, T_end, k, 1, &points);
     const double t2 = ThreadSeconds();
     on_s += t1 - t0;
     off_s += t2 - t1;
   }
-  state.counters["vs_off"] = on_s / off_s;
+  state.counters[ratio_name] = on_s / off_s;
+}
+
+// One revolution with the spin (Arg 1: motion_distortion, instances moving) or without it
+// (Arg 0: today's sensor); `vs_off`, the on/off time ratio.
+void BM_LidarRevolutionMotion(benchmark::State& state) {
+  LidarConfig config_on, config_off;
+  config_off.motion_distortion = false;
+  TimeSpinningAgainstFrozen(state, config_on, config_off, state.range(0) != 0, "vs_off");
 }
 BENCHMARK(BM_LidarRevolutionMotion)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -279,10 +287,8 @@ BENCHMARK(BM_LidarWeather)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRe
 // Issue 14's cost bar: one revolution with all three effects (the spin over a motion-blurred
 // scene, materials, fog V = 100 m with rain 25 mm/h and their false returns; Arg 1), or the
 // spin and materials in clear air (the defaults; Arg 2), against today's idealised sensor (a
-// frozen revolution, CARLA's intensity, clear air; Arg 0). `vs_today`: their thread CPU time
-// ratio, scans interleaved in the same run (1 thread).
+// frozen revolution, CARLA's intensity, clear air; Arg 0). `vs_today`: their time ratio.
 void BM_LidarRealism(benchmark::State& state) {
-  auto& town = Town01();
   LidarConfig today, realism;
   today.motion_distortion = false;
   today.materials.enabled = false;
@@ -290,34 +296,7 @@ void BM_LidarRealism(benchmark::State& state) {
     realism.weather.fog_visibility_m = 100.0;
     realism.weather.rain_mm_per_h = 25.0;
   }
-  Lidar lidar_today(today, 1), lidar_realism(realism, 1);
-  const core::Pose2 T_end = town.T_world_ego();
-  const EgoSweep sweep{StateBefore(town.world->vehicles()[0], 0.05).T_world_vehicle, T_end, 0.05};
-  const LidarScene& blurred = Town01Blurred();
-  std::vector<LidarPoint> points;
-  const bool on = state.range(0) != 0;
-  LidarScanStats stats;
-  int64_t tick = 0;
-  for (auto _ : state) {
-    stats = on ? lidar_realism.Scan(blurred, sweep, tick++, 1, &points)
-               : lidar_today.Scan(*town.scene, T_end, tick++, 1, &points);
-    benchmark::DoNotOptimize(points.data());
-  }
-  state.SetItemsProcessed(state.iterations() * stats.rays);
-  state.counters["points"] = static_cast<double>(stats.points);
-  state.counters["weather_points"] = static_cast<double>(stats.weather);
-  if (!on) return;
-  double today_s = 0.0, realism_s = 0.0;
-  for (int k = 0; k < 30; ++k) {
-    const double t0 = ThreadSeconds();
-    lidar_today.Scan(*town.scene, T_end, k, 1, &points);
-    const double t1 = ThreadSeconds();
-    lidar_realism.Scan(blurred, sweep, k, 1, &points);
-    const double t2 = ThreadSeconds();
-    today_s += t1 - t0;
-    realism_s += t2 - t1;
-  }
-  state.counters["vs_today"] = realism_s / today_s;
+  TimeSpinningAgainstFrozen(state, realism, today, state.range(0) != 0, "vs_today");
 }
 BENCHMARK(BM_LidarRealism)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
