@@ -9,8 +9,9 @@ namespace jointsim::perception {
 
 namespace {
 
-constexpr size_t kCellChunk = 4096;   ///< grid cells per parallel task (never the thread count)
-constexpr size_t kPointChunk = 2048;  ///< points per parallel task
+constexpr size_t kCellChunk = 4096;     ///< grid cells per parallel task (never the thread count)
+constexpr size_t kPointChunk = 2048;    ///< points per parallel task
+constexpr size_t kOccupiedChunk = 256;  ///< non-empty cells per parallel task
 
 // Grid DBSCAN (Gunawan 2013, "A faster algorithm for DBSCAN", in 3-D): cells of side
 // eps / sqrt(3) (eps / sqrt(2) in bird's-eye view), so any two points of a cell are neighbours.
@@ -151,6 +152,54 @@ void ForNeighbourCells(const Grid& grid, const DbscanWorkspace& ws, int ix, int 
   }
 }
 
+void CellCoords(const Grid& grid, int32_t c, int* ix, int* iy, int* iz) {
+  *ix = c % grid.nx;
+  *iy = (c / grid.nx) % grid.ny;
+  *iz = c / (grid.nx * grid.ny);
+}
+
+// The non-empty cells in ascending order and, for each, its non-empty neighbour cells (itself
+// included) in the fixed order of ws.offsets. The passes below walk these lists: most of a
+// sparse cloud's neighbour cells are empty, and each list is found once, not once per point.
+// Found in parallel over fixed chunks of cells, concatenated in cell order.
+void ListNeighbours(const Grid& grid, DbscanWorkspace& ws) {
+  ws.occupied.clear();
+  const size_t cells = ws.cell_start.size() - 1;
+  for (size_t c = 0; c < cells; ++c) {
+    if (ws.cell_start[c] != ws.cell_start[c + 1]) ws.occupied.push_back(static_cast<int32_t>(c));
+  }
+  const size_t m = ws.occupied.size();
+  ws.occupied_of_sorted.resize(ws.cell_points.size());
+  ws.neighbour_start.assign(m + 1, 0);
+  CollectInOrder(m, kOccupiedChunk, ws.neighbour_parts, ws.neighbours,
+                 [&](size_t begin, size_t end, std::vector<int32_t>& part) {
+                   for (size_t o = begin; o < end; ++o) {
+                     const auto c = static_cast<size_t>(ws.occupied[o]);
+                     std::fill(ws.occupied_of_sorted.begin() + ws.cell_start[c],
+                               ws.occupied_of_sorted.begin() + ws.cell_start[c + 1],
+                               static_cast<int32_t>(o));
+                     const size_t before = part.size();
+                     int ix, iy, iz;
+                     CellCoords(grid, ws.occupied[o], &ix, &iy, &iz);
+                     ForNeighbourCells(grid, ws, ix, iy, iz, [&](size_t c2) {
+                       part.push_back(static_cast<int32_t>(c2));
+                       return false;
+                     });
+                     ws.neighbour_start[o + 1] = static_cast<int32_t>(part.size() - before);
+                   }
+                 });
+  for (size_t o = 0; o < m; ++o) ws.neighbour_start[o + 1] += ws.neighbour_start[o];
+}
+
+// Calls visit(c2) for the non-empty neighbour cells of the o-th non-empty cell (itself
+// included), in the order of ws.offsets; stops when visit returns true.
+template <typename Visit>
+void ForListedNeighbours(const DbscanWorkspace& ws, size_t o, Visit&& visit) {
+  for (int32_t n = ws.neighbour_start[o]; n < ws.neighbour_start[o + 1]; ++n) {
+    if (visit(static_cast<size_t>(ws.neighbours[static_cast<size_t>(n)]))) return;
+  }
+}
+
 float Distance2(const DbscanWorkspace& ws, int32_t a, int32_t b) {
   const auto i = static_cast<size_t>(a), j = static_cast<size_t>(b);
   const float dx = ws.xs[i] - ws.xs[j], dy = ws.ys[i] - ws.ys[j], dz = ws.zs[i] - ws.zs[j];
@@ -170,29 +219,24 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
   const int32_t min_points = config.min_points;
   const auto n = static_cast<int32_t>(points.size());
   const auto cells = static_cast<int32_t>(ws.cell_start.size() - 1);
-  const auto cell_coords = [&grid](int32_t c, int* ix, int* iy, int* iz) {
-    *ix = c % grid.nx;
-    *iy = (c / grid.nx) % grid.ny;
-    *iz = c / (grid.nx * grid.ny);
-  };
+  ListNeighbours(grid, ws);
+  const size_t occupied = ws.occupied.size();
 
   // 1. Core points (indexed by sorted position): a full cell of a clique grid makes them all.
-  //    Cells are independent: in parallel, over fixed chunks of cells.
+  //    Cells are independent: in parallel, over fixed chunks of the non-empty cells.
   ws.is_core.assign(static_cast<size_t>(n), 0);
-  ForEachChunk(static_cast<size_t>(cells), kCellChunk, [&](size_t, size_t first, size_t last) {
-    for (auto c = static_cast<int32_t>(first); c < static_cast<int32_t>(last); ++c) {
-      const int32_t begin = ws.cell_start[static_cast<size_t>(c)];
-      const int32_t end = ws.cell_start[static_cast<size_t>(c) + 1];
-      if (begin == end) continue;
+  ForEachChunk(occupied, kOccupiedChunk, [&](size_t, size_t first, size_t last) {
+    for (size_t o = first; o < last; ++o) {
+      const auto c = static_cast<size_t>(ws.occupied[o]);
+      const int32_t begin = ws.cell_start[c];
+      const int32_t end = ws.cell_start[c + 1];
       if (grid.dense_cells_are_cliques && end - begin >= min_points) {
         std::fill(ws.is_core.begin() + begin, ws.is_core.begin() + end, 1);
         continue;
       }
-      int ix, iy, iz;
-      cell_coords(c, &ix, &iy, &iz);
       for (int32_t k = begin; k < end; ++k) {
         int32_t count = 0;
-        ForNeighbourCells(grid, ws, ix, iy, iz, [&](size_t c2) {
+        ForListedNeighbours(ws, o, [&](size_t c2) {
           for (int32_t j = ws.cell_start[c2]; j < ws.cell_start[c2 + 1]; ++j) {
             if (Distance2(ws, k, j) <= eps2 && ++count >= min_points) return true;
           }
@@ -208,7 +252,7 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
   ws.parent.resize(static_cast<size_t>(n));
   for (int32_t k = 0; k < n; ++k) ws.parent[static_cast<size_t>(k)] = k;
   ws.first_core.assign(static_cast<size_t>(cells), -1);
-  for (int32_t c = 0; c < cells; ++c) {
+  for (const int32_t c : ws.occupied) {
     for (int32_t k = ws.cell_start[static_cast<size_t>(c)];
          k < ws.cell_start[static_cast<size_t>(c) + 1]; ++k) {
       if (!ws.is_core[static_cast<size_t>(k)]) continue;
@@ -248,11 +292,10 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
       }
     }
   };
-  for (int32_t c = 0; c < cells; ++c) {
+  for (size_t o = 0; o < occupied; ++o) {
+    const int32_t c = ws.occupied[o];
     if (ws.first_core[static_cast<size_t>(c)] < 0) continue;
-    int ix, iy, iz;
-    cell_coords(c, &ix, &iy, &iz);
-    ForNeighbourCells(grid, ws, ix, iy, iz, [&](size_t c2) {
+    ForListedNeighbours(ws, o, [&](size_t c2) {
       if (static_cast<int32_t>(c2) >= c && ws.first_core[c2] >= 0) join_cells(c, c2);
       return false;  // each pair of cells once (from the lower index)
     });
@@ -277,18 +320,17 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
     for (auto i = static_cast<int32_t>(first); i < static_cast<int32_t>(last); ++i) {
       const int32_t k = ws.sorted_of_point[static_cast<size_t>(i)];
       if (ws.is_core[static_cast<size_t>(k)]) continue;
-      int ix, iy, iz;
-      cell_coords(ws.cell_of_point[static_cast<size_t>(i)], &ix, &iy, &iz);
-      ForNeighbourCells(grid, ws, ix, iy, iz, [&](size_t c2) {
-        for (int32_t j = ws.cell_start[c2]; j < ws.cell_start[c2 + 1]; ++j) {
-          if (ws.is_core[static_cast<size_t>(j)] && Distance2(ws, k, j) <= eps2) {
-            clusters.labels[static_cast<size_t>(i)] =
-                root_label[static_cast<size_t>(ws.parent[static_cast<size_t>(j)])];
-            return true;
-          }
-        }
-        return false;
-      });
+      ForListedNeighbours(
+          ws, static_cast<size_t>(ws.occupied_of_sorted[static_cast<size_t>(k)]), [&](size_t c2) {
+            for (int32_t j = ws.cell_start[c2]; j < ws.cell_start[c2 + 1]; ++j) {
+              if (ws.is_core[static_cast<size_t>(j)] && Distance2(ws, k, j) <= eps2) {
+                clusters.labels[static_cast<size_t>(i)] =
+                    root_label[static_cast<size_t>(ws.parent[static_cast<size_t>(j)])];
+                return true;
+              }
+            }
+            return false;
+          });
     }
   });
 

@@ -43,9 +43,14 @@ struct DbscanWorkspace {
   std::vector<int32_t> sorted_of_point;     ///< position in cell order of each original point
   std::vector<float> xs, ys, zs;            ///< coordinates in cell order (contiguous scans)
   std::vector<std::array<int, 3>> offsets;  ///< neighbour cells that can hold points within eps
-  std::vector<char> is_core;                ///< by position in cell order
-  std::vector<int32_t> parent;              ///< union-find over positions in cell order
-  std::vector<int32_t> first_core;          ///< per cell: its first core point, or -1
+  std::vector<int32_t> occupied;            ///< the non-empty cells, ascending
+  std::vector<int32_t> occupied_of_sorted;  ///< by position in cell order: index in occupied
+  std::vector<int32_t> neighbour_start;     ///< per occupied cell: its list in neighbours
+  std::vector<int32_t> neighbours;          ///< non-empty neighbour cells, in offsets' order
+  std::vector<std::vector<int32_t>> neighbour_parts;
+  std::vector<char> is_core;        ///< by position in cell order
+  std::vector<int32_t> parent;      ///< union-find over positions in cell order
+  std::vector<int32_t> first_core;  ///< per cell: its first core point, or -1
   std::vector<int32_t> sorted_labels;
   std::vector<int32_t> queue;
   std::vector<int32_t> cluster_count;

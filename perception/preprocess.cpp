@@ -76,38 +76,55 @@ void VoxelDownsample(const Points3f& in_ego, const VoxelConfig& config, VoxelWor
   workspace.sums.clear();
   workspace.counts.clear();
   if (in_ego.empty()) return;
-  // Table size: a power of two at least twice the point count (load factor <= 0.5).
-  size_t capacity = 1024;
-  while (capacity < 2 * in_ego.size()) capacity *= 2;
-  workspace.keys.assign(capacity, kEmptyKey);
-  workspace.slots.resize(capacity);
+  const size_t n = in_ego.size();
+  // Table size: a power of two at least twice the point count (load factor <= 0.5). It only
+  // grows, and stays empty between calls: the entries a call fills are cleared at its end.
+  size_t capacity = std::max<size_t>(workspace.table.size(), 1024);
+  while (capacity < 2 * n) capacity *= 2;
+  if (capacity != workspace.table.size()) workspace.table.assign(capacity, {kEmptyKey, 0});
+  auto& table = workspace.table;
   const uint64_t mask = capacity - 1;
   const double inv_size = 1.0 / config.voxel_size_m;
 
-  // The lidar's points arrive column by column, so a point often falls into the voxel of the
-  // one before: that voxel is remembered and the table not probed.
-  uint64_t last_key = kEmptyKey;
-  size_t last_slot = 0;
-  for (const Eigen::Vector3f& p : in_ego) {
+  // 1. Every point's key and home entry, so that the probes below can prefetch ahead.
+  workspace.point_keys.resize(n);
+  workspace.point_home.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f& p = in_ego[i];
     const uint64_t key = PackVoxel(static_cast<int64_t>(std::floor(p.x() * inv_size)),
                                    static_cast<int64_t>(std::floor(p.y() * inv_size)),
                                    static_cast<int64_t>(std::floor(p.z() * inv_size)));
+    workspace.point_keys[i] = key;
+    workspace.point_home[i] = static_cast<uint32_t>(HashKey(key) & mask);
+  }
+
+  // 2. Sums in input order. The lidar's points arrive column by column, so a point often falls
+  //    into the voxel of the one before: that voxel is remembered and the table not probed.
+  constexpr size_t kPrefetchAhead = 12;
+  workspace.used.clear();
+  uint64_t last_key = kEmptyKey;
+  size_t last_slot = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (i + kPrefetchAhead < n)
+      __builtin_prefetch(&table[workspace.point_home[i + kPrefetchAhead]]);
+    const uint64_t key = workspace.point_keys[i];
     if (key != last_key) {
-      uint64_t h = HashKey(key) & mask;
-      while (workspace.keys[h] != kEmptyKey && workspace.keys[h] != key) h = (h + 1) & mask;
-      if (workspace.keys[h] == kEmptyKey) {
-        workspace.keys[h] = key;
-        workspace.slots[h] = static_cast<int32_t>(workspace.sums.size());
+      uint64_t h = workspace.point_home[i];
+      while (table[h].key != kEmptyKey && table[h].key != key) h = (h + 1) & mask;
+      if (table[h].key == kEmptyKey) {
+        table[h] = {key, static_cast<int32_t>(workspace.sums.size())};
+        workspace.used.push_back(static_cast<uint32_t>(h));
         workspace.sums.push_back(Eigen::Vector3d::Zero());
         workspace.counts.push_back(0);
       }
       last_key = key;
-      last_slot = static_cast<size_t>(workspace.slots[h]);
+      last_slot = static_cast<size_t>(table[h].slot);
     }
-    const size_t slot = last_slot;
-    workspace.sums[slot] += p.cast<double>();
-    ++workspace.counts[slot];
+    workspace.sums[last_slot] += in_ego[i].cast<double>();
+    ++workspace.counts[last_slot];
   }
+  for (const uint32_t h : workspace.used) table[h].key = kEmptyKey;
+
   out_ego.reserve(workspace.sums.size());
   for (size_t i = 0; i < workspace.sums.size(); ++i) {
     out_ego.push_back((workspace.sums[i] / workspace.counts[i]).cast<float>());

@@ -40,17 +40,24 @@ void CropRegionOfInterest(const core::PointCloud& cloud_ego, const RoiConfig& co
 /// Buffers of the voxel filter, kept by the caller between frames so that a warmed-up filter
 /// does not allocate.
 struct VoxelWorkspace {
-  std::vector<uint64_t> keys;  ///< open-addressing table: packed voxel key, or empty
-  std::vector<int32_t> slots;  ///< output index of each table entry
+  struct Entry {
+    uint64_t key;  ///< packed voxel key, or empty
+    int32_t slot;  ///< output index of the voxel
+  };
+  std::vector<Entry> table;          ///< open addressing; empty between calls
+  std::vector<uint64_t> point_keys;  ///< per input point: its voxel's packed key
+  std::vector<uint32_t> point_home;  ///< per input point: its key's home entry in the table
+  std::vector<uint32_t> used;        ///< table entries filled by this call (cleared after it)
   std::vector<Eigen::Vector3d> sums;
   std::vector<int32_t> counts;
 };
 
 /// Voxel down-sampling: one point per occupied voxel, the mean of its points (summed in input
 /// order). Voxels are emitted in the order their first point arrives, so the result never
-/// depends on the hash. Serial: a partitioned parallel version (hash partitions filled on
-/// separate threads) was slower on 2 threads than this on one — the table probes are bound by
-/// memory, not by arithmetic.
+/// depends on the hash or the table's size. Serial: a partitioned parallel version (hash
+/// partitions filled on separate threads) was slower on 2 threads than this on one — the table
+/// probes are bound by memory, not by arithmetic, so the keys are computed first and each
+/// point's table entry is prefetched a few points ahead of its probe.
 void VoxelDownsample(const Points3f& in_ego, const VoxelConfig& config, VoxelWorkspace& workspace,
                      Points3f& out_ego);
 
