@@ -9,8 +9,7 @@ namespace jointsim::perception {
 
 namespace {
 
-constexpr size_t kCellChunk = 4096;     ///< grid cells per parallel task (never the thread count)
-constexpr size_t kPointChunk = 2048;    ///< points per parallel task
+constexpr size_t kPointChunk = 2048;    ///< points per parallel task (never the thread count)
 constexpr size_t kOccupiedChunk = 256;  ///< non-empty cells per parallel task
 
 // Grid DBSCAN (Gunawan 2013, "A faster algorithm for DBSCAN", in 3-D): cells of side

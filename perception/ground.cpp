@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "core/pose2.h"
@@ -21,8 +22,8 @@ constexpr size_t kHypothesisChunk = 4;  ///< RANSAC hypotheses per parallel task
 
 // Least-squares plane through the candidates within distance_m of plane: the centroid and the
 // eigenvector of the smallest eigenvalue of their scatter matrix. The band is found in
-// parallel, the sums run serially in input order (the six distinct entries of the symmetric
-// outer product: the same additions as the full matrix, in the same order).
+// parallel, the sums run serially in input order, in registers (the six distinct entries of the
+// symmetric outer product: the same additions as the full matrix, in the same order).
 bool RefinePlane(const Points3f& points, double distance_m, GroundWorkspace& ws,
                  GroundPlane& plane) {
   const std::vector<int32_t>& candidates = ws.candidates;
@@ -37,13 +38,24 @@ bool RefinePlane(const Points3f& points, double distance_m, GroundWorkspace& ws,
       });
   const auto count = static_cast<int>(ws.in_band.size());
   if (count < 3) return false;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  double sx = 0.0, sy = 0.0, sz = 0.0;
+  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;
   for (const int32_t i : ws.in_band) {
-    const Eigen::Vector3d q = points[static_cast<size_t>(i)].cast<double>();
-    sum += q;
-    outer += q * q.transpose();
+    const Eigen::Vector3f& p = points[static_cast<size_t>(i)];
+    const double x = p.x(), y = p.y(), z = p.z();
+    sx += x;
+    sy += y;
+    sz += z;
+    xx += x * x;
+    xy += x * y;
+    xz += x * z;
+    yy += y * y;
+    yz += y * z;
+    zz += z * z;
   }
+  const Eigen::Vector3d sum(sx, sy, sz);
+  Eigen::Matrix3d outer;
+  outer << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   const Eigen::Vector3d centroid = sum / count;
   const Eigen::Matrix3d scatter = outer / count - centroid * centroid.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
@@ -55,10 +67,14 @@ bool RefinePlane(const Points3f& points, double distance_m, GroundWorkspace& ws,
 }
 
 // Hypothesis `it`: the plane through three candidates drawn by the frame's generator, scored on
-// the sample (score -1 when the sample is degenerate or the plane too steep).
+// the sample (score -1 when the sample is degenerate or the plane too steep). Scoring stops,
+// with score -1, once the hypothesis can no longer reach `best`, the best score completed so
+// far by any hypothesis: it cannot be the winner then, because a strictly better one exists.
+// The winners (every hypothesis with the highest score) always complete, so the chosen plane
+// does not depend on which hypotheses other threads had finished.
 GroundWorkspace::Hypothesis Hypothesise(const Points3f& points, const GroundConfig& config,
                                         const core::CounterRng& rng, int it, double min_normal_z,
-                                        const GroundWorkspace& ws) {
+                                        const GroundWorkspace& ws, const std::atomic<int>& best) {
   GroundWorkspace::Hypothesis h;
   const std::vector<int32_t>& candidates = ws.candidates;
   const auto n = static_cast<uint32_t>(candidates.size());
@@ -75,10 +91,16 @@ GroundWorkspace::Hypothesis Hypothesise(const Points3f& points, const GroundConf
   if (normal.z() < min_normal_z) return h;  // the plane-normal limit
   h.normal = normal;
   h.offset_m = -normal.dot(a);
+  constexpr size_t kCheckEvery = 128;
+  const size_t sample = ws.score_points.size();
   int score = 0;
-  for (const int32_t i : ws.score_sample) {
-    const double d = normal.dot(points[static_cast<size_t>(i)].cast<double>()) + h.offset_m;
+  for (size_t k = 0; k < sample; ++k) {
+    const double d = normal.dot(ws.score_points[k].cast<double>()) + h.offset_m;
     score += std::abs(d) <= config.inlier_distance_m ? 1 : 0;
+    if (k % kCheckEvery == kCheckEvery - 1 &&
+        score + static_cast<int>(sample - 1 - k) < best.load(std::memory_order_relaxed)) {
+      return h;  // beaten
+    }
   }
   h.score = score;
   return h;
@@ -104,15 +126,25 @@ GroundPlane FitGroundPlane(const Points3f& points_ego, const GroundConfig& confi
   const size_t stride =
       std::max<size_t>(1, candidates.size() / static_cast<size_t>(config.score_sample_size));
   for (size_t k = 0; k < candidates.size(); k += stride) sample.push_back(candidates[k]);
+  workspace.score_points.resize(sample.size());
+  for (size_t k = 0; k < sample.size(); ++k)
+    workspace.score_points[k] = points_ego[static_cast<size_t>(sample[k])];
 
   const core::CounterRng rng(config.seed, core::RandomPurpose::kPerception, frame_index);
   const double min_normal_z = std::cos(config.max_normal_tilt_deg * core::kPi / 180.0);
   const auto iterations = static_cast<size_t>(std::max(config.max_iterations, 0));
   workspace.hypotheses.resize(iterations);
+  std::atomic<int> best_completed{-1};
   ForEachChunk(iterations, kHypothesisChunk, [&](size_t, size_t begin, size_t end) {
-    for (size_t it = begin; it < end; ++it)
-      workspace.hypotheses[it] =
-          Hypothesise(points_ego, config, rng, static_cast<int>(it), min_normal_z, workspace);
+    for (size_t it = begin; it < end; ++it) {
+      const GroundWorkspace::Hypothesis h = Hypothesise(
+          points_ego, config, rng, static_cast<int>(it), min_normal_z, workspace, best_completed);
+      workspace.hypotheses[it] = h;
+      int known = best_completed.load(std::memory_order_relaxed);
+      while (h.score > known &&
+             !best_completed.compare_exchange_weak(known, h.score, std::memory_order_relaxed)) {
+      }
+    }
   });
   int best_score = -1;
   for (const GroundWorkspace::Hypothesis& h : workspace.hypotheses) {

@@ -40,12 +40,13 @@ struct GroundPlane {
 struct GroundWorkspace {
   std::vector<int32_t> candidates;
   std::vector<int32_t> score_sample;
+  std::vector<Eigen::Vector3f> score_points;  ///< the score sample's points, contiguous
   std::vector<int32_t> in_band;  ///< candidates within a refinement band
   std::vector<std::vector<int32_t>> parts;
   struct Hypothesis {
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
     double offset_m = 0.0;
-    int score = -1;  ///< -1: degenerate sample or too steep
+    int score = -1;  ///< -1: degenerate sample, too steep, or beaten (scoring stopped early)
   };
   std::vector<Hypothesis> hypotheses;
   std::vector<int32_t> chunk_inliers;
