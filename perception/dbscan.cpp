@@ -66,6 +66,7 @@ void SortIntoCells(const Points3f& points, const DbscanConfig& config, const Gri
   const size_t cells =
       static_cast<size_t>(grid.nx) * static_cast<size_t>(grid.ny) * static_cast<size_t>(grid.nz);
   ws.cell_start.assign(cells + 1, 0);
+  ws.occupancy.assign((cells + 63) / 64, 0);
   ws.cell_of_point.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f& p = points[i];
@@ -73,6 +74,7 @@ void SortIntoCells(const Points3f& points, const DbscanConfig& config, const Gri
                              config.use_z ? grid.Cell(p.z(), grid.z0, grid.nz) : 0);
     ws.cell_of_point[i] = c;
     ++ws.cell_start[static_cast<size_t>(c) + 1];
+    ws.occupancy[static_cast<size_t>(c) >> 6] |= uint64_t{1} << (c & 63);
   }
   for (size_t c = 0; c < cells; ++c) ws.cell_start[c + 1] += ws.cell_start[c];
   ws.cell_points.resize(n);
@@ -97,13 +99,17 @@ void NeighbourOffsets(const DbscanConfig& config, double cell, DbscanWorkspace& 
   const int reach = static_cast<int>(std::ceil(config.eps_m / cell));
   const int reach_z = config.use_z ? reach : 0;
   const double limit2 = config.eps_m * config.eps_m * (1.0 + 1e-3);
-  ws.offsets.clear();
+  ws.offset_rows.clear();
   for (int dz = -reach_z; dz <= reach_z; ++dz) {
     for (int dy = -reach; dy <= reach; ++dy) {
       for (int dx = -reach; dx <= reach; ++dx) {
         const auto gap = [cell](int d) { return std::max(std::abs(d) - 1, 0) * cell; };
         if (gap(dx) * gap(dx) + gap(dy) * gap(dy) + gap(dz) * gap(dz) <= limit2) {
-          ws.offsets.push_back({dx, dy, dz});
+          // The kept dx of a (dz, dy) form a symmetric run (the gap grows with |dx|).
+          if (ws.offset_rows.empty() || ws.offset_rows.back()[0] != dz ||
+              ws.offset_rows.back()[1] != dy) {
+            ws.offset_rows.push_back({dz, dy, -dx});
+          }
         }
       }
     }
@@ -138,16 +144,20 @@ void Union(std::vector<int32_t>& parent, int32_t a, int32_t b) {
 }
 
 // Calls visit(c2) for every non-empty neighbour cell c2 of cell (ix, iy, iz), the cell itself
-// included, in the fixed order of ws.offsets; stops when visit returns true.
+// included, in a fixed order: by dz, then dy, then dx (so by ascending cell index). The
+// offsets come in rows along x, each read from the occupancy bitmap, one bit per cell.
 template <typename Visit>
 void ForNeighbourCells(const Grid& grid, const DbscanWorkspace& ws, int ix, int iy, int iz,
                        Visit&& visit) {
-  for (const auto& o : ws.offsets) {
-    const int x = ix + o[0], y = iy + o[1], z = iz + o[2];
-    if (x < 0 || y < 0 || z < 0 || x >= grid.nx || y >= grid.ny || z >= grid.nz) continue;
-    const auto c = static_cast<size_t>(grid.Index(x, y, z));
-    if (ws.cell_start[c] == ws.cell_start[c + 1]) continue;
-    if (visit(c)) return;
+  for (const auto& row : ws.offset_rows) {  // {dz, dy, reach in x}
+    const int y = iy + row[1], z = iz + row[0];
+    if (y < 0 || z < 0 || y >= grid.ny || z >= grid.nz) continue;
+    const size_t row_cell = static_cast<size_t>(z * grid.ny + y) * static_cast<size_t>(grid.nx);
+    const int x_end = std::min(grid.nx - 1, ix + row[2]);
+    for (int x = std::max(0, ix - row[2]); x <= x_end; ++x) {
+      const size_t c = row_cell + static_cast<size_t>(x);
+      if (ws.occupancy[c >> 6] >> (c & 63) & 1) visit(c);
+    }
   }
 }
 
@@ -158,40 +168,39 @@ void CellCoords(const Grid& grid, int32_t c, int* ix, int* iy, int* iz) {
 }
 
 // The non-empty cells in ascending order and, for each, its non-empty neighbour cells (itself
-// included) in the fixed order of ws.offsets. The passes below walk these lists: most of a
+// included) in ascending order. The passes below walk these lists: most of a
 // sparse cloud's neighbour cells are empty, and each list is found once, not once per point.
 // Found in parallel over fixed chunks of cells, concatenated in cell order.
 void ListNeighbours(const Grid& grid, DbscanWorkspace& ws) {
   ws.occupied.clear();
-  const size_t cells = ws.cell_start.size() - 1;
-  for (size_t c = 0; c < cells; ++c) {
-    if (ws.cell_start[c] != ws.cell_start[c + 1]) ws.occupied.push_back(static_cast<int32_t>(c));
+  for (size_t w = 0; w < ws.occupancy.size(); ++w) {
+    for (uint64_t bits = ws.occupancy[w]; bits != 0; bits &= bits - 1)
+      ws.occupied.push_back(
+          static_cast<int32_t>(64 * w + static_cast<size_t>(__builtin_ctzll(bits))));
   }
   const size_t m = ws.occupied.size();
   ws.occupied_of_sorted.resize(ws.cell_points.size());
   ws.neighbour_start.assign(m + 1, 0);
-  CollectInOrder(m, kOccupiedChunk, ws.neighbour_parts, ws.neighbours,
-                 [&](size_t begin, size_t end, std::vector<int32_t>& part) {
-                   for (size_t o = begin; o < end; ++o) {
-                     const auto c = static_cast<size_t>(ws.occupied[o]);
-                     std::fill(ws.occupied_of_sorted.begin() + ws.cell_start[c],
-                               ws.occupied_of_sorted.begin() + ws.cell_start[c + 1],
-                               static_cast<int32_t>(o));
-                     const size_t before = part.size();
-                     int ix, iy, iz;
-                     CellCoords(grid, ws.occupied[o], &ix, &iy, &iz);
-                     ForNeighbourCells(grid, ws, ix, iy, iz, [&](size_t c2) {
-                       part.push_back(static_cast<int32_t>(c2));
-                       return false;
-                     });
-                     ws.neighbour_start[o + 1] = static_cast<int32_t>(part.size() - before);
-                   }
-                 });
+  CollectInOrder(
+      m, kOccupiedChunk, ws.neighbour_parts, ws.neighbours,
+      [&](size_t begin, size_t end, std::vector<int32_t>& part) {
+        for (size_t o = begin; o < end; ++o) {
+          const auto c = static_cast<size_t>(ws.occupied[o]);
+          std::fill(ws.occupied_of_sorted.begin() + ws.cell_start[c],
+                    ws.occupied_of_sorted.begin() + ws.cell_start[c + 1], static_cast<int32_t>(o));
+          const size_t before = part.size();
+          int ix, iy, iz;
+          CellCoords(grid, ws.occupied[o], &ix, &iy, &iz);
+          ForNeighbourCells(grid, ws, ix, iy, iz,
+                            [&](size_t c2) { part.push_back(static_cast<int32_t>(c2)); });
+          ws.neighbour_start[o + 1] = static_cast<int32_t>(part.size() - before);
+        }
+      });
   for (size_t o = 0; o < m; ++o) ws.neighbour_start[o + 1] += ws.neighbour_start[o];
 }
 
 // Calls visit(c2) for the non-empty neighbour cells of the o-th non-empty cell (itself
-// included), in the order of ws.offsets; stops when visit returns true.
+// included), in ascending order; stops when visit returns true.
 template <typename Visit>
 void ForListedNeighbours(const DbscanWorkspace& ws, size_t o, Visit&& visit) {
   for (int32_t n = ws.neighbour_start[o]; n < ws.neighbour_start[o + 1]; ++n) {

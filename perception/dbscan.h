@@ -39,14 +39,16 @@ struct Clusters {
 struct DbscanWorkspace {
   std::vector<int32_t> cell_of_point;
   std::vector<int32_t> cell_start;
-  std::vector<int32_t> cell_points;         ///< original index of each point in cell order
-  std::vector<int32_t> sorted_of_point;     ///< position in cell order of each original point
-  std::vector<float> xs, ys, zs;            ///< coordinates in cell order (contiguous scans)
-  std::vector<std::array<int, 3>> offsets;  ///< neighbour cells that can hold points within eps
-  std::vector<int32_t> occupied;            ///< the non-empty cells, ascending
-  std::vector<int32_t> occupied_of_sorted;  ///< by position in cell order: index in occupied
-  std::vector<int32_t> neighbour_start;     ///< per occupied cell: its list in neighbours
-  std::vector<int32_t> neighbours;          ///< non-empty neighbour cells, in offsets' order
+  std::vector<int32_t> cell_points;             ///< original index of each point in cell order
+  std::vector<int32_t> sorted_of_point;         ///< position in cell order of each original point
+  std::vector<float> xs, ys, zs;                ///< coordinates in cell order (contiguous scans)
+  std::vector<std::array<int, 3>> offset_rows;  ///< cells that can hold points within eps, as
+                                                ///< runs along x: dz, dy, reach in x
+  std::vector<uint64_t> occupancy;              ///< one bit per cell: it holds a point
+  std::vector<int32_t> occupied;                ///< the non-empty cells, ascending
+  std::vector<int32_t> occupied_of_sorted;      ///< by position in cell order: index in occupied
+  std::vector<int32_t> neighbour_start;         ///< per occupied cell: its list in neighbours
+  std::vector<int32_t> neighbours;              ///< non-empty neighbour cells, ascending
   std::vector<std::vector<int32_t>> neighbour_parts;
   std::vector<char> is_core;        ///< by position in cell order
   std::vector<int32_t> parent;      ///< union-find over positions in cell order

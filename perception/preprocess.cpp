@@ -61,6 +61,13 @@ uint64_t PackVoxel(int64_t ix, int64_t iy, int64_t iz) {
          ((static_cast<uint64_t>(iz + kOffset) & kMask) << 42);
 }
 
+// floor(v) as an integer, inline (std::floor is a library call without SSE4.1); exact for the
+// finite values of a region of interest.
+int64_t FloorToInt(double v) {
+  const auto i = static_cast<int64_t>(v);  // truncates towards zero
+  return v < static_cast<double>(i) ? i - 1 : i;
+}
+
 uint64_t HashKey(uint64_t key) {
   key ^= key >> 33;
   key *= 0xff51afd7ed558ccdULL;
@@ -86,17 +93,23 @@ void VoxelDownsample(const Points3f& in_ego, const VoxelConfig& config, VoxelWor
   const uint64_t mask = capacity - 1;
   const double inv_size = 1.0 / config.voxel_size_m;
 
-  // 1. Every point's key and home entry, so that the probes below can prefetch ahead.
+  // 1. Every point's key and home entry, so that the probes below can prefetch ahead. The home
+  //    keeps 4 x 4 voxel columns together (16 adjacent entries, 4 cache lines): the points of
+  //    neighbouring lidar columns fall into neighbouring voxels, so their probes mostly hit the
+  //    cache; the blocks themselves are spread by the hash. In parallel over fixed chunks.
   workspace.point_keys.resize(n);
   workspace.point_home.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3f& p = in_ego[i];
-    const uint64_t key = PackVoxel(static_cast<int64_t>(std::floor(p.x() * inv_size)),
-                                   static_cast<int64_t>(std::floor(p.y() * inv_size)),
-                                   static_cast<int64_t>(std::floor(p.z() * inv_size)));
-    workspace.point_keys[i] = key;
-    workspace.point_home[i] = static_cast<uint32_t>(HashKey(key) & mask);
-  }
+  ForEachChunk(n, kChunk, [&](size_t, size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3f& p = in_ego[i];
+      const int64_t ix = FloorToInt(p.x() * inv_size), iy = FloorToInt(p.y() * inv_size),
+                    iz = FloorToInt(p.z() * inv_size);
+      workspace.point_keys[i] = PackVoxel(ix, iy, iz);
+      const uint64_t block = HashKey(PackVoxel(ix >> 2, iy >> 2, iz));
+      workspace.point_home[i] = static_cast<uint32_t>(
+          ((block << 4) | static_cast<uint64_t>((ix & 3) << 2 | (iy & 3))) & mask);
+    }
+  });
 
   // 2. Sums in input order. The lidar's points arrive column by column, so a point often falls
   //    into the voxel of the one before: that voxel is remembered and the table not probed.
@@ -125,10 +138,12 @@ void VoxelDownsample(const Points3f& in_ego, const VoxelConfig& config, VoxelWor
   }
   for (const uint32_t h : workspace.used) table[h].key = kEmptyKey;
 
-  out_ego.reserve(workspace.sums.size());
-  for (size_t i = 0; i < workspace.sums.size(); ++i) {
-    out_ego.push_back((workspace.sums[i] / workspace.counts[i]).cast<float>());
-  }
+  // 3. The means, in parallel over fixed chunks of voxels.
+  out_ego.resize(workspace.sums.size());
+  ForEachChunk(out_ego.size(), kChunk, [&](size_t, size_t begin, size_t end) {
+    for (size_t v = begin; v < end; ++v)
+      out_ego[v] = (workspace.sums[v] / workspace.counts[v]).cast<float>();
+  });
 }
 
 }  // namespace jointsim::perception

@@ -54,10 +54,12 @@ struct VoxelWorkspace {
 
 /// Voxel down-sampling: one point per occupied voxel, the mean of its points (summed in input
 /// order). Voxels are emitted in the order their first point arrives, so the result never
-/// depends on the hash or the table's size. Serial: a partitioned parallel version (hash
-/// partitions filled on separate threads) was slower on 2 threads than this on one — the table
-/// probes are bound by memory, not by arithmetic, so the keys are computed first and each
-/// point's table entry is prefetched a few points ahead of its probe.
+/// depends on the hash or the table's size. The keys and the means are found in parallel over
+/// fixed chunks (the caller's TBB arena); the sums run serially, in input order. A partitioned
+/// parallel version of the sums (hash partitions filled on separate threads) was slower on 2
+/// threads than this on one: the table probes are bound by memory, not by arithmetic. So each
+/// point's table entry is prefetched a few points ahead of its probe, and the table keeps
+/// neighbouring voxels in neighbouring entries.
 void VoxelDownsample(const Points3f& in_ego, const VoxelConfig& config, VoxelWorkspace& workspace,
                      Points3f& out_ego);
 

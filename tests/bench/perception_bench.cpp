@@ -10,6 +10,7 @@
 // the realistic sensor's clouds against the pipeline before them on the idealised sensor's.
 
 #include <benchmark/benchmark.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <array>
@@ -215,6 +216,86 @@ BENCHMARK(BM_PerceptionRealism)
     ->Arg(1)
     ->Iterations(200)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// One stage of the pipeline alone, on its inputs from the town01 clouds (each computed once,
+// as the pipeline would, before timing): Arg 0 the voxel filter (on the region of interest),
+// 1 ground fit and removal (on the voxels), 2 DBSCAN (on the non-ground points), 3 the region
+// of interest (on the de-skewed cloud), 4 the ego's de-skew, 5 the weather filter (on the cloud
+// as fired). One thread; for comparing a stage's implementations without the rest's noise.
+void BM_PerceptionStageTown01(benchmark::State& state) {
+  struct Inputs {
+    std::vector<core::PointCloud> deskewed;
+    std::vector<Points3f> roi, voxels, non_ground;
+  };
+  static const Inputs inputs = [] {
+    const Frames& frames = Town01LidarFrames();
+    const PipelineConfig config;
+    Inputs in;
+    VoxelWorkspace voxel_ws;
+    GroundWorkspace ground_ws;
+    for (size_t k = 0; k < frames.clouds.size(); ++k) {
+      core::PointCloud deskewed;
+      DeskewCloud(frames.clouds[k], frames.speeds_mps[k], frames.yaw_rates_radps[k], deskewed);
+      Points3f roi, voxels, non_ground;
+      CropRegionOfInterest(deskewed, config.roi, roi);
+      VoxelDownsample(roi, config.voxel, voxel_ws, voxels);
+      const GroundPlane plane = FitGroundPlane(voxels, config.ground, k, ground_ws);
+      RemoveGround(voxels, plane, config.ground, non_ground);
+      in.deskewed.push_back(std::move(deskewed));
+      in.roi.push_back(std::move(roi));
+      in.voxels.push_back(std::move(voxels));
+      in.non_ground.push_back(std::move(non_ground));
+    }
+    return in;
+  }();
+  const Frames& frames = Town01LidarFrames();
+  const PipelineConfig config;
+  tbb::task_arena arena(1);
+  VoxelWorkspace voxel_ws;
+  GroundWorkspace ground_ws;
+  DbscanWorkspace dbscan_ws;
+  WeatherFilterWorkspace weather_ws;
+  Clusters clusters;
+  Points3f points;
+  std::vector<Points3f> parts;
+  core::PointCloud cloud;
+  std::vector<int32_t> removed;
+  size_t k = 0;
+  for (auto _ : state) {
+    const size_t i = k++ % frames.clouds.size();
+    arena.execute([&] {
+      switch (state.range(0)) {
+        case 0:
+          VoxelDownsample(inputs.roi[i], config.voxel, voxel_ws, points);
+          break;
+        case 1: {
+          const GroundPlane plane = FitGroundPlane(inputs.voxels[i], config.ground, i, ground_ws);
+          RemoveGround(inputs.voxels[i], plane, config.ground, points, parts);
+          break;
+        }
+        case 2:
+          Dbscan(inputs.non_ground[i], config.dbscan, dbscan_ws, clusters);
+          break;
+        case 3:
+          CropRegionOfInterest(inputs.deskewed[i], config.roi, points, parts);
+          break;
+        case 4:
+          DeskewCloud(frames.clouds[i], frames.speeds_mps[i], frames.yaw_rates_radps[i], cloud);
+          break;
+        default:
+          removed.clear();
+          FilterWeather(frames.clouds[i], config.weather_filter, weather_ws, cloud, removed);
+      }
+    });
+    benchmark::DoNotOptimize(points.data());
+    benchmark::DoNotOptimize(cloud.data());
+  }
+}
+BENCHMARK(BM_PerceptionStageTown01)
+    ->DenseRange(0, 5)
+    ->Iterations(1000)
+    ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 
 // Perception time against points in view (scripts/bench's curve): the town01 clouds thinned to
