@@ -282,7 +282,8 @@ void Lidar::RecordHits(const LidarScene& scene, const Frame& frame, const Hits& 
       semantic = label.actor_id < 0 ? scene.static_semantic(packet.hit.geomID[i]) : label.semantic;
       cos_incidence = CosIncidence(scene, label, packet, i);
     }
-    float intensity = cos_incidence * std::exp(-attenuation * t);
+    // CARLA's intensity (the return model's replaces it when radiometric).
+    float intensity = radiometric ? 0.0f : cos_incidence * std::exp(-attenuation * t);
     float noise_scale = 1.0f;
     int32_t actor_id = label.actor_id;
     if (radiometric) {  // materials and weather: return_model.h

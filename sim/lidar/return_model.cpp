@@ -138,6 +138,7 @@ ReturnModel::ReturnModel(const WeatherConfig& weather, const MaterialsConfig& ma
     drop_count_.push_back(drop_count_.back() +
                           0.5 * drop_step_m_ * (per_m(r) + per_m(r + drop_step_m_)));
   }
+  drop_probability_end_ = 1.0 - std::exp(-drop_count_.back());
 }
 
 double ReturnModel::ExpectedDrops(double range_m) const {
@@ -165,9 +166,13 @@ ReturnModel::Echo ReturnModel::DropEcho(double limit_m, const core::CounterRng& 
   const double expected = ExpectedDrops(limit_m);
   if (expected <= 0.0) return {};
   // The first drop along the ray: P(before R) = 1 - exp(-N(R)); one draw gives both whether
-  // there is one before the limit and where.
+  // there is one before the limit and where. Most rays have none, which needs no exponential:
+  // 1 - exp(-N) <= N (computed within an ulp of 1), and past the table N is its last entry.
   const double u = Draw(rng, ray, kDrop);
-  if (u >= 1.0 - std::exp(-expected)) return {};
+  if (u >= expected + 1e-15) return {};
+  const double probability =
+      expected == drop_count_.back() ? drop_probability_end_ : 1.0 - std::exp(-expected);
+  if (u >= probability) return {};
   const double target = -std::log1p(-u);
   const auto it = std::lower_bound(drop_count_.begin(), drop_count_.end(), target);
   const auto k = static_cast<size_t>(std::max<std::ptrdiff_t>(1, it - drop_count_.begin()));

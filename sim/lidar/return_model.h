@@ -97,7 +97,8 @@ class ReturnModel {
   double fog_mean_power_ = 0.0, fog_probability_ = 0.0;
   double drop_slope_per_mm_ = 0.0;
   double drop_step_m_ = 0.05;
-  std::vector<double> drop_count_;  ///< cumulative expected drops at min_range + k * step
+  std::vector<double> drop_count_;     ///< cumulative expected drops at min_range + k * step
+  double drop_probability_end_ = 0.0;  ///< 1 - exp(-drop_count_.back()): rays past the table
 };
 
 }  // namespace jointsim::sim
