@@ -1,5 +1,6 @@
 #include "perception/deskew.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -47,17 +48,33 @@ void DeskewCloud(const core::PointCloud& in, double ego_speed_mps, double ego_ya
 void DeskewTrackedObjects(const std::vector<TrackMotion>& tracks, const ObjectDeskewConfig& config,
                           core::PointCloud& cloud) {
   if (tracks.empty()) return;
-  // A bounding circle per track first: most points are far from every moving car.
+  // A bounding circle per track first: most points are far from every moving car. Before it,
+  // the box that circle sweeps over the cloud's ages (its centre back along the velocity, to
+  // the oldest point's age), and the box around all of them: a point outside a box cannot pass
+  // the circle's test (a millimetre's margin), so the test is skipped.
+  float oldest_s = 0.0f;
+  for (const core::CloudPoint& p : cloud) oldest_s = std::max(oldest_s, p.age_s);
   std::vector<double> reach_m;
+  std::vector<Eigen::AlignedBox2d> sweeps;
+  Eigen::AlignedBox2d all;
   for (const TrackMotion& t : tracks) {
     reach_m.push_back(0.5 * std::hypot(t.box.length_m, t.box.width_m) + config.margin_m);
+    const Eigen::Vector2d pad = Eigen::Vector2d::Constant(reach_m.back() + 1e-3);
+    Eigen::AlignedBox2d sweep(t.box.centre);
+    sweep.extend(t.box.centre - t.velocity_mps * static_cast<double>(oldest_s));
+    sweep = Eigen::AlignedBox2d(sweep.min() - pad, sweep.max() + pad);
+    sweeps.push_back(sweep);
+    all.extend(sweep);
   }
   ForEachChunk(cloud.size(), kChunk, [&](size_t, size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       core::CloudPoint& p = cloud[i];
       if (p.age_s <= 0.0f) continue;
+      const Eigen::Vector2d xy(p.x_m, p.y_m);
+      if (!all.contains(xy)) continue;
       const double age = p.age_s;
       for (size_t k = 0; k < tracks.size(); ++k) {
+        if (!sweeps[k].contains(xy)) continue;
         const TrackMotion& t = tracks[k];
         // The car's motion over the point's age, as a rigid move: its centre then was
         // centre - v age; it has since turned by yaw_rate age about it. The turn keeps the
