@@ -10,7 +10,8 @@ add_library(jointsim_perception
   lshape.cpp
   classifier.cpp
   ego_motion.cpp
-  ukf_ctrv.cpp
+  motion_models.cpp
+  imm.cpp
   hungarian.cpp
   tracker.cpp
   pipeline.cpp

@@ -20,7 +20,7 @@ core::Pose2 EgoIncrement(double speed_mps, double yaw_rate_radps, double dt_s) {
   return T_prev_curr;
 }
 
-void TransformFilter(const core::Pose2& T_curr_prev, CtrvFilter& filter) {
+void TransformState(const core::Pose2& T_curr_prev, GaussianState& filter) {
   // eq. 4: [x_t, y_t, 1]^T = R(theta, dx, dy) [x_{t-1}, y_{t-1}, 1]^T with eq. 1's matrix.
   const Eigen::Vector2d p_curr = T_curr_prev * Eigen::Vector2d(filter.x(kX), filter.x(kY));
   filter.x(kX) = p_curr.x();
@@ -28,12 +28,21 @@ void TransformFilter(const core::Pose2& T_curr_prev, CtrvFilter& filter) {
   filter.x(kYaw) = core::WrapAngle(filter.x(kYaw) + T_curr_prev.yaw_rad);
   // P' = J P J^T with J = d(state_curr)/d(state_prev): a rotation in (x, y), identity else.
   const double c = std::cos(T_curr_prev.yaw_rad), s = std::sin(T_curr_prev.yaw_rad);
-  CtrvCovariance J = CtrvCovariance::Identity();
+  MotionCovariance J = MotionCovariance::Identity();
   J(0, 0) = c;
   J(0, 1) = -s;
   J(1, 0) = s;
   J(1, 1) = c;
   filter.P = J * filter.P * J.transpose();
+}
+
+}  // namespace jointsim::perception
+
+namespace jointsim::perception {
+
+void TransformFilter(const core::Pose2& T_curr_prev, ImmFilter& filter) {
+  for (GaussianState& model : filter.models) TransformState(T_curr_prev, model);
+  TransformState(T_curr_prev, filter.combined);
 }
 
 }  // namespace jointsim::perception

@@ -7,7 +7,7 @@
 // states are moved by its inverse (eqs. 1 and 4) - position, yaw and velocity direction.
 
 #include "core/pose2.h"
-#include "perception/ukf_ctrv.h"
+#include "perception/imm.h"
 
 namespace jointsim::perception {
 
@@ -15,9 +15,13 @@ namespace jointsim::perception {
 /// rate w: (v/w sin(w dt), v/w (1 - cos(w dt)), w dt), or the straight line when w -> 0.
 core::Pose2 EgoIncrement(double speed_mps, double yaw_rate_radps, double dt_s);
 
-/// Moves a CTRV state and covariance from the previous ego frame into the current one, given
-/// T_curr_prev = EgoIncrement(...).inverse(). Speed and yaw rate are over the ground, so only
-/// the position and the yaw change; the covariance's position block is rotated with them.
-void TransformFilter(const core::Pose2& T_curr_prev, CtrvFilter& filter);
+/// Moves a motion state and covariance from the previous ego frame into the current one, given
+/// T_curr_prev = EgoIncrement(...).inverse(). Speed, yaw rate and acceleration are over the
+/// ground, so only the position and the yaw change; the covariance's position block is rotated
+/// with them.
+void TransformState(const core::Pose2& T_curr_prev, GaussianState& state);
+
+/// TransformState of each IMM model and of the combination (mode probabilities unchanged).
+void TransformFilter(const core::Pose2& T_curr_prev, ImmFilter& filter);
 
 }  // namespace jointsim::perception

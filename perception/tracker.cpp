@@ -1,5 +1,6 @@
 #include "perception/tracker.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
@@ -30,8 +31,8 @@ void Tracker::Reset() {
 
 Eigen::Vector2d Tracker::MeasuredCentre(const Track& track, const BoxFit& detection,
                                         bool* axes_agree) const {
-  const double yaw = AlignYaw(detection.box.yaw_rad, track.filter.x(kYaw));
-  const bool agree = std::abs(yaw - track.filter.x(kYaw)) <= config_.max_yaw_innovation_rad;
+  const double yaw = AlignYaw(detection.box.yaw_rad, track.x()(kYaw));
+  const bool agree = std::abs(yaw - track.x()(kYaw)) <= config_.max_yaw_innovation_rad;
   if (axes_agree != nullptr) *axes_agree = agree;
   if (!agree || detection.occluded) return detection.box.centre;
   // Partly seen vehicles: the seen corner is right, the far sides come from the track's size.
@@ -41,22 +42,57 @@ Eigen::Vector2d Tracker::MeasuredCentre(const Track& track, const BoxFit& detect
       .centre;
 }
 
+void Tracker::Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad) const {
+  GaussianState state;
+  state.x << centre.x(), centre.y(), core::WrapAngle(yaw_rad), 0.0, 0.0, 0.0;
+  state.P = MotionCovariance::Zero();
+  state.P.diagonal() << config_.position_std_m * config_.position_std_m,
+      config_.position_std_m * config_.position_std_m,
+      config_.init_yaw_std_rad * config_.init_yaw_std_rad,
+      config_.init_speed_std_mps * config_.init_speed_std_mps,
+      config_.init_yaw_rate_std_radps * config_.init_yaw_rate_std_radps,
+      config_.init_accel_std_mps2 * config_.init_accel_std_mps2;
+  ImmInitialise(state, track.filter);
+}
+
+PoseMeasurement Tracker::Measurement(const Track& track, const Eigen::Vector2d& centre,
+                                     const BoxFit& detection, bool axes_agree) const {
+  const bool moving = std::abs(track.x()(kSpeed)) > config_.moving_speed_mps;
+  PoseMeasurement z;
+  z.position_m = centre;
+  // Box symmetry: the box's yaw is known modulo pi, so the representative nearest the track's.
+  z.yaw_rad = AlignYaw(detection.box.yaw_rad, track.x()(kYaw));
+  z.use_yaw = axes_agree;
+  z.position_std_m = config_.position_std_m;
+  z.yaw_std_rad = detection.occluded ? config_.yaw_std_occluded_rad
+                  : moving           ? config_.yaw_std_moving_rad
+                                     : config_.yaw_std_static_rad;
+  return z;
+}
+
+double Tracker::AssociationCost(const Track& track, const BoxFit& detection) const {
+  const Eigen::Vector2d centre = MeasuredCentre(track, detection, nullptr);
+  const Eigen::Vector2d predicted(track.x()(kX), track.x()(kY));
+  if ((centre - predicted).norm() > config_.gate_m) return kForbidden;
+  PoseMeasurement z;
+  z.position_m = centre;
+  z.position_std_m = config_.position_std_m;
+  const Innovation innovation = PoseInnovation(track.filter.combined, z);
+  const double d2 = innovation.MahalanobisSquared();
+  if (d2 > config_.gate_chi2) return kForbidden;
+  // The negative log-likelihood (up to a constant): an uncertain (coasting) track pays for its
+  // wide gate, so it does not take a detection a well-predicted one explains.
+  return d2 + std::log(innovation.S.topLeftCorner<2, 2>().determinant());
+}
+
 void Tracker::ReseedHeading(Track& track, const BoxFit& detection) const {
   // The state restarts as at birth, at the measured box (keeping id and confirmation): the old
   // motion was estimated along the wrong axis, and a centre that jumps with the new size and
   // heading must not read as speed.
-  CtrvFilter& f = track.filter;
-  const double yaw = AlignYaw(detection.box.yaw_rad, f.x(kYaw));
+  const double yaw = AlignYaw(detection.box.yaw_rad, track.x()(kYaw));
   track.length_m = std::min(detection.box.length_m, config_.max_length_m);
   track.width_m = std::min(detection.box.width_m, config_.max_width_m);
-  const Eigen::Vector2d centre = MeasuredCentre(track, detection, nullptr);
-  f.x << centre.x(), centre.y(), core::WrapAngle(yaw), 0.0, 0.0;
-  f.P = CtrvCovariance::Zero();
-  f.P.diagonal() << config_.position_std_m * config_.position_std_m,
-      config_.position_std_m * config_.position_std_m,
-      config_.init_yaw_std_rad * config_.init_yaw_std_rad,
-      config_.init_speed_std_mps * config_.init_speed_std_mps,
-      config_.init_yaw_rate_std_radps * config_.init_yaw_rate_std_radps;
+  Initialise(track, MeasuredCentre(track, detection, nullptr), yaw);
   track.yaw_disagreements = 0;
 }
 
@@ -73,14 +109,9 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& detection) const {
   }
   if (track.yaw_disagreements >= config_.yaw_reseed_updates) ReseedHeading(track, detection);
   const Eigen::Vector2d centre = MeasuredCentre(track, detection, &axes_agree);
-  const bool moving = std::abs(track.filter.x(kSpeed)) > config_.moving_speed_mps;
-  UkfUpdatePose(track.filter, centre, AlignYaw(detection.box.yaw_rad, track.filter.x(kYaw)),
-                axes_agree, config_.position_std_m,
-                detection.occluded ? config_.yaw_std_occluded_rad
-                : moving           ? config_.yaw_std_moving_rad
-                                   : config_.yaw_std_static_rad);
+  ImmUpdatePose(Measurement(track, centre, detection, axes_agree), track.filter);
   // Moving tracks: the heading follows the velocity (never drive backwards at speed).
-  if (track.filter.x(kSpeed) < -config_.moving_speed_mps) FlipHeading(track.filter);
+  if (track.x()(kSpeed) < -config_.moving_speed_mps) ImmFlipHeading(track.filter);
   // Size: a robust upper envelope of the extents seen (a partial view only ever shows less
   // than the car; a one-off merge with a neighbour should not stick).
   if (axes_agree) {
@@ -95,29 +126,22 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& detection) const {
   ++track.hits;
   track.misses = 0;
   track.updated = true;
-  if (track.hits >= config_.confirm_hits) track.confirmed = true;
+  if (track.hits >= config_.confirm_hits) track.state = TrackState::kConfirmed;
 }
 
 void Tracker::Birth(const BoxFit& detection) {
   for (const Track& t : tracks_) {
-    const Eigen::Vector2d p(t.filter.x(kX), t.filter.x(kY));
+    const Eigen::Vector2d p(t.x()(kX), t.x()(kY));
     if ((p - detection.box.centre).norm() < config_.birth_exclusion_m) return;
   }
   Track track;
   track.id = next_id_++;
-  track.filter.x << detection.box.centre.x(), detection.box.centre.y(), detection.box.yaw_rad, 0.0,
-      0.0;
-  track.filter.P = CtrvCovariance::Zero();
-  track.filter.P.diagonal() << config_.position_std_m * config_.position_std_m,
-      config_.position_std_m * config_.position_std_m,
-      config_.init_yaw_std_rad * config_.init_yaw_std_rad,
-      config_.init_speed_std_mps * config_.init_speed_std_mps,
-      config_.init_yaw_rate_std_radps * config_.init_yaw_rate_std_radps;
+  Initialise(track, detection.box.centre, detection.box.yaw_rad);
   track.length_m = std::min(detection.box.length_m, config_.max_length_m);
   track.width_m = std::min(detection.box.width_m, config_.max_width_m);
   track.hits = 1;
   track.updated = true;
-  track.confirmed = track.hits >= config_.confirm_hits;
+  track.state = track.hits >= config_.confirm_hits ? TrackState::kConfirmed : TrackState::kTentative;
   tracks_.push_back(track);
 }
 
@@ -136,16 +160,18 @@ std::vector<TrackMotion> Tracker::PredictMoving(double ego_speed_mps, double ego
   std::vector<TrackMotion> moving;
   const core::Pose2 T_curr_prev = CurrentFromPrevious(ego_speed_mps, ego_yaw_rate_radps, dt_s);
   for (const Track& track : tracks_) {
-    if (!track.confirmed || std::abs(track.filter.x(kSpeed)) <= config_.moving_speed_mps) continue;
-    CtrvFilter predicted{CtrvProcess(track.filter.x, 0.0, 0.0, dt_s), track.filter.P};
+    if (!track.confirmed() || std::abs(track.x()(kSpeed)) <= config_.moving_speed_mps) continue;
+    ImmFilter predicted = track.filter;
+    ImmPredict(config_.imm, dt_s, predicted);
     TransformFilter(T_curr_prev, predicted);
+    const MotionState& x = predicted.combined.x;
     TrackMotion& m = moving.emplace_back();
-    m.box.centre = {predicted.x(kX), predicted.x(kY)};
-    m.box.yaw_rad = predicted.x(kYaw);
+    m.box.centre = {x(kX), x(kY)};
+    m.box.yaw_rad = x(kYaw);
     m.box.length_m = track.length_m;
     m.box.width_m = track.width_m;
-    m.velocity_mps = predicted.x(kSpeed) * m.box.axis();
-    m.yaw_rate_radps = predicted.x(kYawRate);
+    m.velocity_mps = x(kSpeed) * m.box.axis();
+    m.yaw_rate_radps = x(kYawRate);
   }
   return moving;
 }
@@ -155,7 +181,7 @@ core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double eg
   // 1. Predict in the previous ego frame, then move into the current one.
   const core::Pose2 T_curr_prev = CurrentFromPrevious(ego_speed_mps, ego_yaw_rate_radps, dt_s);
   for (Track& track : tracks_) {
-    UkfPredict(track.filter, config_.ukf, dt_s);
+    ImmPredict(config_.imm, dt_s, track.filter);
     TransformFilter(T_curr_prev, track.filter);
     track.updated = false;
     ++track.age;
@@ -164,19 +190,19 @@ core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double eg
   previous_speed_mps_ = ego_speed_mps;
   previous_yaw_rate_radps_ = ego_yaw_rate_radps;
 
-  // 2. Global nearest neighbour: Hungarian assignment on the gated centre distance.
+  // 2. Global nearest neighbour: Hungarian assignment on the gated cost.
   const int rows = static_cast<int>(tracks_.size()), cols = static_cast<int>(detections.size());
   cost_.assign(static_cast<size_t>(rows) * static_cast<size_t>(cols), kForbidden);
   for (int i = 0; i < rows; ++i) {
     const Track& track = tracks_[static_cast<size_t>(i)];
-    const Eigen::Vector2d predicted(track.filter.x(kX), track.filter.x(kY));
+    const Eigen::Vector2d predicted(track.x()(kX), track.x()(kY));
     for (int j = 0; j < cols; ++j) {
       const BoxFit& detection = detections[static_cast<size_t>(j)];
       if ((detection.box.centre - predicted).norm() > config_.gate_m + config_.max_length_m) {
         continue;  // cheap pre-gate before anchoring
       }
-      const double d = (MeasuredCentre(track, detection, nullptr) - predicted).norm();
-      if (d <= config_.gate_m) cost_[static_cast<size_t>(i * cols + j)] = d;
+      const double cost = AssociationCost(track, detection);
+      if (cost < kForbidden) cost_[static_cast<size_t>(i * cols + j)] = cost;
     }
   }
   SolveAssignment(cost_, rows, cols, kForbidden, hungarian_, track_to_detection_);
@@ -191,26 +217,30 @@ core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double eg
       detection_used_[static_cast<size_t>(j)] = 1;
     } else {
       ++track.misses;
+      if (track.confirmed()) track.state = TrackState::kCoasting;
     }
   }
   std::erase_if(tracks_, [this](const Track& t) {
-    return t.misses > (t.confirmed ? config_.max_misses_confirmed : config_.max_misses_tentative);
+    return t.misses > (t.confirmed() ? config_.max_misses_confirmed : config_.max_misses_tentative);
   });
   for (int j = 0; j < cols; ++j) {
     if (!detection_used_[static_cast<size_t>(j)]) Birth(detections[static_cast<size_t>(j)]);
   }
 
-  // 4. Confirmed tracks to the planner: box from the track, velocity over ground in ego axes.
+  // 4. Confirmed tracks (and coasting ones, for a while) to the planner: box from the track,
+  // velocity over ground in ego axes. The box's direction is the velocity's (the heading flip
+  // above keeps the speed non-negative once moving).
   core::Obstacles obstacles;
   for (const Track& track : tracks_) {
-    if (!track.confirmed) continue;
+    if (!track.confirmed() || track.misses > config_.coast_output_misses) continue;
+    const MotionState& x = track.x();
     core::Obstacle& o = obstacles.emplace_back();
     o.id = track.id;
-    o.box.centre = {track.filter.x(kX), track.filter.x(kY)};
-    o.box.yaw_rad = track.filter.x(kYaw);
+    o.box.centre = {x(kX), x(kY)};
+    o.box.yaw_rad = x(kYaw);
     o.box.length_m = track.length_m;
     o.box.width_m = track.width_m;
-    o.velocity_mps = track.filter.x(kSpeed) * o.box.axis();
+    o.velocity_mps = x(kSpeed) * o.box.axis();
     o.confirmed = true;
   }
   return obstacles;

@@ -1,6 +1,9 @@
 #pragma once
-// Stage 6 (paper, "Multi-Vehicle Tracking"): tracking by detection with one CTRV UKF per track
-// and global nearest neighbour association (Hungarian on a gated distance). Tracks live in the
+// Stage 6 (paper, "Multi-Vehicle Tracking"): tracking by detection with one IMM filter per track
+// (CV, CTRV and CA models, imm.h) and global nearest neighbour association: Hungarian on the
+// negative log-likelihood of the centre innovation, gated by its Mahalanobis distance
+// (chi-square). Tracks are tentative until confirm_hits hits, then confirmed, then coasting while
+// unseen (predicted only, and re-associated with their id when seen again). Tracks live in the
 // ego frame; each tick first moves them into the current ego frame with the ego's speed and yaw
 // rate (eqs. 1-4, as the SE(2) transform of ego_motion.h).
 
@@ -10,16 +13,21 @@
 #include "core/pose2.h"
 #include "perception/hungarian.h"
 #include "perception/lshape.h"
-#include "perception/ukf_ctrv.h"
+#include "perception/imm.h"
 
 namespace jointsim::perception {
 
 struct TrackerConfig {
-  UkfConfig ukf;
-  double gate_m = 2.5;                  ///< max centre distance of an association
-  int confirm_hits = 3;                 ///< a track is handed to the planner after k hits
-  int max_misses_tentative = 1;         ///< a tentative track dies at its 2nd miss in a row
-  int max_misses_confirmed = 6;         ///< a confirmed one coasts 0.3 s at 20 Hz
+  ImmConfig imm;
+  double gate_chi2 = 9.21;  ///< gate on the squared Mahalanobis distance of the centre
+                            ///< innovation (2 dof): 9.21 keeps 99 % of true associations
+  double gate_m = 2.5;      ///< and never a centre further than this from the prediction
+  int confirm_hits = 3;     ///< a tentative track is confirmed (handed to the planner) at k hits
+  int max_misses_tentative = 1;  ///< a tentative track dies at its 2nd miss in a row
+  int max_misses_confirmed = 20;  ///< a confirmed track coasts this many misses (1 s), then
+                                  ///< dies: a car hidden behind another for a second keeps its id
+  int coast_output_misses = 6;   ///< a coasting track is handed to the planner (predicted) for
+                                 ///< this many misses at most
   double birth_exclusion_m = 2.0;       ///< no new track this close to an existing one
   double position_std_m = 0.2;          ///< measured box centre (L-shape jitter)
   double yaw_std_static_rad = 0.05;     ///< box yaw of a static track: the box decides heading
@@ -38,23 +46,33 @@ struct TrackerConfig {
   double init_speed_std_mps = 8.0;   ///< unknown speed at birth (0 +- 8 m/s)
   double init_yaw_std_rad = 0.3;
   double init_yaw_rate_std_radps = 0.3;
+  double init_accel_std_mps2 = 2.0;
   double max_length_m = 8.0;       ///< the per-track size never grows beyond these (a truck 7.4 m)
   double max_width_m = 2.8;        ///< (a truck with its mirrors)
   double size_gain_grow = 0.3;     ///< a larger extent is adopted quickly (partial views
   double size_gain_shrink = 0.02;  ///< only ever show less), a smaller one very slowly
 };
 
+enum class TrackState {
+  kTentative,  ///< fewer than confirm_hits hits: not handed to the planner
+  kConfirmed,  ///< confirmed and seen this tick
+  kCoasting,   ///< confirmed, unseen for 1..max_misses_confirmed ticks: predicted only
+};
+
 struct Track {
   int id = -1;
-  CtrvFilter filter;
+  ImmFilter filter;
   double length_m = 4.0;  ///< robust upper estimate of the extents seen (vehicles keep size)
   double width_m = 1.7;
   int hits = 0;
   int misses = 0;             ///< consecutive
   int yaw_disagreements = 0;  ///< consecutive updates whose box yaw was not used
   int age = 0;                ///< ticks since birth
-  bool confirmed = false;
+  TrackState state = TrackState::kTentative;
   bool updated = false;  ///< had a detection this tick
+
+  const MotionState& x() const { return filter.combined.x; }  ///< the IMM's combined estimate
+  bool confirmed() const { return state != TrackState::kTentative; }
 };
 
 /// A confirmed moving track predicted to the current frame: what object-level de-skew needs.
@@ -74,7 +92,7 @@ class Tracker {
                          double ego_yaw_rate_radps, double dt_s);
 
   /// The confirmed tracks faster than moving_speed_mps, predicted over dt into the current ego
-  /// frame as the next Update will move them (the CTRV mean, the same ego arc), without
+  /// frame as the next Update will move them (the IMM prediction, the same ego arc), without
   /// changing any track.
   std::vector<TrackMotion> PredictMoving(double ego_speed_mps, double ego_yaw_rate_radps,
                                          double dt_s) const;
@@ -86,10 +104,19 @@ class Tracker {
   /// Where the detection puts the track's centre: the track's size anchored at the seen corner.
   Eigen::Vector2d MeasuredCentre(const Track& track, const BoxFit& detection,
                                  bool* axes_agree) const;
+  /// The detection as the filter's measurement: centre, box yaw aligned with the track's (mod
+  /// pi), used when the axes agree, with the noise of the track's situation.
+  PoseMeasurement Measurement(const Track& track, const Eigen::Vector2d& centre,
+                              const BoxFit& detection, bool axes_agree) const;
+  /// The association's cost: the centre innovation's negative log-likelihood (squared
+  /// Mahalanobis distance + log det S), or kForbidden outside the chi-square gate or gate_m.
+  double AssociationCost(const Track& track, const BoxFit& detection) const;
   void UpdateTrack(Track& track, const BoxFit& detection) const;
   /// The track's heading restarts from the box's (the direction nearer its motion), its speed
   /// from the motion along it, its size from the box.
   void ReseedHeading(Track& track, const BoxFit& detection) const;
+  /// The track's filter restarts at the centre and yaw with the birth covariance.
+  void Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad) const;
   void Birth(const BoxFit& detection);
   /// The previous ego frame seen from the current one after driving dt (trapezoidal speed and
   /// yaw rate over the frame, as Update uses).

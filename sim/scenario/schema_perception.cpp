@@ -1,6 +1,9 @@
 // Field lists of the `perception:` section: where the planner's obstacles come from, and the
 // stages of the lidar perception pipeline (perception/*.h), one sub-section each.
 
+#include <cmath>
+#include <string>
+
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/schema.h"
 #include "sim/scenario/yaml_reader.h"
@@ -152,15 +155,69 @@ const Schema& ClassifierSchema() {
   return schema;
 }
 
-const Schema& UkfSchema() {
-  static const Schema schema =
-      MakeSchema<UkfConfig>("perception::UkfConfig",
-                            {Number("accel_noise_mps2", &UkfConfig::accel_noise_mps2, Positive(),
-                                    "UKF: std of the longitudinal acceleration, m/s^2"),
-                             Number("yaw_accel_noise_radps2", &UkfConfig::yaw_accel_noise_radps2,
-                                    Positive(), "UKF: std of the yaw acceleration, rad/s^2"),
-                             Number("lambda", &UkfConfig::lambda, InOpenClosed(-5, 100),
-                                    "UKF: sigma-point spread (0 keeps every weight positive), 1")});
+const Schema& MotionNoiseSchema() {
+  using M = MotionNoiseConfig;
+  static const Schema schema = MakeSchema<M>(
+      "perception::MotionNoiseConfig",
+      {Number("cv_accel_noise_mps2", &M::cv_accel_noise_mps2, Positive(),
+              "CV model: std of the white acceleration, m/s^2"),
+       Number("cv_yaw_rate_noise_radps", &M::cv_yaw_rate_noise_radps, Positive(),
+              "CV and CA models: std of the white yaw rate, rad/s"),
+       Number("ctrv_accel_noise_mps2", &M::ctrv_accel_noise_mps2, Positive(),
+              "CTRV model: std of the white acceleration, m/s^2"),
+       Number("ctrv_yaw_accel_noise_radps2", &M::ctrv_yaw_accel_noise_radps2, Positive(),
+              "CTRV model: std of the white yaw acceleration, rad/s^2"),
+       Number("ca_jerk_noise_mps3", &M::ca_jerk_noise_mps3, Positive(),
+              "CA model: std of the white jerk, m/s^3")});
+  return schema;
+}
+
+// Each row of the IMM's transition matrix is a probability distribution.
+void CheckTransitionRows(const detail::ReadContext& context, const detail::Field& section,
+                         const detail::Fields& fields, const void* owner) {
+  const ModeMatrix p = static_cast<const ModeTransitionConfig*>(owner)->Matrix();
+  for (int i = 0; i < kMotionModelCount; ++i) {
+    const double sum = p.row(i).sum();
+    if (std::abs(sum - 1.0) <= 1e-9) continue;
+    const std::string from(kMotionModelNames[static_cast<size_t>(i)]);
+    const detail::Field* written = nullptr;
+    for (const std::string_view to : kMotionModelNames) {
+      const detail::Field* f = fields.Find(from + "_to_" + std::string(to));
+      if (f != nullptr) written = f;
+    }
+    const std::string message = "the row from " + from + " must sum to 1, got " +
+                                detail::FormatNumber(sum);
+    if (written != nullptr) detail::Fail(context, *written, message);
+    detail::Fail(context, section, message);
+  }
+}
+
+const Schema& ModeTransitionSchema() {
+  using T = ModeTransitionConfig;
+  static const Schema schema = WithCheck(
+      MakeSchema<T>("perception::ModeTransitionConfig",
+                    {Number("cv_to_cv", &T::cv_to_cv, In(0, 1),
+                            "P(CV now | CV one frame ago), per frame; each row sums to 1"),
+                     Number("cv_to_ctrv", &T::cv_to_ctrv, In(0, 1), "P(CTRV | CV), per frame"),
+                     Number("cv_to_ca", &T::cv_to_ca, In(0, 1), "P(CA | CV), per frame"),
+                     Number("ctrv_to_cv", &T::ctrv_to_cv, In(0, 1), "P(CV | CTRV), per frame"),
+                     Number("ctrv_to_ctrv", &T::ctrv_to_ctrv, In(0, 1),
+                            "P(CTRV | CTRV), per frame"),
+                     Number("ctrv_to_ca", &T::ctrv_to_ca, In(0, 1), "P(CA | CTRV), per frame"),
+                     Number("ca_to_cv", &T::ca_to_cv, In(0, 1), "P(CV | CA), per frame"),
+                     Number("ca_to_ctrv", &T::ca_to_ctrv, In(0, 1), "P(CTRV | CA), per frame"),
+                     Number("ca_to_ca", &T::ca_to_ca, In(0, 1), "P(CA | CA), per frame")}),
+      CheckTransitionRows);
+  return schema;
+}
+
+const Schema& ImmSchema() {
+  using I = ImmConfig;
+  static const Schema schema = MakeSchema<I>(
+      "perception::ImmConfig",
+      {Inline("noise", &I::noise, MotionNoiseSchema()),
+       Section("transition", &I::transition, ModeTransitionSchema(),
+               "Markov model switching: P(model now | model one frame ago)")});
   return schema;
 }
 
@@ -168,14 +225,18 @@ const Schema& TrackerSchema() {
   using T = TrackerConfig;
   static const Schema schema = MakeSchema<T>(
       "perception::TrackerConfig",
-      {Inline("ukf", &T::ukf, UkfSchema()),
-       Number("gate_m", &T::gate_m, Positive(), "max centre distance of an association, m"),
+      {Section("imm", &T::imm, ImmSchema(), "IMM filter: CV, CTRV and CA models (EKF each)"),
+       Number("gate_chi2", &T::gate_chi2, Positive(),
+              "gate on the squared Mahalanobis distance of the centre innovation (2 dof), 1"),
+       Number("gate_m", &T::gate_m, Positive(), "and never a centre further than this, m"),
        Integer("confirm_hits", &T::confirm_hits, In(1, 1000),
-               "hits before a track goes to the planner"),
+               "hits before a tentative track is confirmed (goes to the planner)"),
        Integer("max_misses_tentative", &T::max_misses_tentative, In(0, 1000),
                "misses in a row a tentative track survives"),
        Integer("max_misses_confirmed", &T::max_misses_confirmed, In(0, 1000),
-               "misses in a row a confirmed track survives"),
+               "misses in a row a confirmed track survives coasting"),
+       Integer("coast_output_misses", &T::coast_output_misses, In(0, 1000),
+               "a coasting track goes to the planner for this many misses at most"),
        Number("birth_exclusion_m", &T::birth_exclusion_m, NonNegative(),
               "no new track this close to an existing one, m"),
        Number("position_std_m", &T::position_std_m, Positive(), "measured box centre std, m"),
@@ -197,6 +258,8 @@ const Schema& TrackerSchema() {
        Number("init_yaw_std_rad", &T::init_yaw_std_rad, Positive(), "yaw std at birth, rad"),
        Number("init_yaw_rate_std_radps", &T::init_yaw_rate_std_radps, Positive(),
               "yaw rate std at birth, rad/s"),
+       Number("init_accel_std_mps2", &T::init_accel_std_mps2, Positive(),
+              "acceleration std at birth, m/s^2"),
        Number("max_length_m", &T::max_length_m, Positive(), "track length at most, m"),
        Number("max_width_m", &T::max_width_m, Positive(), "track width at most, m"),
        Number("size_gain_grow", &T::size_gain_grow, In(0, 1),
@@ -258,7 +321,7 @@ const Schema& PipelineSchema() {
        Section("dbscan", &P::dbscan, DbscanSchema(), "DBSCAN clustering"),
        Section("lshape", &P::lshape, LShapeSchema(), "L-shape box fitting"),
        Section("classifier", &P::classifier, ClassifierSchema(), "rule-based classifier"),
-       Section("tracker", &P::tracker, TrackerSchema(), "UKF tracking by detection")});
+       Section("tracker", &P::tracker, TrackerSchema(), "IMM tracking by detection")});
   return schema;
 }
 

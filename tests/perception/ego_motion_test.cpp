@@ -40,13 +40,14 @@ TEST(EgoMotion, StaticPointStaysPutInTheWorld) {
   const Eigen::Vector2d p_world(25.0, 4.0);
   const double yaw_world = 2.0;
 
-  CtrvFilter filter;
+  GaussianState filter;
   const Eigen::Vector2d p_prev = T_world_prev.inverse() * p_world;
-  filter.x << p_prev.x(), p_prev.y(), core::WrapAngle(yaw_world - T_world_prev.yaw_rad), 3.0, 0.1;
-  filter.P = CtrvCovariance::Identity();
+  filter.x << p_prev.x(), p_prev.y(), core::WrapAngle(yaw_world - T_world_prev.yaw_rad), 3.0, 0.1,
+      -0.5;
+  filter.P = MotionCovariance::Identity();
   filter.P(0, 0) = 4.0;  // anisotropic: the rotation must show
   filter.P(0, 1) = filter.P(1, 0) = 0.5;
-  TransformFilter(EgoIncrement(v, w, dt).inverse(), filter);
+  TransformState(EgoIncrement(v, w, dt).inverse(), filter);
 
   const Eigen::Vector2d p_curr = T_world_curr.inverse() * p_world;
   EXPECT_NEAR(filter.x(kX), p_curr.x(), 1e-12);
@@ -54,8 +55,9 @@ TEST(EgoMotion, StaticPointStaysPutInTheWorld) {
   EXPECT_NEAR(filter.x(kYaw), core::WrapAngle(yaw_world - T_world_curr.yaw_rad), 1e-12);
   EXPECT_DOUBLE_EQ(filter.x(kSpeed), 3.0);  // over the ground: unchanged
   EXPECT_DOUBLE_EQ(filter.x(kYawRate), 0.1);
+  EXPECT_DOUBLE_EQ(filter.x(kAccel), -0.5);
   // The covariance's trace and determinant are invariant under the rotation.
-  EXPECT_NEAR(filter.P.trace(), 4.0 + 4.0, 1e-12);
+  EXPECT_NEAR(filter.P.trace(), 4.0 + 5.0, 1e-12);
   const Eigen::Matrix2d P_xy = filter.P.topLeftCorner<2, 2>();
   EXPECT_NEAR(P_xy.determinant(), 4.0 - 0.25, 1e-12);
   EXPECT_GT(std::abs(filter.P(0, 1) - 0.5), 1e-3);

@@ -1,4 +1,4 @@
-// Tracking (perception/tracker.h): ego-motion compensation, CTRV estimates through the tracker,
+// Tracking (perception/tracker.h): ego-motion compensation, IMM estimates through the tracker,
 // association through a crossing, track management and heading rules.
 
 #include "perception/tracker.h"
@@ -112,7 +112,7 @@ TEST(Tracker, CarOnACircleThroughTheTracker) {
       if (step * kDt < 2.0) continue;
       ASSERT_EQ(out.size(), 1u);
       worst_speed = std::max(worst_speed, std::abs(out[0].speed_mps() - v));
-      worst_rate = std::max(worst_rate, std::abs(tracker.tracks()[0].filter.x(kYawRate) - w));
+      worst_rate = std::max(worst_rate, std::abs(tracker.tracks()[0].x()(kYawRate) - w));
       EXPECT_LT(std::abs(core::WrapAngle(out[0].box.yaw_rad - a)), 0.05);  // heading, not mod pi
     }
   }
@@ -120,7 +120,9 @@ TEST(Tracker, CarOnACircleThroughTheTracker) {
       "circle via tracker, 5 seeds: worst speed error %.3f m/s, yaw rate error %.4f rad/s\n",
       worst_speed, worst_rate);
   EXPECT_LT(worst_speed, 0.2);
-  EXPECT_LT(worst_rate, 0.05);
+  // The IMM's combined yaw rate carries the CV and CA models' zero with their probability (a few
+  // per cent on a steady turn): 0.1 rad/s, where the CTRV-only UKF held 0.05.
+  EXPECT_LT(worst_rate, 0.1);
 }
 
 TEST(Tracker, TwoCrossingTargetsKeepTheirIds) {
@@ -159,18 +161,28 @@ TEST(Tracker, TwoCrossingTargetsKeepTheirIds) {
 
 TEST(Tracker, ConfirmationAfterKHitsAndDeletionAfterMisses) {
   const TrackerConfig config;
+  ASSERT_LT(config.coast_output_misses, config.max_misses_confirmed);
   Tracker tracker(config);
   core::OrientedBox box;
   box.centre = {12.0, 3.0};
   for (int hit = 1; hit <= config.confirm_hits; ++hit) {
     const core::Obstacles out = tracker.Update({Detect(box)}, 0.0, 0.0, kDt);
     EXPECT_EQ(out.size(), hit < config.confirm_hits ? 0u : 1u) << "hit " << hit;
+    EXPECT_EQ(tracker.tracks()[0].state,
+              hit < config.confirm_hits ? TrackState::kTentative : TrackState::kConfirmed);
   }
   const int id = tracker.tracks()[0].id;
+  // Coasting: handed on for coast_output_misses misses, kept to max_misses_confirmed.
   for (int miss = 1; miss <= config.max_misses_confirmed; ++miss) {
     const core::Obstacles out = tracker.Update({}, 0.0, 0.0, kDt);
-    ASSERT_EQ(out.size(), 1u) << "coasting, miss " << miss;
-    EXPECT_EQ(out[0].id, id);
+    ASSERT_EQ(tracker.tracks().size(), 1u) << "miss " << miss;
+    EXPECT_EQ(tracker.tracks()[0].state, TrackState::kCoasting);
+    if (miss <= config.coast_output_misses) {
+      ASSERT_EQ(out.size(), 1u) << "coasting, miss " << miss;
+      EXPECT_EQ(out[0].id, id);
+    } else {
+      EXPECT_TRUE(out.empty()) << "coasting, miss " << miss;
+    }
   }
   EXPECT_TRUE(tracker.Update({}, 0.0, 0.0, kDt).empty());
   EXPECT_TRUE(tracker.tracks().empty());
@@ -182,6 +194,111 @@ TEST(Tracker, ConfirmationAfterKHitsAndDeletionAfterMisses) {
   EXPECT_TRUE(tracker.tracks().empty());
   tracker.Update({Detect(box)}, 0.0, 0.0, kDt);
   EXPECT_EQ(tracker.tracks()[0].id, id + 2);
+}
+
+TEST(Tracker, TentativeTrackIsNeverOutput) {
+  // Clutter seen for confirm_hits - 1 frames next to a confirmed car: never handed on, then gone.
+  const TrackerConfig config;
+  Tracker tracker(config);
+  core::OrientedBox car, clutter;
+  car.centre = {12.0, 3.0};
+  clutter.centre = {20.0, -6.0};
+  for (int step = 0; step < 5; ++step) tracker.Update({Detect(car)}, 0.0, 0.0, kDt);
+  for (int step = 0; step < config.confirm_hits - 1; ++step) {
+    const core::Obstacles out = tracker.Update({Detect(car), Detect(clutter)}, 0.0, 0.0, kDt);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_LT((out[0].box.centre - car.centre).norm(), 0.01);
+    ASSERT_EQ(tracker.tracks().size(), 2u);
+    EXPECT_EQ(tracker.tracks()[1].state, TrackState::kTentative);
+  }
+  for (int step = 0; step <= config.max_misses_tentative; ++step) {
+    EXPECT_EQ(tracker.Update({Detect(car)}, 0.0, 0.0, kDt).size(), 1u);
+  }
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+}
+
+TEST(Tracker, OccludedCarCoastsAndKeepsItsId) {
+  // A car at 8 m/s along +x, hidden for 0.75 s (15 frames, 6 m of travel): the track coasts on
+  // its prediction and the car is re-associated with the same id when it reappears, its centre
+  // within 0.3 m of the truth then. (With a fixed 2.5 m gate this only works if the
+  // prediction is good; the chi-square gate widens with the coasting track's covariance.)
+  const TrackerConfig config;
+  ASSERT_GE(config.max_misses_confirmed, 15);
+  const core::CounterRng rng(31, core::RandomPurpose::kPerception, 9);
+  uint64_t k = 0;
+  Tracker tracker(config);
+  int id = -1;
+  for (int step = 0; step <= 100; ++step) {
+    const double t = step * kDt;
+    const Eigen::Vector2d p(5.0 + 8.0 * t, 4.0);
+    const bool hidden = step >= 40 && step < 55;
+    std::vector<BoxFit> detections;
+    if (!hidden) detections.push_back(See(core::Pose2{}, p, 0.0, rng, k));
+    const core::Obstacles out = tracker.Update(detections, 0.0, 0.0, kDt);
+    if (step == 39) {
+      ASSERT_EQ(out.size(), 1u);
+      id = out[0].id;
+    }
+    if (hidden) {
+      ASSERT_EQ(tracker.tracks().size(), 1u) << "step " << step;
+      EXPECT_EQ(tracker.tracks()[0].state, TrackState::kCoasting);
+    }
+    if (step >= 55) {
+      ASSERT_EQ(out.size(), 1u) << "step " << step;
+      EXPECT_EQ(out[0].id, id) << "step " << step;
+      EXPECT_LT((out[0].box.centre - p).norm(), 0.3) << "step " << step;
+    }
+  }
+}
+
+TEST(Tracker, ChiSquareGateRejectsAnImplausibleJump) {
+  // A parked car tracked for 2 s has a tight prediction: a box 1.5 m off (inside gate_m, far
+  // outside the chi-square gate) is not associated; the track misses instead of jumping.
+  const TrackerConfig config;
+  ASSERT_LT(1.5, config.gate_m);
+  Tracker tracker(config);
+  core::OrientedBox car;
+  car.centre = {12.0, 3.0};
+  for (int step = 0; step < 40; ++step) tracker.Update({Detect(car)}, 0.0, 0.0, kDt);
+  core::OrientedBox off = car;
+  off.centre.y() += 1.5;
+  tracker.Update({Detect(off)}, 0.0, 0.0, kDt);
+  ASSERT_GE(tracker.tracks().size(), 1u);
+  EXPECT_EQ(tracker.tracks()[0].misses, 1);
+  EXPECT_LT((tracker.tracks()[0].x().head<2>() - car.centre).norm(), 0.05);
+}
+
+TEST(Tracker, RightAngleCrossingUnseenForAThirdOfASecondKeepsBothIds) {
+  // A drives +x, B drives +y, both at 8 m/s through (15, 0) at t = 3 s; neither is detected for
+  // 7 frames around the crossing (their clusters merge). Both ids survive and never swap.
+  const double v = 8.0, t_cross = 3.0;
+  const core::CounterRng rng(6, core::RandomPurpose::kPerception, 10);
+  uint64_t k = 0;
+  Tracker tracker;
+  int id_a = -1, id_b = -1;
+  for (int step = 0; step <= 120; ++step) {
+    const double t = step * kDt;
+    const Eigen::Vector2d cross(15.0, 0.0);
+    const Eigen::Vector2d a = cross + v * (t - t_cross) * Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d b = cross + v * (t - t_cross) * Eigen::Vector2d(0.0, 1.0);
+    std::vector<BoxFit> detections;
+    if (std::abs(t - t_cross) > 0.16) {
+      detections.push_back(See(core::Pose2{}, a, 0.0, rng, k));
+      detections.push_back(See(core::Pose2{}, b, 0.5 * core::kPi, rng, k));
+    }
+    const core::Obstacles out = tracker.Update(detections, 0.0, 0.0, kDt);
+    if (t < 1.0 || (a - b).norm() < 3.0) continue;
+    ASSERT_EQ(out.size(), 2u) << "t " << t;
+    for (const core::Obstacle& o : out) {
+      const bool is_a = (o.box.centre - a).norm() < (o.box.centre - b).norm();
+      int& id = is_a ? id_a : id_b;
+      if (id < 0) id = o.id;
+      EXPECT_EQ(o.id, id) << "t " << t << (is_a ? " A" : " B");
+    }
+  }
+  EXPECT_GE(id_a, 0);
+  EXPECT_GE(id_b, 0);
+  EXPECT_NE(id_a, id_b);
 }
 
 TEST(Tracker, OncomingCarHeadingFollowsItsVelocity) {
@@ -328,7 +445,7 @@ TEST(Tracker, TrackBornFromAQuarterTurnedBoxRecovers) {
   for (int step = 0; step < 3; ++step) tracker.Update({Detect(wrong)}, 0.0, 0.0, kDt);
   ASSERT_EQ(tracker.tracks().size(), 1u);
   const int id = tracker.tracks()[0].id;
-  EXPECT_TRUE(tracker.tracks()[0].confirmed);
+  EXPECT_TRUE(tracker.tracks()[0].confirmed());
   core::Obstacles out;
   for (int step = 0; step < config.yaw_reseed_updates; ++step) {
     out = tracker.Update({Detect(truth)}, 0.0, 0.0, kDt);
@@ -378,7 +495,7 @@ TEST(Tracker, PredictMovingIsWhereTheNextUpdateMovesTheTrack) {
   const Eigen::Vector2d v_true =
       10.0 * Eigen::Vector2d(std::cos(-T_world_next.yaw_rad), std::sin(-T_world_next.yaw_rad));
   EXPECT_NEAR((moving[0].velocity_mps - v_true).norm(), 0.0, 0.2);
-  EXPECT_EQ(tracker.tracks().front().filter.x, before.filter.x);  // nothing changed
+  EXPECT_EQ(tracker.tracks().front().x(), before.x());  // nothing changed
 }
 
 }  // namespace

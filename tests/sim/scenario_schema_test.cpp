@@ -184,7 +184,9 @@ events:
   - {at_s: 1, actor: side, action: brake, decel_mps2: 4.5}
 perception:
   source: lidar
-  tracker: {lambda: 0.5, reseed_min_length_m: 2}
+  tracker:
+    imm: {ca_jerk_noise_mps3: 3, transition: {cv_to_cv: 0.9, cv_to_ctrv: 0.05, cv_to_ca: 0.05}}
+    reseed_min_length_m: 2
   lshape: {criterion: variance, refine_band_m: 0.15}
 lidar: {pattern: uniform, channels: 16, intensity_dropoff: {enabled: true}}
 render: {views: [chase], points: label}
@@ -199,7 +201,8 @@ expect:
   const Scenario second = LoadScenario(Write(printed, "printed.yaml"));
   EXPECT_EQ(ScenarioToYaml(second), printed);
   EXPECT_EQ(second.planner.f_safe, 1.75);
-  EXPECT_EQ(second.perception.pipeline.tracker.ukf.lambda, 0.5);
+  EXPECT_EQ(second.perception.pipeline.tracker.imm.noise.ca_jerk_noise_mps3, 3.0);
+  EXPECT_EQ(second.perception.pipeline.tracker.imm.transition.cv_to_ctrv, 0.05);
   EXPECT_EQ(second.perception.pipeline.lshape.criterion, perception::LShapeCriterion::kVariance);
   ASSERT_EQ(second.events.size(), 2u);
   EXPECT_EQ(second.events[0].action, EventAction::kBrake);  // sorted by time

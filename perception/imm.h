@@ -1,0 +1,82 @@
+#pragma once
+// Interacting multiple model (IMM) estimator over the CV, CTRV and CA models of motion_models.h
+// (Blom and Bar-Shalom 1988; the steps as in Bar-Shalom, Li and Kirubarajan 2001, sec. 11.6.6):
+//   1. mixing probabilities mu_{i|j} = p_ij mu_i / c_j, c_j = sum_i p_ij mu_i   (11.6.6-7, -8)
+//   2. mixed initial condition of each model j: moment-matched mixture           (11.6.6-9, -10)
+//   3. each model's EKF prediction and update                                   (11.6.6-11)
+//   4. mode probabilities mu_j = Lambda_j c_j / sum_k Lambda_k c_k               (11.6.6-15)
+//   5. combined estimate for output: the moment-matched mixture by mu            (11.6.6-16, -17)
+// Each step is a small function; ImmPredict and ImmUpdatePose chain them.
+
+#include <Eigen/Core>
+#include <array>
+
+#include "perception/motion_models.h"
+
+namespace jointsim::perception {
+
+using ModeVector = Eigen::Vector3d;  ///< one entry per MotionModel, in kMotionModels order
+using ModeMatrix = Eigen::Matrix3d;
+
+/// Markov model switching, per 20 Hz frame: p_ij = P(model j now | model i one frame ago).
+/// Each row must sum to 1. The diagonal 0.98 keeps a model for 50 frames (2.5 s) on average: a
+/// turn or a braking manoeuvre lasts a few seconds, and a parked car's speed stays below 0.1 m/s
+/// only when little of the CA and CTRV models' wandering speed is mixed into it (0.96: 0.09).
+struct ModeTransitionConfig {
+  double cv_to_cv = 0.98;
+  double cv_to_ctrv = 0.01;
+  double cv_to_ca = 0.01;
+  double ctrv_to_cv = 0.01;
+  double ctrv_to_ctrv = 0.98;
+  double ctrv_to_ca = 0.01;
+  double ca_to_cv = 0.01;
+  double ca_to_ctrv = 0.01;
+  double ca_to_ca = 0.98;
+
+  ModeMatrix Matrix() const;
+};
+
+struct ImmConfig {
+  MotionNoiseConfig noise;
+  ModeTransitionConfig transition;
+};
+
+struct ImmFilter {
+  std::array<GaussianState, kMotionModelCount> models;
+  ModeVector probability = ModeVector::Constant(1.0 / kMotionModelCount);
+  GaussianState combined;  ///< step 5, refreshed by every function below that changes the filter
+};
+
+/// Step 1. predicted(j) = c_j; weights(i, j) = mu_{i|j} (each column sums to 1).
+struct ImmMixing {
+  ModeVector predicted = ModeVector::Zero();
+  ModeMatrix weights = ModeMatrix::Zero();
+};
+ImmMixing MixingProbabilities(const ModeMatrix& transition, const ModeVector& probability);
+
+/// Moment matching of a mixture of the models' Gaussians (steps 2 and 5): mean sum w_i x_i
+/// (yaw averaged as offsets from the first model's), covariance sum w_i (P_i + d_i d_i^T).
+GaussianState MergeGaussians(const std::array<GaussianState, kMotionModelCount>& states,
+                             const ModeVector& weights);
+
+/// Step 2 for every model j: MergeGaussians with the column mixing.weights(:, j).
+std::array<GaussianState, kMotionModelCount> MixStates(
+    const std::array<GaussianState, kMotionModelCount>& states, const ImmMixing& mixing);
+
+/// Step 4 from the predicted mode probabilities and each model's log-likelihood (normalised in
+/// the log domain: a far-off measurement does not underflow every model to 0).
+ModeVector UpdateModeProbabilities(const ModeVector& predicted, const ModeVector& log_likelihood);
+
+/// Every model starts at the same Gaussian; the mode probabilities are uniform.
+void ImmInitialise(const GaussianState& state, ImmFilter& filter);
+
+/// Steps 1-3 (prediction) and 5: after it, filter.probability holds the predicted c_j.
+void ImmPredict(const ImmConfig& config, double dt_s, ImmFilter& filter);
+
+/// Steps 3 (update), 4 and 5 with a pose measurement.
+void ImmUpdatePose(const PoseMeasurement& z, ImmFilter& filter);
+
+/// FlipHeading of every model (and of the combination).
+void ImmFlipHeading(ImmFilter& filter);
+
+}  // namespace jointsim::perception
