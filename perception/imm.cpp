@@ -8,8 +8,9 @@ namespace jointsim::perception {
 
 ModeMatrix ModeTransitionConfig::Matrix() const {
   ModeMatrix p;
-  p << cv_to_cv, cv_to_ctrv, cv_to_ca, ctrv_to_cv, ctrv_to_ctrv, ctrv_to_ca, ca_to_cv, ca_to_ctrv,
-      ca_to_ca;
+  p << 1.0 - cv_to_ctrv - cv_to_ca, cv_to_ctrv, cv_to_ca,     //
+      ctrv_to_cv, 1.0 - ctrv_to_cv - ctrv_to_ca, ctrv_to_ca,  //
+      ca_to_cv, ca_to_ctrv, 1.0 - ca_to_cv - ca_to_ctrv;
   return p;
 }
 

@@ -18,20 +18,19 @@ namespace jointsim::perception {
 using ModeVector = Eigen::Vector3d;  ///< one entry per MotionModel, in kMotionModels order
 using ModeMatrix = Eigen::Matrix3d;
 
-/// Markov model switching, per 20 Hz frame: p_ij = P(model j now | model i one frame ago).
-/// Each row must sum to 1. The diagonal 0.98 keeps a model for 50 frames (2.5 s) on average: a
-/// turn or a braking manoeuvre lasts a few seconds, and a parked car's speed stays below 0.1 m/s
-/// only when little of the CA and CTRV models' wandering speed is mixed into it (0.96: 0.09).
+/// Markov model switching, per 20 Hz frame: p_ij = P(model j now | model i one frame ago). The
+/// switching probabilities (i != j) are set; the diagonal is what remains of each row (the sum
+/// of a row's switching probabilities must be at most 1). 0.01 each keeps a model for 50 frames
+/// (2.5 s) on average: a turn or a braking manoeuvre lasts a few seconds, and a parked car's
+/// speed stays below 0.1 m/s only when little of the CA and CTRV models' wandering speed is
+/// mixed into it (0.02 each: 0.09 m/s).
 struct ModeTransitionConfig {
-  double cv_to_cv = 0.98;
   double cv_to_ctrv = 0.01;
   double cv_to_ca = 0.01;
   double ctrv_to_cv = 0.01;
-  double ctrv_to_ctrv = 0.98;
   double ctrv_to_ca = 0.01;
   double ca_to_cv = 0.01;
   double ca_to_ctrv = 0.01;
-  double ca_to_ca = 0.98;
 
   ModeMatrix Matrix() const;
 };

@@ -32,8 +32,8 @@ inline constexpr std::array<std::string_view, kMotionModelCount> kMotionModelNam
 struct MotionNoiseConfig {
   double cv_accel_noise_mps2 = 0.3;  ///< CV: std of the white acceleration (speed drift): small,
                                      ///< so that a parked car's speed stays below 0.1 m/s
-  double cv_yaw_rate_noise_radps = 0.05;  ///< CV and CA: std of the white yaw rate (lane drift)
-  double ctrv_accel_noise_mps2 = 1.0;     ///< CTRV: std of the white acceleration
+  double cv_yaw_rate_noise_radps = 0.05;     ///< CV and CA: std of the white yaw rate (lane drift)
+  double ctrv_accel_noise_mps2 = 1.0;        ///< CTRV: std of the white acceleration
   double ctrv_yaw_accel_noise_radps2 = 1.0;  ///< CTRV: std of the white yaw acceleration (a
                                              ///< junction turn builds 0.5 rad/s in ~1 s)
   double ca_jerk_noise_mps3 = 8.0;  ///< CA: std of the white jerk (braking builds 4 m/s^2 within

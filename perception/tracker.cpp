@@ -111,7 +111,10 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& detection) const {
   const Eigen::Vector2d centre = MeasuredCentre(track, detection, &axes_agree);
   ImmUpdatePose(Measurement(track, centre, detection, axes_agree), track.filter);
   // Moving tracks: the heading follows the velocity (never drive backwards at speed).
-  if (track.x()(kSpeed) < -config_.moving_speed_mps) ImmFlipHeading(track.filter);
+  const double speed_std = std::sqrt(track.filter.combined.P(kSpeed, kSpeed));
+  if (track.x()(kSpeed) < -std::max(config_.flip_speed_mps, 2.0 * speed_std)) {
+    ImmFlipHeading(track.filter);
+  }
   // Size: a robust upper envelope of the extents seen (a partial view only ever shows less
   // than the car; a one-off merge with a neighbour should not stick).
   if (axes_agree) {
@@ -129,10 +132,40 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& detection) const {
   if (track.hits >= config_.confirm_hits) track.state = TrackState::kConfirmed;
 }
 
+void Tracker::Reclaim(Track& track, const BoxFit& detection) const {
+  const MotionState before = track.x();
+  // The place and heading restart at the box (its yaw aligned with the track's); the speed is
+  // kept as the prior mean (with the birth covariance): a vehicle hidden for a few frames keeps
+  // its pace. (Keeping the track's heading instead was measured worse: seed 7's Dyn. R=20 E_v
+  // 0.10 -> 0.31 m/s.)
+  Initialise(track, MeasuredCentre(track, detection, nullptr),
+             AlignYaw(detection.box.yaw_rad, before(kYaw)));
+  for (GaussianState& model : track.filter.models) model.x(kSpeed) = before(kSpeed);
+  track.filter.combined.x(kSpeed) = before(kSpeed);
+  track.yaw_disagreements = 0;
+  ++track.hits;
+  track.misses = 0;
+  track.updated = true;
+  track.state = TrackState::kConfirmed;
+}
+
 void Tracker::Birth(const BoxFit& detection) {
+  Track* unseen = nullptr;
+  double unseen_distance = config_.birth_exclusion_m;
+  for (Track& t : tracks_) {
+    const double d = (t.x().head<2>() - detection.box.centre).norm();
+    if (d >= config_.birth_exclusion_m) continue;
+    if (t.confirmed() && t.misses >= config_.reclaim_misses && d < unseen_distance) {
+      unseen = &t;
+      unseen_distance = d;
+    }
+  }
+  if (unseen != nullptr) {
+    Reclaim(*unseen, detection);
+    return;
+  }
   for (const Track& t : tracks_) {
-    const Eigen::Vector2d p(t.x()(kX), t.x()(kY));
-    if ((p - detection.box.centre).norm() < config_.birth_exclusion_m) return;
+    if ((t.x().head<2>() - detection.box.centre).norm() < config_.birth_exclusion_m) return;
   }
   Track track;
   track.id = next_id_++;
@@ -141,7 +174,8 @@ void Tracker::Birth(const BoxFit& detection) {
   track.width_m = std::min(detection.box.width_m, config_.max_width_m);
   track.hits = 1;
   track.updated = true;
-  track.state = track.hits >= config_.confirm_hits ? TrackState::kConfirmed : TrackState::kTentative;
+  track.state =
+      track.hits >= config_.confirm_hits ? TrackState::kConfirmed : TrackState::kTentative;
   tracks_.push_back(track);
 }
 
@@ -237,10 +271,13 @@ core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double eg
     core::Obstacle& o = obstacles.emplace_back();
     o.id = track.id;
     o.box.centre = {x(kX), x(kY)};
-    o.box.yaw_rad = x(kYaw);
+    // Once moving, the box points along the velocity, also before the filter's own heading
+    // flip has enough evidence (a car pulling away from a box whose yaw pointed back).
+    const bool backwards = x(kSpeed) < -config_.flip_speed_mps;
+    o.box.yaw_rad = backwards ? core::WrapAngle(x(kYaw) + core::kPi) : x(kYaw);
     o.box.length_m = track.length_m;
     o.box.width_m = track.width_m;
-    o.velocity_mps = x(kSpeed) * o.box.axis();
+    o.velocity_mps = x(kSpeed) * Eigen::Vector2d(std::cos(x(kYaw)), std::sin(x(kYaw)));
     o.confirmed = true;
   }
   return obstacles;

@@ -12,8 +12,8 @@
 #include "core/obstacle.h"
 #include "core/pose2.h"
 #include "perception/hungarian.h"
-#include "perception/lshape.h"
 #include "perception/imm.h"
+#include "perception/lshape.h"
 
 namespace jointsim::perception {
 
@@ -23,12 +23,15 @@ struct TrackerConfig {
                             ///< innovation (2 dof): 9.21 keeps 99 % of true associations
   double gate_m = 2.5;      ///< and never a centre further than this from the prediction
   int confirm_hits = 3;     ///< a tentative track is confirmed (handed to the planner) at k hits
-  int max_misses_tentative = 1;  ///< a tentative track dies at its 2nd miss in a row
-  int max_misses_confirmed = 20;  ///< a confirmed track coasts this many misses (1 s), then
-                                  ///< dies: a car hidden behind another for a second keeps its id
-  int coast_output_misses = 6;   ///< a coasting track is handed to the planner (predicted) for
-                                 ///< this many misses at most
-  double birth_exclusion_m = 2.0;       ///< no new track this close to an existing one
+  int max_misses_tentative = 1;    ///< a tentative track dies at its 2nd miss in a row
+  int max_misses_confirmed = 20;   ///< a confirmed track coasts this many misses (1 s), then
+                                   ///< dies: a car hidden behind another for a second keeps its id
+  int coast_output_misses = 6;     ///< a coasting track is handed to the planner (predicted) for
+                                   ///< this many misses at most
+  double birth_exclusion_m = 2.0;  ///< no new track this close to an existing one
+  int reclaim_misses = 3;  ///< a detection outside the gates of every track restarts the nearest
+                           ///< track within birth_exclusion_m unseen this long (its prediction
+                           ///< went astray behind an occluder: the id is the object's)
   double position_std_m = 0.2;          ///< measured box centre (L-shape jitter)
   double yaw_std_static_rad = 0.05;     ///< box yaw of a static track: the box decides heading
   double yaw_std_moving_rad = 0.1;      ///< box yaw of a moving track (the motion helps; the
@@ -43,7 +46,11 @@ struct TrackerConfig {
                                ///< of the centre) and restarts from the box's
   double reseed_min_length_m = 1.5;  ///< boxes of clusters this long at least (a vehicle's end)
   double moving_speed_mps = 1.0;     ///< faster tracks are "moving"
-  double init_speed_std_mps = 8.0;   ///< unknown speed at birth (0 +- 8 m/s)
+  double flip_speed_mps = 0.3;       ///< a track whose speed is below minus this (and below minus
+                                ///< twice its std) turns around: vehicles drive forwards, and a
+                                ///< car pulling away from a box whose yaw (mod pi) pointed back
+                                ///< should show its heading before it reaches walking pace
+  double init_speed_std_mps = 8.0;  ///< unknown speed at birth (0 +- 8 m/s)
   double init_yaw_std_rad = 0.3;
   double init_yaw_rate_std_radps = 0.3;
   double init_accel_std_mps2 = 2.0;
@@ -117,7 +124,12 @@ class Tracker {
   void ReseedHeading(Track& track, const BoxFit& detection) const;
   /// The track's filter restarts at the centre and yaw with the birth covariance.
   void Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad) const;
+  /// An unassociated detection: restarts the nearest confirmed track within birth_exclusion_m
+  /// unseen for reclaim_misses (Reclaim), else is dropped next to any track (a split cluster,
+  /// or a jump the gate refused), else starts a track.
   void Birth(const BoxFit& detection);
+  /// The track restarts at the detection with its id, keeping its speed as the prior mean.
+  void Reclaim(Track& track, const BoxFit& detection) const;
   /// The previous ego frame seen from the current one after driving dt (trapezoidal speed and
   /// yaw rate over the frame, as Update uses).
   core::Pose2 CurrentFromPrevious(double ego_speed_mps, double ego_yaw_rate_radps,

@@ -157,36 +157,37 @@ const Schema& ClassifierSchema() {
 
 const Schema& MotionNoiseSchema() {
   using M = MotionNoiseConfig;
-  static const Schema schema = MakeSchema<M>(
-      "perception::MotionNoiseConfig",
-      {Number("cv_accel_noise_mps2", &M::cv_accel_noise_mps2, Positive(),
-              "CV model: std of the white acceleration, m/s^2"),
-       Number("cv_yaw_rate_noise_radps", &M::cv_yaw_rate_noise_radps, Positive(),
-              "CV and CA models: std of the white yaw rate, rad/s"),
-       Number("ctrv_accel_noise_mps2", &M::ctrv_accel_noise_mps2, Positive(),
-              "CTRV model: std of the white acceleration, m/s^2"),
-       Number("ctrv_yaw_accel_noise_radps2", &M::ctrv_yaw_accel_noise_radps2, Positive(),
-              "CTRV model: std of the white yaw acceleration, rad/s^2"),
-       Number("ca_jerk_noise_mps3", &M::ca_jerk_noise_mps3, Positive(),
-              "CA model: std of the white jerk, m/s^3")});
+  static const Schema schema =
+      MakeSchema<M>("perception::MotionNoiseConfig",
+                    {Number("cv_accel_noise_mps2", &M::cv_accel_noise_mps2, Positive(),
+                            "CV model: std of the white acceleration, m/s^2"),
+                     Number("cv_yaw_rate_noise_radps", &M::cv_yaw_rate_noise_radps, Positive(),
+                            "CV and CA models: std of the white yaw rate, rad/s"),
+                     Number("ctrv_accel_noise_mps2", &M::ctrv_accel_noise_mps2, Positive(),
+                            "CTRV model: std of the white acceleration, m/s^2"),
+                     Number("ctrv_yaw_accel_noise_radps2", &M::ctrv_yaw_accel_noise_radps2,
+                            Positive(), "CTRV model: std of the white yaw acceleration, rad/s^2"),
+                     Number("ca_jerk_noise_mps3", &M::ca_jerk_noise_mps3, Positive(),
+                            "CA model: std of the white jerk, m/s^3")});
   return schema;
 }
 
-// Each row of the IMM's transition matrix is a probability distribution.
+// Each row of the IMM's transition matrix is a distribution: its switching probabilities
+// leave a non-negative probability of staying.
 void CheckTransitionRows(const detail::ReadContext& context, const detail::Field& section,
                          const detail::Fields& fields, const void* owner) {
   const ModeMatrix p = static_cast<const ModeTransitionConfig*>(owner)->Matrix();
   for (int i = 0; i < kMotionModelCount; ++i) {
-    const double sum = p.row(i).sum();
-    if (std::abs(sum - 1.0) <= 1e-9) continue;
+    const double switching = p.row(i).sum() - p(i, i);
+    if (switching <= 1.0) continue;
     const std::string from(kMotionModelNames[static_cast<size_t>(i)]);
     const detail::Field* written = nullptr;
     for (const std::string_view to : kMotionModelNames) {
       const detail::Field* f = fields.Find(from + "_to_" + std::string(to));
       if (f != nullptr) written = f;
     }
-    const std::string message = "the row from " + from + " must sum to 1, got " +
-                                detail::FormatNumber(sum);
+    const std::string message = "the switching probabilities from " + from +
+                                " must sum to at most 1, got " + detail::FormatNumber(switching);
     if (written != nullptr) detail::Fail(context, *written, message);
     detail::Fail(context, section, message);
   }
@@ -195,29 +196,26 @@ void CheckTransitionRows(const detail::ReadContext& context, const detail::Field
 const Schema& ModeTransitionSchema() {
   using T = ModeTransitionConfig;
   static const Schema schema = WithCheck(
-      MakeSchema<T>("perception::ModeTransitionConfig",
-                    {Number("cv_to_cv", &T::cv_to_cv, In(0, 1),
-                            "P(CV now | CV one frame ago), per frame; each row sums to 1"),
-                     Number("cv_to_ctrv", &T::cv_to_ctrv, In(0, 1), "P(CTRV | CV), per frame"),
-                     Number("cv_to_ca", &T::cv_to_ca, In(0, 1), "P(CA | CV), per frame"),
-                     Number("ctrv_to_cv", &T::ctrv_to_cv, In(0, 1), "P(CV | CTRV), per frame"),
-                     Number("ctrv_to_ctrv", &T::ctrv_to_ctrv, In(0, 1),
-                            "P(CTRV | CTRV), per frame"),
-                     Number("ctrv_to_ca", &T::ctrv_to_ca, In(0, 1), "P(CA | CTRV), per frame"),
-                     Number("ca_to_cv", &T::ca_to_cv, In(0, 1), "P(CV | CA), per frame"),
-                     Number("ca_to_ctrv", &T::ca_to_ctrv, In(0, 1), "P(CTRV | CA), per frame"),
-                     Number("ca_to_ca", &T::ca_to_ca, In(0, 1), "P(CA | CA), per frame")}),
+      MakeSchema<T>(
+          "perception::ModeTransitionConfig",
+          {Number("cv_to_ctrv", &T::cv_to_ctrv, In(0, 1),
+                  "P(CTRV now | CV one frame ago), per frame; P(CV | CV) is the rest of the row"),
+           Number("cv_to_ca", &T::cv_to_ca, In(0, 1), "P(CA | CV), per frame"),
+           Number("ctrv_to_cv", &T::ctrv_to_cv, In(0, 1), "P(CV | CTRV), per frame"),
+           Number("ctrv_to_ca", &T::ctrv_to_ca, In(0, 1), "P(CA | CTRV), per frame"),
+           Number("ca_to_cv", &T::ca_to_cv, In(0, 1), "P(CV | CA), per frame"),
+           Number("ca_to_ctrv", &T::ca_to_ctrv, In(0, 1), "P(CTRV | CA), per frame")}),
       CheckTransitionRows);
   return schema;
 }
 
 const Schema& ImmSchema() {
   using I = ImmConfig;
-  static const Schema schema = MakeSchema<I>(
-      "perception::ImmConfig",
-      {Inline("noise", &I::noise, MotionNoiseSchema()),
-       Section("transition", &I::transition, ModeTransitionSchema(),
-               "Markov model switching: P(model now | model one frame ago)")});
+  static const Schema schema =
+      MakeSchema<I>("perception::ImmConfig",
+                    {Inline("noise", &I::noise, MotionNoiseSchema()),
+                     Section("transition", &I::transition, ModeTransitionSchema(),
+                             "Markov model switching: P(model now | model one frame ago)")});
   return schema;
 }
 
@@ -239,6 +237,9 @@ const Schema& TrackerSchema() {
                "a coasting track goes to the planner for this many misses at most"),
        Number("birth_exclusion_m", &T::birth_exclusion_m, NonNegative(),
               "no new track this close to an existing one, m"),
+       Integer("reclaim_misses", &T::reclaim_misses, In(1, 1000),
+               "a detection outside every gate restarts a confirmed track within "
+               "birth_exclusion_m unseen this long (same id)"),
        Number("position_std_m", &T::position_std_m, Positive(), "measured box centre std, m"),
        Number("yaw_std_static_rad", &T::yaw_std_static_rad, Positive(),
               "box yaw std of a static track, rad"),
@@ -254,6 +255,8 @@ const Schema& TrackerSchema() {
               "only boxes of clusters this long reseed the heading, m"),
        Number("moving_speed_mps", &T::moving_speed_mps, NonNegative(),
               "faster tracks are moving, m/s"),
+       Number("flip_speed_mps", &T::flip_speed_mps, NonNegative(),
+              "a track this fast backwards (and by twice its std) turns around, m/s"),
        Number("init_speed_std_mps", &T::init_speed_std_mps, Positive(), "speed std at birth, m/s"),
        Number("init_yaw_std_rad", &T::init_yaw_std_rad, Positive(), "yaw std at birth, rad"),
        Number("init_yaw_rate_std_radps", &T::init_yaw_rate_std_radps, Positive(),

@@ -62,8 +62,8 @@ TEST(Imm, ModeProbabilitiesByHand) {
   EXPECT_NEAR(mu(1), 0.6 / 1.2, 1e-15);
   EXPECT_NEAR(mu(2), 0.1 / 1.2, 1e-15);
   // The same ratios from likelihoods that would underflow as plain numbers.
-  const ModeVector far =
-      UpdateModeProbabilities(c, ModeVector(-2000.0, -2000.0 + std::log(2.0), -2000.0 - std::log(2.0)));
+  const ModeVector far = UpdateModeProbabilities(
+      c, ModeVector(-2000.0, -2000.0 + std::log(2.0), -2000.0 - std::log(2.0)));
   EXPECT_NEAR(far(1), 0.5, 1e-12);
 }
 
@@ -140,8 +140,9 @@ TEST(Imm, ModeProbabilityMovesToCtrvOnATurn) {
       const double t = step * kDt, rate = t > t_turn ? w : 0.0;
       // Exact CTRV motion of the truth over the step.
       if (rate != 0.0) {
-        p += v / rate * Eigen::Vector2d(std::sin(yaw + rate * kDt) - std::sin(yaw),
-                                        std::cos(yaw) - std::cos(yaw + rate * kDt));
+        p += v / rate *
+             Eigen::Vector2d(std::sin(yaw + rate * kDt) - std::sin(yaw),
+                             std::cos(yaw) - std::cos(yaw + rate * kDt));
       } else {
         p += v * kDt * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
       }

@@ -65,7 +65,8 @@ TEST(MotionModels, JacobiansMatchCentralDifferences) {
   // differences' truncation error is O(h^2) times third derivatives of order v dt^3.
   const double dt = 0.05, h = 1e-6;
   for (const MotionModel model : kMotionModels) {
-    for (const MotionState& x : {State(3, -2, 0.7, 9.0, 0.35, -1.5), State(3, -2, 2.9, 6.0, 2e-5, 0.8)}) {
+    for (const MotionState& x :
+         {State(3, -2, 0.7, 9.0, 0.35, -1.5), State(3, -2, 2.9, 6.0, 2e-5, 0.8)}) {
       const MotionCovariance F = MotionJacobian(model, x, dt);
       for (int c = 0; c < 6; ++c) {
         MotionState plus = x, minus = x;

@@ -185,7 +185,7 @@ events:
 perception:
   source: lidar
   tracker:
-    imm: {ca_jerk_noise_mps3: 3, transition: {cv_to_cv: 0.9, cv_to_ctrv: 0.05, cv_to_ca: 0.05}}
+    imm: {ca_jerk_noise_mps3: 3, transition: {cv_to_ctrv: 0.05, cv_to_ca: 0.05}}
     reseed_min_length_m: 2
   lshape: {criterion: variance, refine_band_m: 0.15}
 lidar: {pattern: uniform, channels: 16, intensity_dropoff: {enabled: true}}
