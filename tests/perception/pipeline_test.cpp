@@ -92,8 +92,10 @@ TEST(Pipeline, TownStreetWithinTwentyMetres) {
   EXPECT_GE(precision, 0.95);
   // KNOWN REGRESSION with the IMM tracker (issue 16): this synthetic street measures E_theta
   // 2.97 deg and E_v 0.51 m/s (the CTRV UKF: 1.5 and 0.4 held), while the town01 lidar scenario
-  // improves (README, Tracking). Not yet understood; the bounds sit just above the measured
-  // values so that any further loss fails, and go back to 1.5 / 0.4 once it is found.
+  // improves (README, Tracking). The window here is 1-3 s after the tracks' births: run over
+  // 3-8 s instead, the IMM gives E_theta 1.35 deg and E_v 0.409 m/s against the UKF's 2.11 and
+  // 0.407, so it is the IMM's slower convergence after a birth. The bounds sit just above the
+  // measured values so that any further loss fails, and go back to 1.5 / 0.4 once it is fixed.
   EXPECT_LT(score.yaw_err_deg / score.matched, 3.1);
   EXPECT_LT(score.speed_err / score.matched, 0.53);
   const PerceptionCounts& n = last_counts;
