@@ -125,38 +125,49 @@ TEST(Tracker, CarOnACircleThroughTheTracker) {
   EXPECT_LT(worst_rate, 0.1);
 }
 
-TEST(Tracker, TwoCrossingTargetsKeepTheirIds) {
-  // A drives along +x, B crosses it at 40 deg; both pass (15, 0) at t = 3 s, 7 m/s. Around the
-  // crossing the two clusters merge: B's detection is missing for 4 frames.
-  const double v = 7.0, t_cross = 3.0, yaw_b = 40.0 * core::kPi / 180.0;
-  const core::CounterRng rng(5, core::RandomPurpose::kPerception, 6);
+// Two cars through (15, 0) at t = 3 s, both at v_mps: A along +x, B at yaw_b. Within hidden_s
+// of the crossing their clusters merge, so B's detection (or both, hide_both) is missing. From
+// t = 1 s on, while the cars are more than min_gap_m apart (closer, "nearer" means nothing: the
+// ids are checked before and after), both are output and their ids never change hands.
+struct Crossing {
+  double v_mps, yaw_b, hidden_s, min_gap_m;
+  bool hide_both;
+  uint64_t seed, stream;  ///< of the detections' noise
+};
+void ExpectCrossingKeepsIds(const Crossing& c) {
+  const double t_cross = 3.0;
+  const core::CounterRng rng(c.seed, core::RandomPurpose::kPerception, c.stream);
   uint64_t k = 0;
   Tracker tracker;
   int id_a = -1, id_b = -1;
   for (int step = 0; step <= 120; ++step) {
     const double t = step * kDt;
     const Eigen::Vector2d cross(15.0, 0.0);
-    const Eigen::Vector2d a = cross + v * (t - t_cross) * Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d a = cross + c.v_mps * (t - t_cross) * Eigen::Vector2d(1.0, 0.0);
     const Eigen::Vector2d b =
-        cross + v * (t - t_cross) * Eigen::Vector2d(std::cos(yaw_b), std::sin(yaw_b));
-    std::vector<BoxFit> detections = {See(core::Pose2{}, a, 0.0, rng, k)};
-    if (std::abs(t - t_cross) > 0.1) detections.push_back(See(core::Pose2{}, b, yaw_b, rng, k));
+        cross + c.v_mps * (t - t_cross) * Eigen::Vector2d(std::cos(c.yaw_b), std::sin(c.yaw_b));
+    const bool hidden = std::abs(t - t_cross) <= c.hidden_s;
+    std::vector<BoxFit> detections;
+    if (!(hidden && c.hide_both)) detections.push_back(See(core::Pose2{}, a, 0.0, rng, k));
+    if (!hidden) detections.push_back(See(core::Pose2{}, b, c.yaw_b, rng, k));
     const core::Obstacles out = tracker.Update(detections, 0.0, 0.0, kDt);
-    if (t < 1.0) continue;
-    // Each obstacle is matched to the nearer truth; ids must never change hands. (Where the
-    // two cars overlap, "nearer" means nothing: the ids are checked before and after.)
-    if ((a - b).norm() < 2.0) continue;
+    if (t < 1.0 || (a - b).norm() < c.min_gap_m) continue;
+    EXPECT_EQ(out.size(), 2u) << "t " << t;
     for (const core::Obstacle& o : out) {
       const bool is_a = (o.box.centre - a).norm() < (o.box.centre - b).norm();
       int& id = is_a ? id_a : id_b;
       if (id < 0) id = o.id;
       EXPECT_EQ(o.id, id) << "t " << t << (is_a ? " A" : " B");
     }
-    EXPECT_EQ(out.size(), 2u) << "t " << t;
   }
   EXPECT_GE(id_a, 0);
   EXPECT_GE(id_b, 0);
   EXPECT_NE(id_a, id_b);
+}
+
+TEST(Tracker, TwoCrossingTargetsKeepTheirIds) {
+  // B crosses A at 40 deg, 7 m/s; B's detection is missing for 4 frames.
+  ExpectCrossingKeepsIds({7.0, 40.0 * core::kPi / 180.0, 0.1, 2.0, false, 5, 6});
 }
 
 TEST(Tracker, ConfirmationAfterKHitsAndDeletionAfterMisses) {
@@ -269,36 +280,9 @@ TEST(Tracker, ChiSquareGateRejectsAnImplausibleJump) {
 }
 
 TEST(Tracker, RightAngleCrossingUnseenForAThirdOfASecondKeepsBothIds) {
-  // A drives +x, B drives +y, both at 8 m/s through (15, 0) at t = 3 s; neither is detected for
-  // 7 frames around the crossing (their clusters merge). Both ids survive and never swap.
-  const double v = 8.0, t_cross = 3.0;
-  const core::CounterRng rng(6, core::RandomPurpose::kPerception, 10);
-  uint64_t k = 0;
-  Tracker tracker;
-  int id_a = -1, id_b = -1;
-  for (int step = 0; step <= 120; ++step) {
-    const double t = step * kDt;
-    const Eigen::Vector2d cross(15.0, 0.0);
-    const Eigen::Vector2d a = cross + v * (t - t_cross) * Eigen::Vector2d(1.0, 0.0);
-    const Eigen::Vector2d b = cross + v * (t - t_cross) * Eigen::Vector2d(0.0, 1.0);
-    std::vector<BoxFit> detections;
-    if (std::abs(t - t_cross) > 0.16) {
-      detections.push_back(See(core::Pose2{}, a, 0.0, rng, k));
-      detections.push_back(See(core::Pose2{}, b, 0.5 * core::kPi, rng, k));
-    }
-    const core::Obstacles out = tracker.Update(detections, 0.0, 0.0, kDt);
-    if (t < 1.0 || (a - b).norm() < 3.0) continue;
-    ASSERT_EQ(out.size(), 2u) << "t " << t;
-    for (const core::Obstacle& o : out) {
-      const bool is_a = (o.box.centre - a).norm() < (o.box.centre - b).norm();
-      int& id = is_a ? id_a : id_b;
-      if (id < 0) id = o.id;
-      EXPECT_EQ(o.id, id) << "t " << t << (is_a ? " A" : " B");
-    }
-  }
-  EXPECT_GE(id_a, 0);
-  EXPECT_GE(id_b, 0);
-  EXPECT_NE(id_a, id_b);
+  // A drives +x, B drives +y, both at 8 m/s; neither is detected for 7 frames around the
+  // crossing.
+  ExpectCrossingKeepsIds({8.0, 0.5 * core::kPi, 0.16, 3.0, true, 6, 10});
 }
 
 TEST(Tracker, OncomingCarHeadingFollowsItsVelocity) {
