@@ -120,15 +120,13 @@ GroundPlane FitGroundPlane(const Points3f& points_ego, const GroundConfig& confi
                  });
   if (candidates.size() < 3) return best;
 
-  // Score on an evenly strided subset: the same points for every hypothesis.
-  auto& sample = workspace.score_sample;
+  // Score on an evenly strided subset: the same points for every hypothesis, copied together.
+  auto& sample = workspace.score_points;
   sample.clear();
   const size_t stride =
       std::max<size_t>(1, candidates.size() / static_cast<size_t>(config.score_sample_size));
-  for (size_t k = 0; k < candidates.size(); k += stride) sample.push_back(candidates[k]);
-  workspace.score_points.resize(sample.size());
-  for (size_t k = 0; k < sample.size(); ++k)
-    workspace.score_points[k] = points_ego[static_cast<size_t>(sample[k])];
+  for (size_t k = 0; k < candidates.size(); k += stride)
+    sample.push_back(points_ego[static_cast<size_t>(candidates[k])]);
 
   const core::CounterRng rng(config.seed, core::RandomPurpose::kPerception, frame_index);
   const double min_normal_z = std::cos(config.max_normal_tilt_deg * core::kPi / 180.0);

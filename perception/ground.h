@@ -39,7 +39,6 @@ struct GroundPlane {
 /// Buffers kept by the caller between frames.
 struct GroundWorkspace {
   std::vector<int32_t> candidates;
-  std::vector<int32_t> score_sample;
   std::vector<Eigen::Vector3f> score_points;  ///< the score sample's points, contiguous
   std::vector<int32_t> in_band;               ///< candidates within a refinement band
   std::vector<std::vector<int32_t>> parts;

@@ -150,11 +150,15 @@ void Tracker::Reclaim(Track& track, const BoxFit& detection) const {
 }
 
 void Tracker::Birth(const BoxFit& detection) {
+  // The nearest unseen confirmed track within the exclusion radius takes the detection; any
+  // other track there forbids a birth.
   Track* unseen = nullptr;
   double unseen_distance = config_.birth_exclusion_m;
+  bool excluded = false;
   for (Track& t : tracks_) {
     const double d = (t.x().head<2>() - detection.box.centre).norm();
     if (d >= config_.birth_exclusion_m) continue;
+    excluded = true;
     if (t.confirmed() && t.misses >= config_.reclaim_misses && d < unseen_distance) {
       unseen = &t;
       unseen_distance = d;
@@ -164,9 +168,7 @@ void Tracker::Birth(const BoxFit& detection) {
     Reclaim(*unseen, detection);
     return;
   }
-  for (const Track& t : tracks_) {
-    if ((t.x().head<2>() - detection.box.centre).norm() < config_.birth_exclusion_m) return;
-  }
+  if (excluded) return;
   Track track;
   track.id = next_id_++;
   Initialise(track, detection.box.centre, detection.box.yaw_rad);

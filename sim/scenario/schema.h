@@ -219,7 +219,7 @@ FieldSpec Section(std::string key, S T::*member, const Schema& schema, std::stri
   f.address = AddressOf(member);
   return f;
 }
-/// A sub-struct whose keys are written at this level (perception.pipeline, tracker.ukf).
+/// A sub-struct whose keys are written at this level (perception.pipeline, tracker.imm.noise).
 template <typename T, typename S>
 FieldSpec Inline(std::string name, S T::*member, const Schema& schema) {
   FieldSpec f = Section(std::move(name), member, schema, "");
