@@ -6,6 +6,7 @@ add_library(jointsim_perception
   preprocess.cpp
   ground.cpp
   dbscan.cpp
+  cluster_merge.cpp
   convex_hull.cpp
   lshape.cpp
   classifier.cpp

@@ -50,8 +50,14 @@ bool CouldBeVehicle(const Points3f& points, const int32_t* indices, int count,
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
+  // The observed rectangle's centre lies inside the points' bounding square, so no further
+  // from the ego than its furthest corner: the slack Classify can grant a top is at most this
+  // (bottoms get slack only in the truck rule, below max_bottom_m).
+  const double far_m = std::hypot(std::max(std::abs(lo.x()), std::abs(hi.x())),
+                                  std::max(std::abs(lo.y()), std::abs(hi.y())));
+  const double slack = RangeSlack(config, far_m);
   const double max_bottom = std::max(config.max_bottom_m, config.occluded_max_bottom_m);
-  if (hi.z() > config.max_top_m || hi.z() < config.min_top_m || lo.z() > max_bottom) {
+  if (hi.z() > config.max_top_m || hi.z() < config.min_top_m - slack || lo.z() > max_bottom) {
     return false;
   }
   // Any rectangle holding the points has a diagonal at least as long as their bounding
@@ -69,22 +75,31 @@ ClassReason Classify(const BoxFit& fit, const ClassifierConfig& config) {
   if (length > config.max_length_m) return ClassReason::kTooLong;
   if (width > config.max_width_m) return ClassReason::kTooWide;
   const bool long_vehicle = length > config.long_min_length_m;
+  // Rules that keep a cluster relax only for deep ones (thin fences are as high as far cars);
+  // the wall rule, which rejects, relaxes for all.
+  const double range_slack = RangeSlack(config, fit.observed.centre.norm());
+  const double slack = width >= config.range_slack_min_width_m ? range_slack : 0.0;
   if (length * width > (long_vehicle ? config.long_max_area_m2 : config.max_area_m2)) {
     return ClassReason::kTooLarge;
   }
   if (length >= config.square_min_length_m && width > config.max_aspect_ratio * length) {
     return ClassReason::kTooSquare;
   }
-  if (long_vehicle && (width < config.long_min_width_m || fit.z_max_m < config.long_min_top_m ||
-                       fit.z_min_m > config.long_max_bottom_m)) {
+  if (long_vehicle &&
+      (width < config.long_min_width_m || fit.z_max_m < config.long_min_top_m - slack ||
+       fit.z_min_m > config.long_max_bottom_m + slack)) {
     return ClassReason::kNotTruck;
   }
   if (length >= config.wall_min_length_m && width < config.wall_max_width_m &&
-      fit.z_max_m >= config.wall_min_top_m) {
+      fit.z_max_m >= config.wall_min_top_m - range_slack) {
     return ClassReason::kWall;
   }
   if (fit.z_max_m > config.max_top_m) return ClassReason::kTooTall;
-  if (fit.z_max_m < config.min_top_m) return ClassReason::kTooLow;
+  if (fit.z_max_m < config.min_top_m - slack ||
+      (fit.z_max_m < config.min_top_m &&
+       fit.z_max_m - fit.z_min_m < config.range_slack_min_height_m)) {
+    return ClassReason::kTooLow;
+  }
   if (fit.z_min_m > config.max_bottom_m) return ClassReason::kFloating;
   return ClassReason::kVehicle;
 }
@@ -124,6 +139,33 @@ double OcclusionShare(const core::OrientedBox& far, const core::OrientedBox& nea
   return std::max(0.0, std::min(f.hi, n.hi) - std::max(f.lo, n.lo)) / (f.hi - f.lo);
 }
 
+core::OrientedBox OccludedBox(const core::OrientedBox& observed, const core::OrientedBox& completed,
+                              const Eigen::Vector2d& sensor_xy, double min_length_m,
+                              double min_width_m, double setback_m) {
+  core::OrientedBox box = completed;
+  box.length_m = std::max(box.length_m, min_length_m);
+  box.width_m = std::max(box.width_m, min_width_m);
+  box.centre = observed.centre;
+  // The box axis nearer the line of sight, pointing away from the sensor, and the box's and
+  // the seen part's extents along it.
+  const Eigen::Vector2d sight = observed.centre - sensor_xy;
+  const bool along_length = std::abs(sight.dot(box.axis())) >= std::abs(sight.dot(box.normal()));
+  Eigen::Vector2d depth = along_length ? box.axis() : box.normal();
+  if (sight.dot(depth) < 0.0) depth = -depth;
+  const double extent = along_length ? box.length_m : box.width_m;
+  double near = std::numeric_limits<double>::infinity();
+  double far = -near;
+  for (const Eigen::Vector2d& c : observed.Corners()) {
+    const double s = (c - observed.centre).dot(depth);
+    near = std::min(near, s);
+    far = std::max(far, s);
+  }
+  // Starts setback_m before the seen part, or later if the box would end before it does.
+  const double start = std::max(near - setback_m, far - extent);
+  box.centre += (start + 0.5 * extent) * depth;
+  return box;
+}
+
 void SelectVehicles(const std::vector<BoxFit>& fits, const ClassifierConfig& config,
                     const LShapeConfig& lshape, std::vector<BoxFit>& detections) {
   detections.clear();
@@ -149,9 +191,8 @@ void SelectVehicles(const std::vector<BoxFit>& fits, const ClassifierConfig& con
     if (!hidden) continue;
     BoxFit& d = detections.emplace_back(fit);
     d.occluded = true;
-    d.box.centre = fit.observed.centre;
-    d.box.length_m = std::max(d.box.length_m, lshape.min_length_m);
-    d.box.width_m = std::max(d.box.width_m, lshape.min_width_m);
+    d.box = OccludedBox(fit.observed, fit.box, lshape.sensor_xy_ego, lshape.min_length_m,
+                        lshape.min_width_m, config.occluded_setback_m);
   }
 }
 

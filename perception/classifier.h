@@ -5,6 +5,7 @@
 // box: a long cluster must look like a truck (tall, down to the ground, with some depth), and a
 // cluster with no low points is a vehicle when a nearer vehicle hides its lower part.
 
+#include <algorithm>
 #include <string_view>
 #include <vector>
 
@@ -43,7 +44,27 @@ struct ClassifierConfig {
   double occluded_min_width_m = 0.3;   ///< ... if this deep (a roof; wall tops are thin) ...
   double occluded_min_overlap = 0.5;   ///< ... and this much of its azimuth span lies behind
                                        ///< a nearer vehicle detection
+  double occluded_setback_m = 0.5;     ///< such a vehicle's box starts at most this much nearer
+                                       ///< the sensor than its seen part: a sloping rear window
+                                       ///< sets an SUV's roof back from its bumper (a van's upper
+                                       ///< rear is its rear: 0 would place the queue's van best)
+  // Far clusters are sparse in height: the highest return on a vehicle is below its roof, and
+  // the lowest above its sill, by up to one beam spacing times the range (the HDL-64E's beams
+  // are 0.33-0.5 deg apart: 0.35 m at 40 m). The height rules (tops at least, bottoms at most)
+  // are relaxed by this much per metre beyond range_slack_from_m (the BEV distance of the
+  // observed rectangle's centre from the ego).
+  double range_slack_per_m = 0.0087;       ///< tan(0.5 deg)
+  double range_slack_from_m = 20.0;        ///< nearer, the rules' own margins cover it
+  double range_slack_min_width_m = 0.3;    ///< only clusters this deep: fences and garden walls
+                                           ///< as high as a far car's top returns are thin
+  double range_slack_min_height_m = 0.45;  ///< ... and this tall, when the slack is what keeps
+                                           ///< them (hedge tops over a nearer wall are not)
 };
+
+/// How far the height rules are relaxed for a cluster `range_m` from the ego, m.
+inline double RangeSlack(const ClassifierConfig& config, double range_m) {
+  return config.range_slack_per_m * std::max(0.0, range_m - config.range_slack_from_m);
+}
 
 enum class ClassReason {
   kVehicle,
@@ -83,9 +104,17 @@ double OcclusionShare(const core::OrientedBox& far, const core::OrientedBox& nea
                       const Eigen::Vector2d& sensor_xy);
 
 /// Stage 5 on a frame's fits: appends to `detections` the fits Classify keeps, then those
-/// floating only because a kept vehicle hides their lower part (flagged `occluded`, their box
-/// completed about the observed centre: the seen corner is no corner of the vehicle), in fit
-/// order within each group.
+/// floating only because a kept vehicle hides their lower part (flagged `occluded`), in fit
+/// order within each group. The seen corner of such a part is no corner of the vehicle, so its
+/// box is completed about the seen part across the line of sight, and along it away from the
+/// sensor from occluded_setback_m before the seen part's near edge (OccludedBox).
+
+/// The box of a vehicle of which only `observed` shows over a nearer one: the box's axes and
+/// size (`completed`'s, at least min_length_m x min_width_m) placed as SelectVehicles says.
+core::OrientedBox OccludedBox(const core::OrientedBox& observed, const core::OrientedBox& completed,
+                              const Eigen::Vector2d& sensor_xy, double min_length_m,
+                              double min_width_m, double setback_m);
+
 void SelectVehicles(const std::vector<BoxFit>& fits, const ClassifierConfig& config,
                     const LShapeConfig& lshape, std::vector<BoxFit>& detections);
 

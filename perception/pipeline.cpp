@@ -125,8 +125,9 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
   frame.counts.non_ground_points = static_cast<int>(non_ground_.size());
   frame.times.ms[kStageGround] = MsSince(t);
 
-  // 3. DBSCAN.
+  // 3. DBSCAN, then stacked clusters joined.
   Dbscan(non_ground_, config_.dbscan, dbscan_ws_, clusters_);
+  MergeStackedClusters(non_ground_, config_.cluster_merge, merge_ws_, clusters_);
   frame.counts.clusters = clusters_.size();
   frame.times.ms[kStageClustering] = MsSince(t);
 

@@ -16,6 +16,7 @@
 #include "core/obstacle.h"
 #include "core/point_cloud.h"
 #include "perception/classifier.h"
+#include "perception/cluster_merge.h"
 #include "perception/dbscan.h"
 #include "perception/deskew.h"
 #include "perception/ground.h"
@@ -37,6 +38,7 @@ struct PipelineConfig {
   VoxelConfig voxel;
   GroundConfig ground;
   DbscanConfig dbscan;
+  ClusterMergeConfig cluster_merge;  ///< then stacked clusters joined (a car split at its windows)
   LShapeConfig lshape;
   ClassifierConfig classifier;
   TrackerConfig tracker;
@@ -134,6 +136,7 @@ class Pipeline {
   GroundWorkspace ground_ws_;
   GroundPlane plane_;
   DbscanWorkspace dbscan_ws_;
+  ClusterMergeWorkspace merge_ws_;
   Clusters clusters_;
   std::vector<LShapeWorkspace> lshape_ws_;  ///< one per cluster (clusters fit in parallel)
   std::vector<char> candidate_;             ///< per cluster: passed the box-free rules

@@ -13,8 +13,9 @@ namespace jointsim::perception {
 using Points3f = std::vector<Eigen::Vector3f>;  ///< ego frame, metres
 
 struct RoiConfig {
-  bool circular = false;         ///< true: a disc of radius_m; false: the rectangle below
-  double radius_m = 40.0;        ///< BEV radius around the ego (circular only)
+  bool circular = true;          ///< true: a disc of radius_m; false: the rectangle below
+  double radius_m = 60.0;        ///< BEV radius around the ego (circular only): R = 50 m
+                                 ///< evaluated, and room for a box whose centre is there
   double x_min_m = -30.0;        ///< behind the ego (rectangle)
   double x_max_m = 45.0;         ///< ahead: beyond the braking distance at 15 m/s (~33 m)
   double y_half_width_m = 30.0;  ///< to each side (rectangle)

@@ -82,6 +82,28 @@ const Schema& DbscanSchema() {
   return schema;
 }
 
+const Schema& ClusterMergeSchema() {
+  using M = ClusterMergeConfig;
+  static const Schema schema = MakeSchema<M>(
+      "perception::ClusterMergeConfig",
+      {Bool("enabled", &M::enabled,
+            "join clusters stacked one above the other (a car's body and roof split at its "
+            "windows)"),
+       Number("min_range_m", &M::min_range_m, NonNegative(),
+              "only clusters this far from the ego (their bounding boxes' centres), m"),
+       Number("max_gap_z_m", &M::max_gap_z_m, In(0, 10),
+              "the upper cluster's bottom at most this far above the lower's top, m"),
+       Number("max_overlap_z_m", &M::max_overlap_z_m, In(0, 10),
+              "their height ranges overlap by this at most, m"),
+       Number("max_lower_top_m", &M::max_lower_top_m, In(-10, 10),
+              "the lower one's top at most (ego frame), m"),
+       Number("max_gap_xy_m", &M::max_gap_xy_m, In(0, 10),
+              "their bird's-eye bounding boxes at most this far apart, m"),
+       Number("max_extent_m", &M::max_extent_m, Positive(),
+              "the joined bird's-eye bounding box's diagonal at most, m")});
+  return schema;
+}
+
 const Schema& LShapeSchema() {
   using L = LShapeConfig;
   static const Schema schema = MakeSchema<L>(
@@ -151,7 +173,18 @@ const Schema& ClassifierSchema() {
        Number("occluded_min_width_m", &C::occluded_min_width_m, NonNegative(),
               "seen over a nearer vehicle: width at least, m"),
        Number("occluded_min_overlap", &C::occluded_min_overlap, In(0, 1),
-              "share of the azimuth span behind a nearer detection, 1")});
+              "share of the azimuth span behind a nearer detection, 1"),
+       Number("occluded_setback_m", &C::occluded_setback_m, In(0, 10),
+              "seen over a nearer vehicle: the box starts at most this much nearer than the "
+              "seen part, m"),
+       Number("range_slack_per_m", &C::range_slack_per_m, In(0, 0.1),
+              "height rules relaxed by this per metre of range (the beam spacing), m/m"),
+       Number("range_slack_from_m", &C::range_slack_from_m, NonNegative(),
+              "... beyond this range from the ego, m"),
+       Number("range_slack_min_width_m", &C::range_slack_min_width_m, NonNegative(),
+              "... for clusters at least this deep (shorter side), m"),
+       Number("range_slack_min_height_m", &C::range_slack_min_height_m, NonNegative(),
+              "... and this tall when the slack is what keeps them, m")});
   return schema;
 }
 
@@ -322,6 +355,8 @@ const Schema& PipelineSchema() {
        Section("voxel", &P::voxel, VoxelSchema(), "voxel down-sampling"),
        Section("ground", &P::ground, GroundSchema(), "RANSAC ground removal"),
        Section("dbscan", &P::dbscan, DbscanSchema(), "DBSCAN clustering"),
+       Section("cluster_merge", &P::cluster_merge, ClusterMergeSchema(),
+               "stacked clusters joined into one"),
        Section("lshape", &P::lshape, LShapeSchema(), "L-shape box fitting"),
        Section("classifier", &P::classifier, ClassifierSchema(), "rule-based classifier"),
        Section("tracker", &P::tracker, TrackerSchema(), "IMM tracking by detection")});

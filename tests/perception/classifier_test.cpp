@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/random.h"
 #include "perception/pipeline.h"
 #include "synthetic_scene.h"
 
@@ -168,8 +169,11 @@ TEST(Classifier, FloatingClusterHiddenBehindAVehicleIsOne) {
   ASSERT_EQ(out.size(), 2u);
   EXPECT_FALSE(out[0].occluded);
   EXPECT_TRUE(out[1].occluded);
-  // Completed about the seen part's centre: the hidden lower body is nearer the sensor.
-  EXPECT_EQ(out[1].box.centre, top.observed.centre);
+  // Across the line of sight about the seen part; along it from occluded_setback_m before the
+  // seen part's near edge (x = -12.55): the box spans -12.05 .. -16.85.
+  EXPECT_NEAR(out[1].box.centre.x(), -12.55 + config.occluded_setback_m - 0.5 * lshape.min_length_m,
+              1e-12);
+  EXPECT_NEAR(out[1].box.centre.y(), 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(out[1].box.length_m, lshape.min_length_m);
   // Not behind anything: a floating cluster stays rejected.
   SelectVehicles({top}, config, lshape, out);
@@ -187,6 +191,98 @@ TEST(Classifier, FloatingClusterHiddenBehindAVehicleIsOne) {
   roof.observed.length_m = 1.0;
   SelectVehicles({car, roof}, config, lshape, out);
   EXPECT_EQ(out.size(), 1u);
+}
+
+TEST(Classifier, OccludedBoxExtendsAlongTheLineOfSight) {
+  const Eigen::Vector2d sensor = Eigen::Vector2d::Zero();
+  // A van's upper rear seen end-on over a car 24 m ahead: observed 1.9 m across, 0.7 m deep
+  // (x 21.5 .. 22.2); the completed box is 4.8 m along the line of sight.
+  core::OrientedBox observed{{21.85, 0.0}, core::kPi / 2.0, 1.9, 0.7};
+  core::OrientedBox completed{{21.85, 0.0}, 0.0, 4.8, 1.9};
+  core::OrientedBox box = OccludedBox(observed, completed, sensor, 4.8, 1.9, 0.5);
+  EXPECT_NEAR(box.centre.x(), 21.5 - 0.5 + 2.4, 1e-12);  // starts 0.5 m before the seen rear
+  EXPECT_NEAR(box.centre.y(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(box.length_m, 4.8);
+  EXPECT_DOUBLE_EQ(box.width_m, 1.9);
+  // The same seen behind the ego (the sensor's other side): extended the other way.
+  observed.centre = {-21.85, 0.0};
+  completed.centre = observed.centre;
+  box = OccludedBox(observed, completed, sensor, 4.8, 1.9, 0.5);
+  EXPECT_NEAR(box.centre.x(), -(21.5 - 0.5 + 2.4), 1e-12);
+  // Seen from the side (the line of sight along y): across it the box stays centred on the
+  // seen part, and it never ends before the seen part does.
+  observed = {{0.0, 15.0}, 0.0, 6.0, 1.2};
+  completed = {{0.0, 15.0}, 0.0, 6.0, 1.9};
+  box = OccludedBox(observed, completed, sensor, 4.8, 1.9, 2.0);
+  EXPECT_NEAR(box.centre.x(), 0.0, 1e-12);
+  EXPECT_NEAR(box.centre.y(), 15.0 + 0.6 - 1.9 / 2.0, 1e-12);  // ends with the seen part
+  EXPECT_DOUBLE_EQ(box.length_m, 6.0);
+}
+
+TEST(Classifier, HeightRulesRelaxWithRangeForDeepClustersOnly) {
+  const ClassifierConfig c;
+  const auto at = [](BoxFit fit, double x) {
+    fit.observed.centre = {x, 0.0};
+    fit.box.centre = fit.observed.centre;
+    return fit;
+  };
+  // A car 45 m away whose highest return is 1.15 m (its roof a beam spacing higher): slack
+  // 0.0087 x 25 m = 0.22 m. Nearer than range_slack_from_m the same cluster is too low.
+  const BoxFit far_car = Fit(2.2, 1.8, 40, 0.5, 1.15);
+  EXPECT_NEAR(RangeSlack(c, 45.0), 0.0087 * 25.0, 1e-12);
+  EXPECT_DOUBLE_EQ(RangeSlack(c, 15.0), 0.0);
+  EXPECT_EQ(Classify(at(far_car, 45.0), c), ClassReason::kVehicle);
+  EXPECT_EQ(Classify(at(far_car, 15.0), c), ClassReason::kTooLow);
+  EXPECT_EQ(Classify(at(Fit(2.2, 1.8, 40, 0.5, 1.05), 45.0), c), ClassReason::kTooLow);
+  // Thin (a fence as high as the far car's top returns) or short in height (a hedge's top
+  // seen over a nearer wall): no slack.
+  EXPECT_EQ(Classify(at(Fit(4.0, 0.1, 40, 0.5, 1.15), 45.0), c), ClassReason::kTooLow);
+  EXPECT_EQ(Classify(at(Fit(3.0, 2.0, 40, 0.85, 1.15), 45.0), c), ClassReason::kTooLow);
+  // The wall rule, which rejects, relaxes for every cluster: a 1.9 m wall at 45 m is a wall,
+  // at 10 m a van's side.
+  EXPECT_EQ(Classify(at(Fit(4.5, 0.1, 300, 0.3, 1.9), 45.0), c), ClassReason::kWall);
+  EXPECT_EQ(Classify(at(Fit(4.5, 0.1, 300, 0.3, 1.9), 10.0), c), ClassReason::kVehicle);
+  // A truck seen at 40 m whose lowest return is 0.6 m (long_max_bottom_m 0.5 + 0.17).
+  EXPECT_EQ(Classify(at(Fit(7.2, 2.4, 300, 0.6, 2.05), 40.0), c), ClassReason::kVehicle);
+  EXPECT_EQ(Classify(at(Fit(7.2, 2.4, 300, 0.6, 2.05), 15.0), c), ClassReason::kNotTruck);
+}
+
+TEST(Classifier, BoxFreeRulesRejectOnlyWhatClassifyRejects) {
+  // CouldBeVehicle lets the L-shape fit skip a cluster only when Classify would reject its
+  // box: on random clusters at every range, a vehicle is never pre-filtered.
+  const ClassifierConfig config;
+  const LShapeConfig lshape;
+  LShapeWorkspace ws;
+  const core::CounterRng rng(17, core::RandomPurpose::kPerception, 5);
+  uint64_t draw = 0;
+  const auto uniform = [&](double lo, double hi) { return rng.Uniform(draw++, lo, hi); };
+  int vehicles = 0, filtered = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double range = uniform(5.0, 60.0);
+    const double bearing = uniform(-core::kPi, core::kPi);
+    const double length = uniform(0.5, 7.0), width = uniform(0.05, 2.5);
+    const double bottom = uniform(0.0, 1.6), height = uniform(0.1, 1.8);
+    const double yaw = uniform(0.0, core::kPi);
+    Points3f points;
+    const int n = 8 + static_cast<int>(uniform(0.0, 60.0));
+    for (int k = 0; k < n; ++k) {
+      const double u = uniform(-0.5, 0.5) * length, v = uniform(-0.5, 0.5) * width;
+      points.emplace_back(
+          static_cast<float>(range * std::cos(bearing) + u * std::cos(yaw) - v * std::sin(yaw)),
+          static_cast<float>(range * std::sin(bearing) + u * std::sin(yaw) + v * std::cos(yaw)),
+          static_cast<float>(bottom + uniform(0.0, height)));
+    }
+    std::vector<int32_t> indices(points.size());
+    for (size_t k = 0; k < indices.size(); ++k) indices[k] = static_cast<int32_t>(k);
+    const BoxFit fit = FitLShape(points, indices.data(), n, lshape, ws);
+    const bool vehicle = Classify(fit, config) == ClassReason::kVehicle;
+    const bool candidate = CouldBeVehicle(points, indices.data(), n, config);
+    vehicles += vehicle;
+    filtered += !candidate;
+    EXPECT_TRUE(candidate || !vehicle) << "trial " << trial << " at " << range << " m";
+  }
+  EXPECT_GT(vehicles, 100);  // both outcomes are well represented
+  EXPECT_GT(filtered, 500);
 }
 
 TEST(Classifier, OcclusionShareOfBoxesSeenFromTheSensor) {

@@ -94,10 +94,12 @@ TEST(Pipeline, TownStreetWithinTwentyMetres) {
   // 2.97 deg and E_v 0.51 m/s (the CTRV UKF: 1.5 and 0.4 held), while the town01 lidar scenario
   // improves (README, Tracking). The window here is 1-3 s after the tracks' births: run over
   // 3-8 s instead, the IMM gives E_theta 1.35 deg and E_v 0.409 m/s against the UKF's 2.11 and
-  // 0.407, so it is the IMM's slower convergence after a birth. The bounds sit just above the
-  // measured values so that any further loss fails, and go back to 1.5 / 0.4 once it is fixed.
-  EXPECT_LT(score.yaw_err_deg / score.matched, 3.1);
-  EXPECT_LT(score.speed_err / score.matched, 0.53);
+  // 0.407, so it is the IMM's slower convergence after a birth. With occluded boxes placed
+  // along the line of sight (issue 16) it measures recall 0.838, precision 0.962, E_theta
+  // 2.89 deg, E_v 0.422 m/s. The bounds sit just above the measured values so that any further
+  // loss fails, and go back to 1.5 / 0.4 once it is fixed.
+  EXPECT_LT(score.yaw_err_deg / score.matched, 3.0);
+  EXPECT_LT(score.speed_err / score.matched, 0.45);
   const PerceptionCounts& n = last_counts;
   EXPECT_GT(n.input_points, 30000);
   EXPECT_LT(n.input_points, 66000);

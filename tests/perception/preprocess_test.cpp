@@ -26,7 +26,9 @@ TEST(Roi, KeepsTheRectangleAndCutsTheEgoBody) {
                                   P(std::numeric_limits<float>::quiet_NaN(), 0, 0),
                                   P(-29, -29, 0)};
   Points3f out;
-  CropRegionOfInterest(cloud, RoiConfig{}, out);
+  RoiConfig rectangle;
+  rectangle.circular = false;  // the default is the 60 m disc (issue 16's far range)
+  CropRegionOfInterest(cloud, rectangle, out);
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(out[0], Eigen::Vector3f(10, 0, 0.5f));
   EXPECT_EQ(out[1], Eigen::Vector3f(-29, -29, 0));

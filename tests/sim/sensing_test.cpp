@@ -206,7 +206,8 @@ TEST(LidarSensing, EveryVehicleModelIsDetectedWithItsHeading) {
 TEST(LidarSensing, SeesACarQueuedBehindAnotherOverItsRoof) {
   // The ego stopped in a queue: a sedan 6.7 m behind it and an SUV 13.5 m behind (town01 has
   // this at red lights). Over the sedan's roof only the SUV's upper part shows, floating above
-  // 1 m: it is kept because the sedan hides its lower part, with its box centred on what shows.
+  // 1 m: it is kept because the sedan hides its lower part, its box across the line of sight
+  // centred on what shows, along it from 0.5 m before what shows (classifier.h, OccludedBox).
   const Scenario sc = StraightLidarScenario();
   const Town town = OpenGroundTown(sc);
   LidarSensing sensing(sc, town, 2);
