@@ -59,33 +59,48 @@ double SizeGrid(const Points3f& points, const DbscanConfig& config, Grid& grid) 
 }
 
 // Counting sort of the points into cells (x fastest, then y, then z), coordinates copied into
-// cell order.
+// cell order. Only the non-empty cells are counted: they come from the occupancy bitmap in
+// ascending order, so the work per frame grows with the points, not with the grid's extent.
 void SortIntoCells(const Points3f& points, const DbscanConfig& config, const Grid& grid,
                    DbscanWorkspace& ws) {
   const size_t n = points.size();
   const size_t cells =
       static_cast<size_t>(grid.nx) * static_cast<size_t>(grid.ny) * static_cast<size_t>(grid.nz);
-  ws.cell_start.assign(cells + 1, 0);
   ws.occupancy.assign((cells + 63) / 64, 0);
+  if (ws.occupied_index.size() < cells) ws.occupied_index.resize(cells);
   ws.cell_of_point.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f& p = points[i];
     const int c = grid.Index(grid.Cell(p.x(), grid.x0, grid.nx), grid.Cell(p.y(), grid.y0, grid.ny),
                              config.use_z ? grid.Cell(p.z(), grid.z0, grid.nz) : 0);
     ws.cell_of_point[i] = c;
-    ++ws.cell_start[static_cast<size_t>(c) + 1];
     ws.occupancy[static_cast<size_t>(c) >> 6] |= uint64_t{1} << (c & 63);
   }
-  for (size_t c = 0; c < cells; ++c) ws.cell_start[c + 1] += ws.cell_start[c];
+  ws.occupied.clear();
+  for (size_t w = 0; w < ws.occupancy.size(); ++w) {
+    for (uint64_t bits = ws.occupancy[w]; bits != 0; bits &= bits - 1) {
+      const size_t c = 64 * w + static_cast<size_t>(__builtin_ctzll(bits));
+      ws.occupied_index[c] = static_cast<int32_t>(ws.occupied.size());
+      ws.occupied.push_back(static_cast<int32_t>(c));
+    }
+  }
+  const size_t m = ws.occupied.size();
+  ws.occupied_start.assign(m + 1, 0);
+  for (size_t i = 0; i < n; ++i) {
+    ++ws.occupied_start[static_cast<size_t>(
+                            ws.occupied_index[static_cast<size_t>(ws.cell_of_point[i])]) +
+                        1];
+  }
+  for (size_t o = 0; o < m; ++o) ws.occupied_start[o + 1] += ws.occupied_start[o];
   ws.cell_points.resize(n);
   ws.sorted_of_point.resize(n);
   ws.xs.resize(n);
   ws.ys.resize(n);
   ws.zs.resize(n);
-  ws.queue.assign(ws.cell_start.begin(), ws.cell_start.end() - 1);  // fill cursors
+  ws.queue.assign(ws.occupied_start.begin(), ws.occupied_start.end() - 1);  // fill cursors
   for (size_t i = 0; i < n; ++i) {
-    const auto c = static_cast<size_t>(ws.cell_of_point[i]);
-    const auto k = static_cast<size_t>(ws.queue[c]++);
+    const auto o = static_cast<size_t>(ws.occupied_index[static_cast<size_t>(ws.cell_of_point[i])]);
+    const auto k = static_cast<size_t>(ws.queue[o]++);
     ws.cell_points[k] = static_cast<int32_t>(i);
     ws.sorted_of_point[i] = static_cast<int32_t>(k);
     ws.xs[k] = points[i].x();
@@ -144,8 +159,9 @@ void Union(std::vector<int32_t>& parent, int32_t a, int32_t b) {
 }
 
 // Calls visit(c2) for every non-empty neighbour cell c2 of cell (ix, iy, iz), the cell itself
-// included, in a fixed order: by dz, then dy, then dx (so by ascending cell index). The
-// offsets come in rows along x, each read from the occupancy bitmap, one bit per cell.
+// included, in a fixed order: by dz, then dy, then dx (so by ascending cell index, and so by
+// ascending index in occupied). The offsets come in rows along x, each read from the occupancy
+// bitmap, one bit per cell.
 template <typename Visit>
 void ForNeighbourCells(const Grid& grid, const DbscanWorkspace& ws, int ix, int iy, int iz,
                        Visit&& visit) {
@@ -167,40 +183,33 @@ void CellCoords(const Grid& grid, int32_t c, int* ix, int* iy, int* iz) {
   *iz = c / (grid.nx * grid.ny);
 }
 
-// The non-empty cells in ascending order and, for each, its non-empty neighbour cells (itself
-// included) in ascending order. The passes below walk these lists: most of a
+// For each non-empty cell (by its index in occupied), its non-empty neighbour cells (itself
+// included) as indices in occupied, ascending. The passes below walk these lists: most of a
 // sparse cloud's neighbour cells are empty, and each list is found once, not once per point.
 // Found in parallel over fixed chunks of cells, concatenated in cell order.
 void ListNeighbours(const Grid& grid, DbscanWorkspace& ws) {
-  ws.occupied.clear();
-  for (size_t w = 0; w < ws.occupancy.size(); ++w) {
-    for (uint64_t bits = ws.occupancy[w]; bits != 0; bits &= bits - 1)
-      ws.occupied.push_back(
-          static_cast<int32_t>(64 * w + static_cast<size_t>(__builtin_ctzll(bits))));
-  }
   const size_t m = ws.occupied.size();
   ws.occupied_of_sorted.resize(ws.cell_points.size());
   ws.neighbour_start.assign(m + 1, 0);
-  CollectInOrder(
-      m, kOccupiedChunk, ws.neighbour_parts, ws.neighbours,
-      [&](size_t begin, size_t end, std::vector<int32_t>& part) {
-        for (size_t o = begin; o < end; ++o) {
-          const auto c = static_cast<size_t>(ws.occupied[o]);
-          std::fill(ws.occupied_of_sorted.begin() + ws.cell_start[c],
-                    ws.occupied_of_sorted.begin() + ws.cell_start[c + 1], static_cast<int32_t>(o));
-          const size_t before = part.size();
-          int ix, iy, iz;
-          CellCoords(grid, ws.occupied[o], &ix, &iy, &iz);
-          ForNeighbourCells(grid, ws, ix, iy, iz,
-                            [&](size_t c2) { part.push_back(static_cast<int32_t>(c2)); });
-          ws.neighbour_start[o + 1] = static_cast<int32_t>(part.size() - before);
-        }
-      });
+  CollectInOrder(m, kOccupiedChunk, ws.neighbour_parts, ws.neighbours,
+                 [&](size_t begin, size_t end, std::vector<int32_t>& part) {
+                   for (size_t o = begin; o < end; ++o) {
+                     std::fill(ws.occupied_of_sorted.begin() + ws.occupied_start[o],
+                               ws.occupied_of_sorted.begin() + ws.occupied_start[o + 1],
+                               static_cast<int32_t>(o));
+                     const size_t before = part.size();
+                     int ix, iy, iz;
+                     CellCoords(grid, ws.occupied[o], &ix, &iy, &iz);
+                     ForNeighbourCells(grid, ws, ix, iy, iz,
+                                       [&](size_t c2) { part.push_back(ws.occupied_index[c2]); });
+                     ws.neighbour_start[o + 1] = static_cast<int32_t>(part.size() - before);
+                   }
+                 });
   for (size_t o = 0; o < m; ++o) ws.neighbour_start[o + 1] += ws.neighbour_start[o];
 }
 
-// Calls visit(c2) for the non-empty neighbour cells of the o-th non-empty cell (itself
-// included), in ascending order; stops when visit returns true.
+// Calls visit(o2) for the non-empty neighbour cells of the o-th non-empty cell (itself
+// included; o2 their indices in occupied), in ascending order; stops when visit returns true.
 template <typename Visit>
 void ForListedNeighbours(const DbscanWorkspace& ws, size_t o, Visit&& visit) {
   for (int32_t n = ws.neighbour_start[o]; n < ws.neighbour_start[o + 1]; ++n) {
@@ -226,7 +235,6 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
   const auto eps2 = static_cast<float>(config.eps_m * config.eps_m);
   const int32_t min_points = config.min_points;
   const auto n = static_cast<int32_t>(points.size());
-  const auto cells = static_cast<int32_t>(ws.cell_start.size() - 1);
   ListNeighbours(grid, ws);
   const size_t occupied = ws.occupied.size();
 
@@ -235,17 +243,16 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
   ws.is_core.assign(static_cast<size_t>(n), 0);
   ForEachChunk(occupied, kOccupiedChunk, [&](size_t, size_t first, size_t last) {
     for (size_t o = first; o < last; ++o) {
-      const auto c = static_cast<size_t>(ws.occupied[o]);
-      const int32_t begin = ws.cell_start[c];
-      const int32_t end = ws.cell_start[c + 1];
+      const int32_t begin = ws.occupied_start[o];
+      const int32_t end = ws.occupied_start[o + 1];
       if (grid.dense_cells_are_cliques && end - begin >= min_points) {
         std::fill(ws.is_core.begin() + begin, ws.is_core.begin() + end, 1);
         continue;
       }
       for (int32_t k = begin; k < end; ++k) {
         int32_t count = 0;
-        ForListedNeighbours(ws, o, [&](size_t c2) {
-          for (int32_t j = ws.cell_start[c2]; j < ws.cell_start[c2 + 1]; ++j) {
+        ForListedNeighbours(ws, o, [&](size_t o2) {
+          for (int32_t j = ws.occupied_start[o2]; j < ws.occupied_start[o2 + 1]; ++j) {
             if (Distance2(ws, k, j) <= eps2 && ++count >= min_points) return true;
           }
           return false;
@@ -259,30 +266,28 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
   //    points of a cell are one set, and one core pair within eps joins two cells' sets.
   ws.parent.resize(static_cast<size_t>(n));
   for (int32_t k = 0; k < n; ++k) ws.parent[static_cast<size_t>(k)] = k;
-  ws.first_core.assign(static_cast<size_t>(cells), -1);
-  for (const int32_t c : ws.occupied) {
-    for (int32_t k = ws.cell_start[static_cast<size_t>(c)];
-         k < ws.cell_start[static_cast<size_t>(c) + 1]; ++k) {
+  ws.first_core.assign(occupied, -1);
+  for (size_t o = 0; o < occupied; ++o) {
+    for (int32_t k = ws.occupied_start[o]; k < ws.occupied_start[o + 1]; ++k) {
       if (!ws.is_core[static_cast<size_t>(k)]) continue;
-      if (ws.first_core[static_cast<size_t>(c)] < 0) {
-        ws.first_core[static_cast<size_t>(c)] = k;
+      if (ws.first_core[o] < 0) {
+        ws.first_core[o] = k;
       } else if (grid.dense_cells_are_cliques) {
-        Union(ws.parent, ws.first_core[static_cast<size_t>(c)], k);
+        Union(ws.parent, ws.first_core[o], k);
       }
     }
   }
-  const auto join_cells = [&](int32_t c, size_t c2) {
-    const int32_t begin = ws.cell_start[static_cast<size_t>(c)];
-    const int32_t end = ws.cell_start[static_cast<size_t>(c) + 1];
-    const bool same = static_cast<int32_t>(c2) == c;
+  const auto join_cells = [&](size_t o, size_t o2) {
+    const int32_t begin = ws.occupied_start[o];
+    const int32_t end = ws.occupied_start[o + 1];
+    const bool same = o2 == o;
     if (grid.dense_cells_are_cliques) {
-      if (same || Find(ws.parent, ws.first_core[static_cast<size_t>(c)]) ==
-                      Find(ws.parent, ws.first_core[c2])) {
+      if (same || Find(ws.parent, ws.first_core[o]) == Find(ws.parent, ws.first_core[o2])) {
         return;
       }
       for (int32_t k = begin; k < end; ++k) {
         if (!ws.is_core[static_cast<size_t>(k)]) continue;
-        for (int32_t j = ws.first_core[c2]; j < ws.cell_start[c2 + 1]; ++j) {
+        for (int32_t j = ws.first_core[o2]; j < ws.occupied_start[o2 + 1]; ++j) {
           if (ws.is_core[static_cast<size_t>(j)] && Distance2(ws, k, j) <= eps2) {
             Union(ws.parent, k, j);
             return;
@@ -293,7 +298,7 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
     }
     for (int32_t k = begin; k < end; ++k) {
       if (!ws.is_core[static_cast<size_t>(k)]) continue;
-      for (int32_t j = same ? k + 1 : ws.cell_start[c2]; j < ws.cell_start[c2 + 1]; ++j) {
+      for (int32_t j = same ? k + 1 : ws.occupied_start[o2]; j < ws.occupied_start[o2 + 1]; ++j) {
         if (ws.is_core[static_cast<size_t>(j)] && Distance2(ws, k, j) <= eps2) {
           Union(ws.parent, k, j);
         }
@@ -301,10 +306,9 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
     }
   };
   for (size_t o = 0; o < occupied; ++o) {
-    const int32_t c = ws.occupied[o];
-    if (ws.first_core[static_cast<size_t>(c)] < 0) continue;
-    ForListedNeighbours(ws, o, [&](size_t c2) {
-      if (static_cast<int32_t>(c2) >= c && ws.first_core[c2] >= 0) join_cells(c, c2);
+    if (ws.first_core[o] < 0) continue;
+    ForListedNeighbours(ws, o, [&](size_t o2) {
+      if (o2 >= o && ws.first_core[o2] >= 0) join_cells(o, o2);
       return false;  // each pair of cells once (from the lower index)
     });
   }
@@ -329,8 +333,8 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
       const int32_t k = ws.sorted_of_point[static_cast<size_t>(i)];
       if (ws.is_core[static_cast<size_t>(k)]) continue;
       ForListedNeighbours(
-          ws, static_cast<size_t>(ws.occupied_of_sorted[static_cast<size_t>(k)]), [&](size_t c2) {
-            for (int32_t j = ws.cell_start[c2]; j < ws.cell_start[c2 + 1]; ++j) {
+          ws, static_cast<size_t>(ws.occupied_of_sorted[static_cast<size_t>(k)]), [&](size_t o2) {
+            for (int32_t j = ws.occupied_start[o2]; j < ws.occupied_start[o2 + 1]; ++j) {
               if (ws.is_core[static_cast<size_t>(j)] && Distance2(ws, k, j) <= eps2) {
                 clusters.labels[static_cast<size_t>(i)] =
                     root_label[static_cast<size_t>(ws.parent[static_cast<size_t>(j)])];

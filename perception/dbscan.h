@@ -38,21 +38,25 @@ struct Clusters {
 /// Buffers kept by the caller between frames.
 struct DbscanWorkspace {
   std::vector<int32_t> cell_of_point;
-  std::vector<int32_t> cell_start;
-  std::vector<int32_t> cell_points;             ///< original index of each point in cell order
-  std::vector<int32_t> sorted_of_point;         ///< position in cell order of each original point
-  std::vector<float> xs, ys, zs;                ///< coordinates in cell order (contiguous scans)
+  std::vector<int32_t> occupied_start;   ///< per non-empty cell: its first position in cell order
+  std::vector<int32_t> occupied_index;   ///< by cell: its index in occupied (only non-empty cells
+                                         ///< are written or read: never cleared, so no per-frame
+                                         ///< cost grows with the grid's extent)
+  std::vector<int32_t> cell_points;      ///< original index of each point in cell order
+  std::vector<int32_t> sorted_of_point;  ///< position in cell order of each original point
+  std::vector<float> xs, ys, zs;         ///< coordinates in cell order (contiguous scans)
   std::vector<std::array<int, 3>> offset_rows;  ///< cells that can hold points within eps, as
                                                 ///< runs along x: dz, dy, reach in x
   std::vector<uint64_t> occupancy;              ///< one bit per cell: it holds a point
   std::vector<int32_t> occupied;                ///< the non-empty cells, ascending
   std::vector<int32_t> occupied_of_sorted;      ///< by position in cell order: index in occupied
   std::vector<int32_t> neighbour_start;         ///< per occupied cell: its list in neighbours
-  std::vector<int32_t> neighbours;              ///< non-empty neighbour cells, ascending
+  std::vector<int32_t> neighbours;              ///< non-empty neighbour cells (their indices
+                                                ///< in occupied), ascending
   std::vector<std::vector<int32_t>> neighbour_parts;
   std::vector<char> is_core;        ///< by position in cell order
   std::vector<int32_t> parent;      ///< union-find over positions in cell order
-  std::vector<int32_t> first_core;  ///< per cell: its first core point, or -1
+  std::vector<int32_t> first_core;  ///< per non-empty cell: its first core point, or -1
   std::vector<int32_t> sorted_labels;
   std::vector<int32_t> queue;
   std::vector<int32_t> cluster_count;
