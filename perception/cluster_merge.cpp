@@ -99,19 +99,7 @@ int MergeStackedClusters(const Points3f& points, const ClusterMergeConfig& confi
   // Each point's new label, then the sets' indices in ascending point order.
   for (int32_t& label : clusters.labels)
     if (label != kNoise) label = ws.new_index[static_cast<size_t>(label)];
-  ws.offsets.assign(static_cast<size_t>(sets) + 1, 0);
-  for (const int32_t label : clusters.labels)
-    if (label != kNoise) ++ws.offsets[static_cast<size_t>(label) + 1];
-  for (size_t s = 0; s < static_cast<size_t>(sets); ++s) ws.offsets[s + 1] += ws.offsets[s];
-  ws.indices.resize(clusters.indices.size());
-  clusters.offsets.assign(ws.offsets.begin(), ws.offsets.end());
-  for (size_t p = 0; p < clusters.labels.size(); ++p) {
-    const int32_t label = clusters.labels[p];
-    if (label != kNoise)
-      ws.indices[static_cast<size_t>(ws.offsets[static_cast<size_t>(label)]++)] =
-          static_cast<int32_t>(p);
-  }
-  clusters.indices.swap(ws.indices);
+  GroupByLabel(sets, ws.cursor, clusters);
   return joins;
 }
 

@@ -39,7 +39,7 @@ struct ClusterMergeWorkspace {
   std::vector<Extent> extents;  ///< per cluster, then per joined set (at its root)
   std::vector<int32_t> parent;  ///< union-find over clusters
   std::vector<int32_t> new_index;
-  std::vector<int32_t> offsets, indices;
+  std::vector<int32_t> cursor;
 };
 
 /// Joins stacked clusters in place. The joined cluster takes the place of its first member, so

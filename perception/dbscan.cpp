@@ -225,6 +225,22 @@ float Distance2(const DbscanWorkspace& ws, int32_t a, int32_t b) {
 
 }  // namespace
 
+void GroupByLabel(int count, std::vector<int32_t>& cursor, Clusters& clusters) {
+  const auto clusters_count = static_cast<size_t>(count);
+  clusters.offsets.assign(clusters_count + 1, 0);
+  for (const int32_t label : clusters.labels)
+    if (label != kNoise) ++clusters.offsets[static_cast<size_t>(label) + 1];
+  for (size_t c = 0; c < clusters_count; ++c) clusters.offsets[c + 1] += clusters.offsets[c];
+  clusters.indices.resize(static_cast<size_t>(clusters.offsets.back()));
+  cursor.assign(clusters.offsets.begin(), clusters.offsets.end() - 1);
+  for (size_t i = 0; i < clusters.labels.size(); ++i) {
+    const int32_t label = clusters.labels[i];
+    if (label != kNoise)
+      clusters.indices[static_cast<size_t>(cursor[static_cast<size_t>(label)]++)] =
+          static_cast<int32_t>(i);
+  }
+}
+
 void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace& ws,
             Clusters& clusters) {
   clusters.labels.assign(points.size(), kNoise);
@@ -346,24 +362,7 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
     }
   });
 
-  // Indices grouped by cluster (a counting sort keeps the ascending input order within each).
-  ws.cluster_count.assign(static_cast<size_t>(cluster) + 1, 0);
-  for (int32_t i = 0; i < n; ++i) {
-    const int32_t label = clusters.labels[static_cast<size_t>(i)];
-    if (label >= 0) ++ws.cluster_count[static_cast<size_t>(label) + 1];
-  }
-  clusters.offsets.resize(static_cast<size_t>(cluster) + 1);
-  for (int32_t c = 0; c < cluster; ++c) {
-    clusters.offsets[static_cast<size_t>(c) + 1] =
-        clusters.offsets[static_cast<size_t>(c)] + ws.cluster_count[static_cast<size_t>(c) + 1];
-  }
-  clusters.indices.resize(static_cast<size_t>(clusters.offsets.back()));
-  ws.queue.assign(clusters.offsets.begin(), clusters.offsets.end() - 1);
-  for (int32_t i = 0; i < n; ++i) {
-    const int32_t label = clusters.labels[static_cast<size_t>(i)];
-    if (label < 0) continue;
-    clusters.indices[static_cast<size_t>(ws.queue[static_cast<size_t>(label)]++)] = i;
-  }
+  GroupByLabel(cluster, ws.queue, clusters);
 }
 
 }  // namespace jointsim::perception

@@ -59,8 +59,11 @@ struct DbscanWorkspace {
   std::vector<int32_t> first_core;  ///< per non-empty cell: its first core point, or -1
   std::vector<int32_t> sorted_labels;
   std::vector<int32_t> queue;
-  std::vector<int32_t> cluster_count;
 };
+
+/// Rebuilds clusters.offsets and clusters.indices from clusters.labels (labels in [0, count) or
+/// kNoise) by a counting sort, so indices ascend within each cluster; `cursor` is a buffer.
+void GroupByLabel(int count, std::vector<int32_t>& cursor, Clusters& clusters);
 
 /// Runs DBSCAN; `clusters` is overwritten (its buffers are reused).
 void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace& workspace,
