@@ -10,6 +10,7 @@ add_library(jointsim_perception
   convex_hull.cpp
   lshape.cpp
   classifier.cpp
+  map_filter.cpp
   ego_motion.cpp
   motion_models.cpp
   imm.cpp

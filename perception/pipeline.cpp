@@ -40,10 +40,12 @@ void Pipeline::Reset() {
 }
 
 PerceptionFrame Pipeline::Process(const core::PointCloud& cloud_ego, double ego_speed_mps,
-                                  double ego_yaw_rate_radps, double dt_s) {
+                                  double ego_yaw_rate_radps, double dt_s,
+                                  const core::Pose2* T_world_ego) {
   PerceptionFrame frame;
-  arena_->arena.execute(
-      [&] { frame = ProcessInArena(cloud_ego, ego_speed_mps, ego_yaw_rate_radps, dt_s); });
+  arena_->arena.execute([&] {
+    frame = ProcessInArena(cloud_ego, ego_speed_mps, ego_yaw_rate_radps, dt_s, T_world_ego);
+  });
   return frame;
 }
 
@@ -81,7 +83,8 @@ void Pipeline::FitBoxes(PerceptionTimes& times) {
 }
 
 PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, double ego_speed_mps,
-                                         double ego_yaw_rate_radps, double dt_s) {
+                                         double ego_yaw_rate_radps, double dt_s,
+                                         const core::Pose2* T_world_ego) {
   const Clock::time_point frame_start = Clock::now();
   Clock::time_point t = frame_start;
   PerceptionFrame frame;
@@ -137,6 +140,9 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
 
   // 5. Rule-based classifier.
   SelectVehicles(fits_, config_.classifier, config_.lshape, detections_);
+  // 5b. Detections off the road, by the map.
+  if (config_.map_filter.enabled && area_ && T_world_ego)
+    frame.counts.map_filtered = FilterByMap(*area_, *T_world_ego, detections_);
   frame.counts.detections = static_cast<int>(detections_.size());
   frame.times.ms[kStageClassifier] += MsSince(t);
 

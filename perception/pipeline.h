@@ -11,6 +11,7 @@
 #include <memory>
 #include <span>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/obstacle.h"
@@ -21,6 +22,7 @@
 #include "perception/deskew.h"
 #include "perception/ground.h"
 #include "perception/lshape.h"
+#include "perception/map_filter.h"
 #include "perception/preprocess.h"
 #include "perception/tracker.h"
 #include "perception/weather_filter.h"
@@ -41,6 +43,7 @@ struct PipelineConfig {
   ClusterMergeConfig cluster_merge;  ///< then stacked clusters joined (a car split at its windows)
   LShapeConfig lshape;
   ClassifierConfig classifier;
+  MapFilterConfig map_filter;  ///< then detections off the road dropped (with a map and a pose)
   TrackerConfig tracker;
 };
 
@@ -73,6 +76,7 @@ struct PerceptionCounts {
   int non_ground_points = 0;
   int clusters = 0;
   int detections = 0;
+  int map_filtered = 0;  ///< detections the map filter dropped (stage 5b)
   int tracks = 0;
   int confirmed_tracks = 0;
   bool ground_found = false;
@@ -102,9 +106,15 @@ class Pipeline {
 
   /// One lidar frame: the cloud in the ego frame (each point in the frame of its firing time,
   /// CloudPoint::age_s before the stamp), the ego's speed and yaw rate now, and the time since
-  /// the previous frame.
+  /// the previous frame. With a drivable area set and map_filter enabled, `T_world_ego` (the
+  /// ego's localised pose in the map's frame at the stamp) lets the map filter drop detections
+  /// off the road; without a pose the filter is skipped.
   PerceptionFrame Process(const core::PointCloud& cloud_ego, double ego_speed_mps,
-                          double ego_yaw_rate_radps, double dt_s);
+                          double ego_yaw_rate_radps, double dt_s,
+                          const core::Pose2* T_world_ego = nullptr);
+
+  /// The map's drivable area for the map filter (shared, read only; null: none).
+  void SetDrivableArea(std::shared_ptr<const DrivableArea> area) { area_ = std::move(area); }
 
   /// The tracks remembered across frames.
   const Tracker& tracker() const { return tracker_; }
@@ -116,7 +126,8 @@ class Pipeline {
 
  private:
   PerceptionFrame ProcessInArena(const core::PointCloud& cloud_ego, double ego_speed_mps,
-                                 double ego_yaw_rate_radps, double dt_s);
+                                 double ego_yaw_rate_radps, double dt_s,
+                                 const core::Pose2* T_world_ego);
   void FitBoxes(PerceptionTimes& times);
 
   PipelineConfig config_;
@@ -124,6 +135,7 @@ class Pipeline {
   struct Arena;  ///< the TBB arena (pipeline.cpp)
   std::unique_ptr<Arena> arena_;
   Tracker tracker_;
+  std::shared_ptr<const DrivableArea> area_;
   uint64_t frame_index_ = 0;  ///< keys the RANSAC generator
   // Buffers reused between frames.
   core::PointCloud deskewed_;

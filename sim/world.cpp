@@ -201,7 +201,7 @@ void World::Sense() {
     const double speed_mps =
         planner_ego_ ? planner_ego_->state().speed_mps : vehicles_.front().speed_mps;
     const LidarSensing::Perceived perceived =
-        sensing_->Perceive(speed_mps, yaw_rate_radps, scenario_.dt_s);
+        sensing_->Perceive(speed_mps, yaw_rate_radps, scenario_.dt_s, T_world_ego);
     record_.perceived = perceived.delayed_obstacles;
     record_.profile.perception_stage_ms = perceived.frame.times.ms;
     record_.has_perception = true;

@@ -104,6 +104,19 @@ const Schema& ClusterMergeSchema() {
   return schema;
 }
 
+const Schema& MapFilterSchema() {
+  using M = MapFilterConfig;
+  static const Schema schema = MakeSchema<M>(
+      "perception::MapFilterConfig",
+      {Bool("enabled", &M::enabled,
+            "drop detections whose box centre is off the map's lanes (the HD-map region of "
+            "interest)"),
+       Number("margin_m", &M::margin_m, In(0, 50),
+              "a detection's centre may lie this far beyond a lane's edge, m"),
+       Number("cell_m", &M::cell_m, InOpenClosed(0, 10), "the drivable area's bitmap cell, m")});
+  return schema;
+}
+
 const Schema& LShapeSchema() {
   using L = LShapeConfig;
   static const Schema schema = MakeSchema<L>(
@@ -359,6 +372,8 @@ const Schema& PipelineSchema() {
                "stacked clusters joined into one"),
        Section("lshape", &P::lshape, LShapeSchema(), "L-shape box fitting"),
        Section("classifier", &P::classifier, ClassifierSchema(), "rule-based classifier"),
+       Section("map_filter", &P::map_filter, MapFilterSchema(),
+               "detections off the road dropped by the map"),
        Section("tracker", &P::tracker, TrackerSchema(), "IMM tracking by detection")});
   return schema;
 }

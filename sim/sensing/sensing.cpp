@@ -1,6 +1,7 @@
 #include "sim/sensing/sensing.h"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +20,19 @@ perception::PipelineConfig PipelineConfigOf(const Scenario& scenario) {
   config.weather_filter.sensor_xy_ego = config.lshape.sensor_xy_ego;
   config.weather_filter.azimuth_step_rad = 2.0 * 3.14159265358979323846 / scenario.lidar.columns;
   return config;
+}
+
+// The town's lanes (roads and junction connectors) as the map filter sees them.
+std::shared_ptr<const perception::DrivableArea> DrivableAreaOf(
+    const Town& town, const perception::MapFilterConfig& config) {
+  if (!config.enabled) return nullptr;
+  std::vector<perception::LaneStrip> strips;
+  strips.reserve(town.lanes.size());
+  for (const Lane& lane : town.lanes) {
+    if (lane.centre.empty()) continue;
+    strips.push_back({lane.centre.points(), lane.width_m});
+  }
+  return std::make_shared<const perception::DrivableArea>(strips, config.margin_m, config.cell_m);
 }
 
 }  // namespace
@@ -70,6 +84,7 @@ LidarSensing::LidarSensing(const Scenario& scenario, const Town& town, int threa
              scenario.lidar.materials.reflectivity),
       lidar_(scenario.lidar, threads),
       pipeline_(PipelineConfigOf(scenario), threads) {
+  pipeline_.SetDrivableArea(DrivableAreaOf(town, scenario.perception.pipeline.map_filter));
   if (latency_ticks_ < 0 || latency_ticks_ > kMaxLatencyTicks) {
     throw std::invalid_argument("perception.latency_ticks must be in [0, 1000], got " +
                                 std::to_string(latency_ticks_));
@@ -100,10 +115,10 @@ const LidarScanStats& LidarSensing::Scan(const core::Pose2& T_world_ego_before,
 }
 
 LidarSensing::Perceived LidarSensing::Perceive(double ego_speed_mps, double ego_yaw_rate_radps,
-                                               double dt_s) {
+                                               double dt_s, const core::Pose2& T_world_ego) {
   ToPerceptionCloud(cloud_, revolution_s_, cloud_ego_);
   const size_t slots = outputs_.size();
-  frame_ = pipeline_.Process(cloud_ego_, ego_speed_mps, ego_yaw_rate_radps, dt_s);
+  frame_ = pipeline_.Process(cloud_ego_, ego_speed_mps, ego_yaw_rate_radps, dt_s, &T_world_ego);
   outputs_[static_cast<size_t>(frames_) % slots] = frame_.obstacles;
   ++frames_;
   // DESIGN.md: latency_ticks hands the planner the output of an earlier tick (deterministically

@@ -77,8 +77,10 @@ class LidarSensing {
     const perception::PerceptionFrame& frame;
     const core::Obstacles& delayed_obstacles;
   };
-  /// Perception on the last scan.
-  Perceived Perceive(double ego_speed_mps, double ego_yaw_rate_radps, double dt_s);
+  /// Perception on the last scan; T_world_ego (the ego at the revolution's end, the stamp) is
+  /// the localisation the map filter needs.
+  Perceived Perceive(double ego_speed_mps, double ego_yaw_rate_radps, double dt_s,
+                     const core::Pose2& T_world_ego);
 
   const std::vector<LidarPoint>& cloud() const { return cloud_; }
   int64_t cloud_tick() const { return cloud_tick_; }  ///< -1 before the first scan

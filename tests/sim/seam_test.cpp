@@ -46,7 +46,7 @@ std::vector<double> HalvesApart(bool deskew_tracks) {
     const std::vector<VehicleState> before = at(tick - 1), now = at(tick);
     sensing.UpdateScene(before, now, actors);
     sensing.Scan(before[0].T_world_vehicle, now[0].T_world_vehicle, tick);
-    const auto perceived = sensing.Perceive(kSpeed, 0.0, kDt);
+    const auto perceived = sensing.Perceive(kSpeed, 0.0, kDt, now[0].T_world_vehicle);
     double sum[2] = {0.0, 0.0};
     int n[2] = {0, 0};
     for (const Eigen::Vector3f& p : perceived.frame.non_ground_points) {

@@ -84,7 +84,8 @@ std::vector<LeadTrackError> FollowSedan(double dy_lead) {
     const LidarScanStats& stats = sensing.Scan(cars.vehicles[0].T_world_vehicle, tick);
     EXPECT_GT(stats.points, 10000) << "tick " << tick;
     EXPECT_EQ(sensing.cloud_tick(), tick);
-    const core::Obstacles& obstacles = sensing.Perceive(v_ego, 0.0, kDt).delayed_obstacles;
+    const core::Obstacles& obstacles =
+        sensing.Perceive(v_ego, 0.0, kDt, cars.vehicles[0].T_world_vehicle).delayed_obstacles;
     LeadTrackError e;
     e.obstacles = obstacles.size();
     if (!obstacles.empty()) {
@@ -154,6 +155,9 @@ TEST(LidarSensing, EveryVehicleModelIsDetectedWithItsHeading) {
   // (a tracker feedback into the cloud) is off so that the front end sees each view as it is.
   Scenario sc = StraightLidarScenario();
   sc.perception.pipeline.deskew_tracks.enabled = false;
+  // The views put the car off the road too (beside the ego, at any heading): the map filter,
+  // which would drop those, is not what is tested here.
+  sc.perception.pipeline.map_filter.enabled = false;
   const Town town = OpenGroundTown(sc);
   LidarSensing sensing(sc, town, 2);
   std::vector<Actor> actors = {{0, ActorRole::kEgo, FindVehicleModel("sedan")},
@@ -173,7 +177,7 @@ TEST(LidarSensing, EveryVehicleModelIsDetectedWithItsHeading) {
           vehicles[1] = {{p.x(), p.y(), deg * core::kPi / 180.0}, {0.0, 0.0}, 0.0};
           sensing.UpdateScene(vehicles, actors);
           sensing.Scan(vehicles[0].T_world_vehicle, tick++);
-          const auto perceived = sensing.Perceive(0.0, 0.0, kDt);
+          const auto perceived = sensing.Perceive(0.0, 0.0, kDt, vehicles[0].T_world_vehicle);
           const core::OrientedBox truth =
               BoxInEgoFrame(vehicles[0].T_world_vehicle, vehicles[1], model);
           const std::string where = model.name + " range " + std::to_string(range) + " bearing " +
@@ -220,7 +224,7 @@ TEST(LidarSensing, SeesACarQueuedBehindAnotherOverItsRoof) {
   vehicles[2] = {{100.0 - 13.5, kLaneY, 0.0}, {0.0, 0.0}, 0.0};
   sensing.UpdateScene(vehicles, actors);
   sensing.Scan(vehicles[0].T_world_vehicle, 0);
-  const auto perceived = sensing.Perceive(0.0, 0.0, kDt);
+  const auto perceived = sensing.Perceive(0.0, 0.0, kDt, vehicles[0].T_world_vehicle);
   for (size_t i = 1; i < 3; ++i) {
     const core::OrientedBox truth =
         BoxInEgoFrame(vehicles[0].T_world_vehicle, vehicles[i], *actors[i].model);
@@ -339,8 +343,10 @@ TEST(LidarSensing, LatencyHandsOverAnEarlierFrame) {
       s->UpdateScene(cars.vehicles, cars.actors);
       s->Scan(cars.vehicles[0].T_world_vehicle, tick);
     }
-    direct_outputs.push_back(direct.Perceive(0.0, 0.0, kDt).delayed_obstacles);
-    const core::Obstacles& late = delayed.Perceive(0.0, 0.0, kDt).delayed_obstacles;
+    direct_outputs.push_back(
+        direct.Perceive(0.0, 0.0, kDt, cars.vehicles[0].T_world_vehicle).delayed_obstacles);
+    const core::Obstacles& late =
+        delayed.Perceive(0.0, 0.0, kDt, cars.vehicles[0].T_world_vehicle).delayed_obstacles;
     if (tick < 3) {
       EXPECT_TRUE(late.empty());
       continue;
