@@ -150,31 +150,42 @@ double ReturnModel::ExpectedDrops(double range_m) const {
   return drop_count_[i] + f * (drop_count_[i + 1] - drop_count_[i]);
 }
 
-ReturnModel::Echo ReturnModel::FogEcho(double limit_m, const core::CounterRng& rng,
-                                       uint64_t ray) const {
+ReturnModel::Echo ReturnModel::FogEcho(double limit_m, double floor_power,
+                                       const core::CounterRng& rng, uint64_t ray) const {
   if (fog_probability_ <= 0.0 || Draw(rng, ray, kFogDetect) >= fog_probability_) return {};
+  // Exponential (speckle) power conditioned on exceeding P_min: P_min + Exp(mean). An echo no
+  // stronger than the surface's never shows, so its range is not drawn.
+  const double power = p_min_ - fog_mean_power_ * std::log(OpenDraw(rng, ray, kFogPower));
+  if (power <= floor_power) return {};
   const double range =
       weather_.fog_overlap_range_m -
       kFogRangeScaleM * std::log(OpenDraw(rng, ray, kFogRangeA) * OpenDraw(rng, ray, kFogRangeB));
   if (range >= limit_m) return {};  // the fog in front of the target only
-  // Exponential (speckle) power conditioned on exceeding P_min: P_min + Exp(mean).
-  return {p_min_ - fog_mean_power_ * std::log(OpenDraw(rng, ray, kFogPower)), range};
+  return {power, range};
 }
 
 ReturnModel::Echo ReturnModel::DropEcho(double limit_m, const core::CounterRng& rng,
                                         uint64_t ray) const {
-  const double expected = ExpectedDrops(limit_m);
-  if (expected <= 0.0) return {};
+  if (drop_count_.empty()) return {};
   // The first drop along the ray: P(before R) = 1 - exp(-N(R)); one draw gives both whether
   // there is one before the limit and where. Most rays have none, which needs no exponential:
-  // 1 - exp(-N) <= N (computed within an ulp of 1), and past the table N is its last entry.
+  // 1 - exp(-N) <= N (computed within an ulp of 1), and N(R) is at most the table's last entry.
   const double u = Draw(rng, ray, kDrop);
-  if (u >= expected + 1e-15) return {};
+  if (u >= drop_count_.back() + 1e-15) return {};
+  const double expected = ExpectedDrops(limit_m);
+  if (expected <= 0.0 || u >= expected + 1e-15) return {};
   const double probability =
       expected == drop_count_.back() ? drop_probability_end_ : 1.0 - std::exp(-expected);
   if (u >= probability) return {};
   const double target = -std::log1p(-u);
-  const auto it = std::lower_bound(drop_count_.begin(), drop_count_.end(), target);
+  // The first entry >= target (std::lower_bound's), searched from the sensor outwards in
+  // doubling steps: detectable drops are near, so the answer is a few entries in.
+  size_t hi = 1;
+  while (hi < drop_count_.size() && drop_count_[hi] < target) hi *= 2;
+  const auto it = std::lower_bound(
+      drop_count_.begin() + static_cast<std::ptrdiff_t>(hi / 2),
+      drop_count_.begin() + static_cast<std::ptrdiff_t>(std::min(hi, drop_count_.size() - 1) + 1),
+      target);
   const auto k = static_cast<size_t>(std::max<std::ptrdiff_t>(1, it - drop_count_.begin()));
   const double f =
       (target - drop_count_[k - 1]) / std::max(1e-300, drop_count_[k] - drop_count_[k - 1]);
@@ -192,7 +203,11 @@ ReturnModel::Echo ReturnModel::DropEcho(double limit_m, const core::CounterRng& 
 float ReturnModel::Intensity(double power, double range_m) const {
   // Range-compensated, as Velodyne's calibrated reflectivity: 0..100 for diffuse targets
   // (percent), 101..255 for retro-reflectors; 8 bits, reported / 255.
-  const double value = std::min(255.0, std::round(100.0 * power * range_m * range_m));
+  // round(min(x, 255)) = min(255, round(x)); for 0 <= x <= 255 round half away from zero is
+  // the integer part plus one when the fraction is at least a half (both exact in double).
+  const double x = std::min(255.0, 100.0 * power * range_m * range_m);
+  double value = static_cast<double>(static_cast<int64_t>(x));
+  if (x - value >= 0.5) value += 1.0;
   return static_cast<float>(value / 255.0);
 }
 
@@ -224,10 +239,12 @@ RayReturn ReturnModel::Evaluate(bool hit, float range_m, float cos_incidence, fl
   if (!false_returns_active()) return out;
   // The strongest echo wins (the HDL-64E's strongest-return mode, as in Hahner et al.).
   const double limit = hit ? r : max_range_m_;
-  const Echo fog = FogEcho(limit, rng, ray);
+  const double strongest_surface = out.kind == RayReturn::Kind::kSurface ? surface_power : 0.0;
+  // A fog echo no stronger than the surface's loses to it whatever the drops do, so FogEcho may
+  // skip it: the same cloud as drawing it.
+  const Echo fog = FogEcho(limit, strongest_surface, rng, ray);
   const Echo drop = DropEcho(limit, rng, ray);
   const Echo& weather = fog.power >= drop.power ? fog : drop;
-  const double strongest_surface = out.kind == RayReturn::Kind::kSurface ? surface_power : 0.0;
   if (weather.power > 0.0 && weather.power > strongest_surface) {
     out.kind = RayReturn::Kind::kWeather;
     out.range_m = static_cast<float>(weather.range_m);

@@ -85,7 +85,9 @@ class ReturnModel {
     double power = 0.0;  ///< normalised received power, 0: none
     double range_m = 0.0;
   };
-  Echo FogEcho(double limit_m, const core::CounterRng& rng, uint64_t ray) const;
+  /// The fog's echo in front of limit_m, or none; also none when its power is at most
+  /// floor_power (it could not win).
+  Echo FogEcho(double limit_m, double floor_power, const core::CounterRng& rng, uint64_t ray) const;
   Echo DropEcho(double limit_m, const core::CounterRng& rng, uint64_t ray) const;
   float Intensity(double power, double range_m) const;
 
