@@ -1,6 +1,7 @@
 #include "perception/classifier.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -139,6 +140,40 @@ double OcclusionShare(const core::OrientedBox& far, const core::OrientedBox& nea
   return std::max(0.0, std::min(f.hi, n.hi) - std::max(f.lo, n.lo)) / (f.hi - f.lo);
 }
 
+double StaticOcclusionShare(const BoxFit& far, std::span<const Eigen::Vector3f> points,
+                            const Eigen::Vector2d& sensor_xy, double sensor_z,
+                            double tolerance_rad) {
+  constexpr int kBins = 16;
+  constexpr double kNearerM = 0.3;
+  const Eigen::Vector2d d = far.observed.centre - sensor_xy;
+  const double reference = std::atan2(d.y(), d.x());
+  const AzimuthSpan f = SpanOf(far.observed, sensor_xy, reference);
+  if (!(f.hi > f.lo) || f.hi - f.lo > core::kPi) return 0.0;
+  // The ray through the lowest return, and the wedge of the span (cheap tests before atan2).
+  const double bottom_elevation = std::atan2(far.z_min_m - sensor_z, f.nearest_m) - tolerance_rad;
+  const double max_range = f.nearest_m - kNearerM;
+  const Eigen::Vector2d lo_dir(std::cos(reference + f.lo), std::sin(reference + f.lo));
+  const Eigen::Vector2d hi_dir(std::cos(reference + f.hi), std::sin(reference + f.hi));
+  std::array<bool, kBins> covered{};
+  int count = 0;
+  for (const Eigen::Vector3f& p : points) {
+    const Eigen::Vector2d v(p.x() - sensor_xy.x(), p.y() - sensor_xy.y());
+    if (v.dot(d) <= 0.0) continue;
+    const double r = v.norm();
+    if (r >= max_range || r < 0.5) continue;
+    if (lo_dir.x() * v.y() - lo_dir.y() * v.x() < 0.0) continue;  // clockwise of lo
+    if (v.x() * hi_dir.y() - v.y() * hi_dir.x() < 0.0) continue;  // anticlockwise of hi
+    if (std::atan2(static_cast<double>(p.z()) - sensor_z, r) < bottom_elevation) continue;
+    const double a = core::WrapAngle(std::atan2(v.y(), v.x()) - reference);
+    const int bin = std::clamp(static_cast<int>((a - f.lo) / (f.hi - f.lo) * kBins), 0, kBins - 1);
+    if (!covered[static_cast<size_t>(bin)]) {
+      covered[static_cast<size_t>(bin)] = true;
+      ++count;
+    }
+  }
+  return static_cast<double>(count) / kBins;
+}
+
 core::OrientedBox OccludedBox(const core::OrientedBox& observed, const core::OrientedBox& completed,
                               const Eigen::Vector2d& sensor_xy, double min_length_m,
                               double min_width_m, double setback_m) {
@@ -167,7 +202,8 @@ core::OrientedBox OccludedBox(const core::OrientedBox& observed, const core::Ori
 }
 
 void SelectVehicles(const std::vector<BoxFit>& fits, const ClassifierConfig& config,
-                    const LShapeConfig& lshape, std::vector<BoxFit>& detections) {
+                    const LShapeConfig& lshape, std::vector<BoxFit>& detections,
+                    std::span<const Eigen::Vector3f> non_ground) {
   detections.clear();
   for (const BoxFit& fit : fits) {
     if (IsVehicle(fit, config)) detections.push_back(fit);
@@ -188,6 +224,10 @@ void SelectVehicles(const std::vector<BoxFit>& fits, const ClassifierConfig& con
                                         lshape.sensor_xy_ego) >= config.occluded_min_overlap;
     }
     if (own_part) continue;
+    hidden = hidden ||
+             (config.occluded_by_static && !non_ground.empty() &&
+              StaticOcclusionShare(fit, non_ground, lshape.sensor_xy_ego, config.sensor_z_m,
+                                   config.occluder_tolerance_rad) >= config.occluded_min_overlap);
     if (!hidden) continue;
     BoxFit& d = detections.emplace_back(fit);
     d.occluded = true;

@@ -6,6 +6,7 @@
 // cluster with no low points is a vehicle when a nearer vehicle hides its lower part.
 
 #include <algorithm>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -40,7 +41,7 @@ struct ClassifierConfig {
   double wall_max_width_m = 0.3;
   double wall_min_top_m = 2.0;
   // Vehicles seen over a nearer vehicle show only their upper part.
-  double occluded_max_bottom_m = 1.5;  ///< a cluster this low at most may be such a vehicle ...
+  double occluded_max_bottom_m = 1.8;  ///< a cluster this low at most may be such a vehicle ...
   double occluded_min_width_m = 0.3;   ///< ... if this deep (a roof; wall tops are thin) ...
   double occluded_min_overlap = 0.5;   ///< ... and this much of its azimuth span lies behind
                                        ///< a nearer vehicle detection
@@ -48,6 +49,14 @@ struct ClassifierConfig {
                                        ///< the sensor than its seen part: a sloping rear window
                                        ///< sets an SUV's roof back from its bumper (a van's upper
                                        ///< rear is its rear: 0 would place the queue's van best)
+  // ... or behind anything nearer — a garden wall, a hedge, a parked van — that rises to the
+  // ray below its lowest return: nearer non-ground points over occluded_min_overlap of its
+  // azimuth span whose elevation from the sensor is at least that ray's, less the tolerance
+  // (about one beam spacing: the HDL-64E's are 0.4-0.5 deg). sensor_z_m is the lidar's height
+  // in the ego frame (the sim's mount).
+  bool occluded_by_static = true;
+  double occluder_tolerance_rad = 0.0087;
+  double sensor_z_m = 1.9;
   // Far clusters are sparse in height: the highest return on a vehicle is below its roof, and
   // the lowest above its sill, by up to one beam spacing times the range (the HDL-64E's beams
   // are 0.33-0.5 deg apart: 0.35 m at 40 m). The height rules (tops at least, bottoms at most)
@@ -109,13 +118,23 @@ double OcclusionShare(const core::OrientedBox& far, const core::OrientedBox& nea
 /// box is completed about the seen part across the line of sight, and along it away from the
 /// sensor from occluded_setback_m before the seen part's near edge (OccludedBox).
 
+/// The share of `far`'s azimuth span (seen from the sensor at sensor_xy, height sensor_z) over
+/// which `points` nearer than its nearest corner (by more than 0.3 m) rise to the ray through its
+/// lowest return (`far.z_min_m` at that corner's range), less tolerance_rad: what hides its lower
+/// part. The span is cut in 16 bins; a bin counts once one such point lies in it.
+double StaticOcclusionShare(const BoxFit& far, std::span<const Eigen::Vector3f> points,
+                            const Eigen::Vector2d& sensor_xy, double sensor_z,
+                            double tolerance_rad);
+
 /// The box of a vehicle of which only `observed` shows over a nearer one: the box's axes and
 /// size (`completed`'s, at least min_length_m x min_width_m) placed as SelectVehicles says.
 core::OrientedBox OccludedBox(const core::OrientedBox& observed, const core::OrientedBox& completed,
                               const Eigen::Vector2d& sensor_xy, double min_length_m,
                               double min_width_m, double setback_m);
 
+/// `non_ground`: the points the fits came from, for occluded_by_static (none: that rule is off).
 void SelectVehicles(const std::vector<BoxFit>& fits, const ClassifierConfig& config,
-                    const LShapeConfig& lshape, std::vector<BoxFit>& detections);
+                    const LShapeConfig& lshape, std::vector<BoxFit>& detections,
+                    std::span<const Eigen::Vector3f> non_ground = {});
 
 }  // namespace jointsim::perception

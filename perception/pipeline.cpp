@@ -139,7 +139,7 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
   t = Clock::now();
 
   // 5. Rule-based classifier.
-  SelectVehicles(fits_, config_.classifier, config_.lshape, detections_);
+  SelectVehicles(fits_, config_.classifier, config_.lshape, detections_, non_ground_);
   // 5b. Detections off the road, by the map.
   if (config_.map_filter.enabled && area_ && T_world_ego)
     frame.counts.map_filtered = FilterByMap(*area_, *T_world_ego, detections_);

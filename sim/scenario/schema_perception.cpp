@@ -187,6 +187,12 @@ const Schema& ClassifierSchema() {
               "seen over a nearer vehicle: width at least, m"),
        Number("occluded_min_overlap", &C::occluded_min_overlap, In(0, 1),
               "share of the azimuth span behind a nearer detection, 1"),
+       Bool("occluded_by_static", &C::occluded_by_static,
+            "a floating cluster may also be a vehicle whose lower part anything nearer hides "
+            "(a wall, a hedge)"),
+       Number("occluder_tolerance_rad", &C::occluder_tolerance_rad, In(0, 0.5),
+              "... when the occluder rises to the ray below its lowest return less this, rad"),
+       Internal("sensor_z_m", &C::sensor_z_m, "lidar.mount_z_m"),
        Number("occluded_setback_m", &C::occluded_setback_m, In(0, 10),
               "seen over a nearer vehicle: the box starts at most this much nearer than the "
               "seen part, m"),

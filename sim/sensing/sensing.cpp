@@ -16,6 +16,7 @@ perception::PipelineConfig PipelineConfigOf(const Scenario& scenario) {
   // The L-shape stage completes boxes away from the sensor and tells ends seen end-on by the
   // line of sight from it: the lidar's mount, not the ego's centre.
   config.lshape.sensor_xy_ego = {scenario.lidar.mount_x_m, scenario.lidar.mount_y_m};
+  config.classifier.sensor_z_m = scenario.lidar.mount_z_m;
   // The weather filter's radius grows with range over the lidar's azimuth step (DROR).
   config.weather_filter.sensor_xy_ego = config.lshape.sensor_xy_ego;
   config.weather_filter.azimuth_step_rad = 2.0 * 3.14159265358979323846 / scenario.lidar.columns;

@@ -182,7 +182,7 @@ TEST(Classifier, FloatingClusterHiddenBehindAVehicleIsOne) {
   BoxFit thin = top;
   thin.observed.width_m = 0.1;
   BoxFit high = top;
-  high.z_min_m = 1.6;
+  high.z_min_m = config.occluded_max_bottom_m + 0.1;
   SelectVehicles({car, thin, high}, config, lshape, out);
   EXPECT_EQ(out.size(), 1u);
   // A piece inside the car's completed box (its roof, split off) is no vehicle of its own.
@@ -191,6 +191,49 @@ TEST(Classifier, FloatingClusterHiddenBehindAVehicleIsOne) {
   roof.observed.length_m = 1.0;
   SelectVehicles({car, roof}, config, lshape, out);
   EXPECT_EQ(out.size(), 1u);
+}
+
+// Points of a vertical wall across the line of sight at x, from y0 to y1, z from 0.2 m to top.
+Points3f Wall(double x, double y0, double y1, double top) {
+  Points3f points;
+  for (double y = y0; y <= y1 + 1e-9; y += 0.1)
+    for (double z = 0.2; z <= top + 1e-9; z += 0.1)
+      points.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+  return points;
+}
+
+TEST(Classifier, FloatingClusterHiddenBehindAWallIsOne) {
+  // The upper body of a car crossing 30 m ahead (z 1.1-1.6 m, 4 m x 1.8 m), seen over a garden
+  // wall 20 m ahead; the sensor 1.9 m up. The ray through its lowest return at its nearest
+  // corner (29.2 m) passes the wall 1.9 - 0.8 * 20 / 29.2 = 1.35 m up, so a wall 1.3 m high
+  // explains what is missing (within the tolerance, 0.17 m at 20 m) and a 0.5 m kerb does not.
+  ClassifierConfig config;
+  config.sensor_z_m = 1.9;
+  const LShapeConfig lshape;
+  BoxFit top = Fit(4.0, 1.8, 90, 1.1, 1.6);
+  top.observed.centre = {30.0, 0.0};
+  top.observed.yaw_rad = 0.5 * core::kPi;  // crossing: its length across the line of sight
+  top.box = top.observed;
+  ASSERT_EQ(Classify(top, config), ClassReason::kFloating);
+  const Eigen::Vector2d sensor = lshape.sensor_xy_ego;
+  const double tol = config.occluder_tolerance_rad;
+  EXPECT_DOUBLE_EQ(StaticOcclusionShare(top, Wall(20.0, -3.0, 3.0, 1.3), sensor, 1.9, tol), 1.0);
+  EXPECT_DOUBLE_EQ(StaticOcclusionShare(top, Wall(20.0, -3.0, 3.0, 0.5), sensor, 1.9, tol), 0.0);
+  // Beyond the cluster: hides nothing. Across a quarter of the span: a quarter (of 16 bins).
+  EXPECT_DOUBLE_EQ(StaticOcclusionShare(top, Wall(35.0, -3.0, 3.0, 1.3), sensor, 1.9, tol), 0.0);
+  const double quarter = StaticOcclusionShare(top, Wall(20.0, 0.68, 3.0, 1.3), sensor, 1.9, tol);
+  EXPECT_NEAR(quarter, 0.25, 1.0 / 16.0 + 1e-12);
+  // Stage 5: kept as an occluded vehicle behind the wall, not without it or with the rule off.
+  std::vector<BoxFit> out;
+  const Points3f wall = Wall(20.0, -3.0, 3.0, 1.3);
+  SelectVehicles({top}, config, lshape, out, wall);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(out[0].occluded);
+  SelectVehicles({top}, config, lshape, out, Wall(20.0, -3.0, 3.0, 0.5));
+  EXPECT_TRUE(out.empty());
+  config.occluded_by_static = false;
+  SelectVehicles({top}, config, lshape, out, wall);
+  EXPECT_TRUE(out.empty());
 }
 
 TEST(Classifier, OccludedBoxExtendsAlongTheLineOfSight) {

@@ -88,7 +88,7 @@ TEST(Pipeline, TownStreetWithinTwentyMetres) {
   // Measured: recall 0.82 (occluded vehicles count as misses), precision 0.99, E_theta 0.5 deg,
   // E_v 0.25 m/s (before the end-on rule and the heading restart: E_theta 7.3 deg from 90-degree
   // flips of partly seen boxes, E_v 0.40 m/s).
-  EXPECT_GE(recall, 0.8);
+  EXPECT_GE(recall, 0.85);
   EXPECT_GE(precision, 0.95);
   // KNOWN REGRESSION with the IMM tracker (issue 16): this synthetic street measures E_theta
   // 2.97 deg and E_v 0.51 m/s (the CTRV UKF: 1.5 and 0.4 held), while the town01 lidar scenario
@@ -96,10 +96,14 @@ TEST(Pipeline, TownStreetWithinTwentyMetres) {
   // 3-8 s instead, the IMM gives E_theta 1.35 deg and E_v 0.409 m/s against the UKF's 2.11 and
   // 0.407, so it is the IMM's slower convergence after a birth. With occluded boxes placed
   // along the line of sight (issue 16) it measures recall 0.838, precision 0.962, E_theta
-  // 2.89 deg, E_v 0.422 m/s. The bounds sit just above the measured values so that any further
-  // loss fails, and go back to 1.5 / 0.4 once it is fixed.
-  EXPECT_LT(score.yaw_err_deg / score.matched, 3.0);
-  EXPECT_LT(score.speed_err / score.matched, 0.45);
+  // 2.89 deg, E_v 0.422 m/s. With vehicles seen over another from a lowest return up to 1.8 m
+  // (occluded_max_bottom_m, was 1.5) 16 more vehicles behind others are found: recall 0.866,
+  // precision 0.962, and the means over the matches, which now include those thin bands of a
+  // vehicle's top, E_theta 3.30 deg and E_v 0.464 m/s (with 1.5: the values before). The bounds
+  // sit just above the measured values so that any further loss fails, and go back to 1.5 / 0.4
+  // once it is fixed.
+  EXPECT_LT(score.yaw_err_deg / score.matched, 3.35);
+  EXPECT_LT(score.speed_err / score.matched, 0.47);
   const PerceptionCounts& n = last_counts;
   EXPECT_GT(n.input_points, 30000);
   EXPECT_LT(n.input_points, 66000);
