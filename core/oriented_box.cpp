@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/polyline.h"
+
 namespace jointsim::core {
 namespace {
 
@@ -21,15 +23,6 @@ bool BoxesOverlap(const OrientedBox& a, const OrientedBox& b) {
   }
   return true;
 }
-
-namespace {
-double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                            const Eigen::Vector2d& b) {
-  const Eigen::Vector2d d = b - a;
-  const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (a + t * d - p).norm();
-}
-}  // namespace
 
 double BoxDistance(const OrientedBox& a, const OrientedBox& b) {
   if (BoxesOverlap(a, b)) return 0.0;

@@ -8,6 +8,14 @@
 
 namespace jointsim::core {
 
+double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                            const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
 Polyline::Polyline(std::vector<Eigen::Vector2d> points) {
   for (const auto& p : points) {
     if (!points_.empty() && (p - points_.back()).norm() < 1e-3) continue;

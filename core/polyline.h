@@ -6,6 +6,10 @@
 
 namespace jointsim::core {
 
+/// Distance from p to the segment [a, b] (to a when a == b).
+double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                            const Eigen::Vector2d& b);
+
 class Polyline {
  public:
   Polyline() = default;

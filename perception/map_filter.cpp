@@ -7,18 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/polyline.h"
+
 namespace jointsim::perception {
 namespace {
 
 constexpr int64_t kMaxCells = int64_t{1} << 31;
-
-double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                       const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double s = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (a + s * ab - p).norm();
-}
 
 }  // namespace
 
@@ -70,7 +64,7 @@ DrivableArea::DrivableArea(const std::vector<LaneStrip>& lanes, double margin_m,
           const Eigen::Vector2d centre =
               origin_ + cell_m * Eigen::Vector2d(static_cast<double>(col) + 0.5,
                                                  static_cast<double>(row) + 0.5);
-          if (SegmentDistance(centre, a, b) <= reach + half_diagonal) Set(col, row);
+          if (core::PointSegmentDistance(centre, a, b) <= reach + half_diagonal) Set(col, row);
         }
       }
     }

@@ -11,15 +11,10 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/polyline.h"
+
 namespace jointsim::perception {
 namespace {
-
-double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                       const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double s = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-  return (a + s * ab - p).norm();
-}
 
 // An L of two lanes: east along y = 0 from x = 0 to 100, then north along x = 100 to y = 60,
 // and a diagonal lane from (20, 40) to (70, 90), all 3.5 m wide.
@@ -27,11 +22,11 @@ std::vector<LaneStrip> Lanes() {
   return {{{{0.0, 0.0}, {100.0, 0.0}, {100.0, 60.0}}, 3.5}, {{{20.0, 40.0}, {70.0, 90.0}}, 3.5}};
 }
 
+// The exact distance, by the lane polylines' projection (core::Polyline).
 double DistanceToLanes(const Eigen::Vector2d& p, const std::vector<LaneStrip>& lanes) {
   double best = 1e9;
   for (const LaneStrip& lane : lanes)
-    for (size_t k = 0; k + 1 < lane.centre.size(); ++k)
-      best = std::min(best, SegmentDistance(p, lane.centre[k], lane.centre[k + 1]));
+    best = std::min(best, core::Polyline(lane.centre).Project(p).distance_m);
   return best;
 }
 

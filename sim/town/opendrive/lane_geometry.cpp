@@ -3,17 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/polyline.h"
+
 namespace jointsim::sim::opendrive {
 namespace {
 
 using Eigen::Vector2d;
-
-double DistanceToSegment(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
-  const Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
 
 struct Station {
   double s;
@@ -27,15 +22,16 @@ Station StationAt(const Road& road, size_t k, double s) {
 
 /// The largest distance of a lane centre or border at the middle station from its chord.
 double ChordError(const Station& a, const Station& m, const Station& b) {
-  double worst = DistanceToSegment(m.ref.p, a.ref.p, b.ref.p);
+  double worst = core::PointSegmentDistance(m.ref.p, a.ref.p, b.ref.p);
   for (size_t i = 0; i < m.spans.size(); ++i) {
     for (const double share : {0.5, 1.0}) {  // centre and outer border
       const auto t = [&](const Station& st) {
         const LaneSpan& span = st.spans[i];
         return span.inner_t_m + share * (span.outer_t_m - span.inner_t_m);
       };
-      worst = std::max(worst, DistanceToSegment(OffsetPoint(m.ref, t(m)), OffsetPoint(a.ref, t(a)),
-                                                OffsetPoint(b.ref, t(b))));
+      worst = std::max(
+          worst, core::PointSegmentDistance(OffsetPoint(m.ref, t(m)), OffsetPoint(a.ref, t(a)),
+                                            OffsetPoint(b.ref, t(b))));
     }
   }
   return worst;
