@@ -24,8 +24,9 @@ struct TrackerConfig {
   double gate_m = 2.5;      ///< and never a centre further than this from the prediction
   int confirm_hits = 3;     ///< a tentative track is confirmed (handed to the planner) at k hits
   int max_misses_tentative = 1;    ///< a tentative track dies at its 2nd miss in a row
-  int max_misses_confirmed = 20;   ///< a confirmed track coasts this many misses (1 s), then
-                                   ///< dies: a car hidden behind another for a second keeps its id
+  int max_misses_confirmed = 30;   ///< a confirmed track coasts this many misses (1.5 s), then
+                                   ///< dies: a car hidden behind another keeps its id (a truck
+                                   ///< passing behind a queue on the CI seed 9 was gone 1.3 s)
   int coast_output_misses = 6;     ///< a coasting track is handed to the planner (predicted) for
                                    ///< this many misses at most
   double birth_exclusion_m = 2.0;  ///< no new track this close to an existing one
