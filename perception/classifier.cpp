@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/polyline.h"
 #include "core/pose2.h"
 
 namespace jointsim::perception {
@@ -149,9 +150,17 @@ double StaticOcclusionShare(const BoxFit& far, std::span<const Eigen::Vector3f> 
   const double reference = std::atan2(d.y(), d.x());
   const AzimuthSpan f = SpanOf(far.observed, sensor_xy, reference);
   if (!(f.hi > f.lo) || f.hi - f.lo > core::kPi) return 0.0;
+  // The box's nearest point (an edge's, nearer than its corners when seen broadside): the
+  // cluster's own points all lie beyond it, so they never count as what hides it.
+  const auto corners = far.observed.Corners();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < corners.size(); ++i) {
+    nearest = std::min(nearest, core::PointSegmentDistance(sensor_xy, corners[i],
+                                                           corners[(i + 1) % corners.size()]));
+  }
   // The ray through the lowest return, and the wedge of the span (cheap tests before atan2).
-  const double bottom_elevation = std::atan2(far.z_min_m - sensor_z, f.nearest_m) - tolerance_rad;
-  const double max_range = f.nearest_m - kNearerM;
+  const double bottom_elevation = std::atan2(far.z_min_m - sensor_z, nearest) - tolerance_rad;
+  const double max_range = nearest - kNearerM;
   const Eigen::Vector2d lo_dir(std::cos(reference + f.lo), std::sin(reference + f.lo));
   const Eigen::Vector2d hi_dir(std::cos(reference + f.hi), std::sin(reference + f.hi));
   std::array<bool, kBins> covered{};

@@ -223,6 +223,17 @@ TEST(Classifier, FloatingClusterHiddenBehindAWallIsOne) {
   EXPECT_DOUBLE_EQ(StaticOcclusionShare(top, Wall(35.0, -3.0, 3.0, 1.3), sensor, 1.9, tol), 0.0);
   const double quarter = StaticOcclusionShare(top, Wall(20.0, 0.68, 3.0, 1.3), sensor, 1.9, tol);
   EXPECT_NEAR(quarter, 0.25, 1.0 / 16.0 + 1e-12);
+  // A long cluster seen broadside near the sensor (8 m of a truck's top at 10 m): its near
+  // edge is nearer than its corners, and its own points hide nothing of it.
+  BoxFit band = Fit(8.0, 0.6, 300, 1.6, 2.1);
+  band.observed.centre = {10.3, 0.0};
+  band.observed.yaw_rad = 0.5 * core::kPi;
+  band.box = band.observed;
+  Points3f own;
+  for (double y = -4.0; y <= 4.0; y += 0.1)
+    for (double z = 1.6; z <= 2.1; z += 0.1)
+      own.emplace_back(10.0f, static_cast<float>(y), static_cast<float>(z));
+  EXPECT_DOUBLE_EQ(StaticOcclusionShare(band, own, sensor, 1.9, tol), 0.0);
   // Stage 5: kept as an occluded vehicle behind the wall, not without it or with the rule off.
   std::vector<BoxFit> out;
   const Points3f wall = Wall(20.0, -3.0, 3.0, 1.3);
