@@ -29,7 +29,8 @@ DrivableArea::DrivableArea(const std::vector<LaneStrip>& lanes, double margin_m,
   double max_reach = 0.0;
   for (const LaneStrip& lane : lanes) {
     if (!(lane.width_m >= 0.0))
-      throw std::invalid_argument("map filter: a lane of width " + std::to_string(lane.width_m));
+      throw std::invalid_argument("map_filter: a lane of width " + std::to_string(lane.width_m) +
+                                  " m (must be >= 0)");
     max_reach = std::max(max_reach, 0.5 * lane.width_m + margin_m);
     for (const Eigen::Vector2d& p : lane.centre) {
       lo = lo.cwiseMin(p);
