@@ -119,9 +119,9 @@ double OcclusionShare(const core::OrientedBox& far, const core::OrientedBox& nea
 /// sensor from occluded_setback_m before the seen part's near edge (OccludedBox).
 
 /// The share of `far`'s azimuth span (seen from the sensor at sensor_xy, height sensor_z) over
-/// which `points` nearer than its nearest corner (by more than 0.3 m) rise to the ray through its
-/// lowest return (`far.z_min_m` at that corner's range), less tolerance_rad: what hides its lower
-/// part. The span is cut in 16 bins; a bin counts once one such point lies in it.
+/// which `points` nearer than its observed box's nearest point (by more than 0.3 m) rise to the
+/// ray through its lowest return (`far.z_min_m` at that point's range), less tolerance_rad: what
+/// hides its lower part. The span is cut in 16 bins; a bin counts once one such point lies in it.
 double StaticOcclusionShare(const BoxFit& far, std::span<const Eigen::Vector3f> points,
                             const Eigen::Vector2d& sensor_xy, double sensor_z,
                             double tolerance_rad);

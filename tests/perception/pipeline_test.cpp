@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
+#include <vector>
 
 #include "core/pose2.h"
 #include "perception/hungarian.h"
@@ -108,6 +110,38 @@ TEST(Pipeline, TownStreetWithinTwentyMetres) {
   EXPECT_GT(n.input_points, 30000);
   EXPECT_LT(n.input_points, 66000);
   EXPECT_TRUE(n.ground_found);
+}
+
+TEST(Pipeline, MapFilterDropsOnlyDetectionsOffTheLanesAndNeedsAPose) {
+  // Stage 5b on the street: an area over the whole street keeps every detection, one far away
+  // drops them all (and counts them), and a frame without the ego's pose is not filtered.
+  const test::Scene scene = test::MakeTownScene(1);
+  const auto everywhere = std::make_shared<const DrivableArea>(
+      std::vector<LaneStrip>{{{{-500.0, 0.0}, {500.0, 0.0}}, 1000.0}}, 2.0, 5.0);
+  const auto elsewhere = std::make_shared<const DrivableArea>(
+      std::vector<LaneStrip>{{{{5000.0, 5000.0}, {5100.0, 5000.0}}, 3.5}}, 2.0, 0.5);
+  Pipeline plain, kept, dropped, no_pose;
+  kept.SetDrivableArea(everywhere);
+  dropped.SetDrivableArea(elsewhere);
+  no_pose.SetDrivableArea(elsewhere);
+  int detections = 0;
+  for (int frame = 0; frame < 10; ++frame) {
+    const core::PointCloud cloud = test::ScanScene(scene, EgoPose(frame), frame * kDt,
+                                                   test::LidarSpec{}, static_cast<uint64_t>(frame));
+    const core::Pose2 pose = EgoPose(frame);
+    const PerceptionCounts a = plain.Process(cloud, kEgoSpeed, 0.0, kDt, &pose).counts;
+    const PerceptionCounts b = kept.Process(cloud, kEgoSpeed, 0.0, kDt, &pose).counts;
+    const PerceptionCounts c = dropped.Process(cloud, kEgoSpeed, 0.0, kDt, &pose).counts;
+    const PerceptionCounts d = no_pose.Process(cloud, kEgoSpeed, 0.0, kDt).counts;
+    EXPECT_EQ(a.map_filtered, 0);
+    EXPECT_EQ(b.detections, a.detections);
+    EXPECT_EQ(b.map_filtered, 0);
+    EXPECT_EQ(c.detections, 0);
+    EXPECT_EQ(c.map_filtered, a.detections);
+    EXPECT_EQ(d.detections, a.detections);
+    detections += a.detections;
+  }
+  EXPECT_GT(detections, 20);
 }
 
 TEST(Pipeline, SameInputSameBytes) {
