@@ -6,6 +6,7 @@ time (jobs.ingest_joblog). Jobs' own output goes to DIR/logs/local.log.
 
 import os
 import shutil
+import signal
 import subprocess
 import time
 
@@ -14,6 +15,55 @@ from batch.marked_yaml import SweepError
 from batch.progress import Progress
 
 POLL_S = 1.0
+STRAY_GRACE_S = 30.0  # a SIGTERM'd run finishes its tick and writes its outputs in this time
+
+
+def session_members(session_id):
+    """Pids of the live (not zombie) processes in a session, from /proc/PID/stat."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat", encoding="utf-8", errors="replace") as f:
+                fields = f.read().rsplit(")", 1)[1].split()  # after the command's name
+        except (OSError, IndexError):
+            continue  # gone meanwhile
+        # fields: state, ppid, pgrp, session, ...
+        if len(fields) > 3 and fields[3] == str(session_id) and fields[0] != "Z":
+            pids.append(int(entry))
+    return pids
+
+
+def stop_session(session_id, grace_s=STRAY_GRACE_S):
+    """SIGTERM every process left in the session, wait up to grace_s for them to end, then
+    SIGKILL what remains. Returns how many were signalled."""
+    strays = session_members(session_id)
+    for pid in strays:
+        try:
+            os.kill(pid, signal.SIGTERM)
+        except ProcessLookupError:
+            pass
+    deadline = time.monotonic() + grace_s
+    while session_members(session_id) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    for pid in session_members(session_id):
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    return len(strays)
+
+
+def stop(process):
+    """Stops GNU parallel and every run it started. On SIGTERM parallel kills the jobs it knows
+    of and exits, but a job it was starting at that moment is not yet among them and runs on
+    (about 3 % of the time with short jobs): parallel leads its own session, which every job
+    inherits (a job's own process group does not leave it), so what is left of the session is
+    stopped after it."""
+    process.terminate()
+    process.wait()
+    stop_session(process.pid)
 
 
 def joblog_counts(path):
@@ -38,14 +88,13 @@ def run(out_dir, pending, job_count):
     progress = Progress(len(pending))
     with open(os.path.join(out_dir, "logs", "local.log"), "ab") as log:
         process = subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT,
-                                   stdin=subprocess.DEVNULL)
+                                   stdin=subprocess.DEVNULL, start_new_session=True)
         try:
             while process.poll() is None:
                 progress.update(*joblog_counts(joblog))
                 time.sleep(POLL_S)
         except KeyboardInterrupt:
-            process.terminate()
-            process.wait()
+            stop(process)
             raise
     progress.update(*joblog_counts(joblog))
     progress.finish()

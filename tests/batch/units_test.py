@@ -1,17 +1,19 @@
 """Unit tests of the batch layer on hand-made sweep files and metrics.json: expansion and ids,
 message mapping, the resume rule, aggregation and its confidence intervals, junit.xml and the
-baseline comparison. No simulator runs."""
+baseline comparison, stopping what GNU parallel leaves of a session. No simulator runs."""
 
 import json
 import math
 import os
+import subprocess
 import tempfile
 import textwrap
+import time
 import unittest
 import xml.etree.ElementTree as ET
 
 import support  # noqa: F401 (sets sys.path)
-from batch import aggregate, baseline, checks, expand, figures, jobs, junit, sweepfile
+from batch import aggregate, baseline, checks, engine_local, expand, figures, jobs, junit, sweepfile
 
 kTol = 1e-9
 
@@ -114,6 +116,45 @@ class ResumeRuleTest(SweepCase):
         self.assertTrue(jobs.is_finished(out, run))
         write(directory, "metrics.json", '{"interrupted": {"signal": "SIGTERM", "at_s": 3.5}}')
         self.assertFalse(jobs.is_finished(out, run))
+
+
+class StopSessionTest(unittest.TestCase):
+    """engine_local.stop: the leader's end does not end a job it did not know of."""
+
+    def leader(self, script):
+        process = subprocess.Popen(["sh", "-c", script], start_new_session=True)
+        self.addCleanup(lambda: engine_local.stop_session(process.pid, grace_s=0.0))
+        deadline = time.monotonic() + 10
+        while len(engine_local.session_members(process.pid)) < 2 and time.monotonic() < deadline:
+            time.sleep(0.02)
+        return process
+
+    def test_an_orphan_left_in_the_session_is_stopped(self):
+        # The subshell's sleep is nobody's job: terminating the leader leaves it running.
+        process = self.leader("(sleep 60 &); exec sleep 60")
+        process.terminate()
+        process.wait()
+        self.assertEqual(len(engine_local.session_members(process.pid)), 1)
+        self.assertEqual(engine_local.stop_session(process.pid), 1)
+        self.assertEqual(engine_local.session_members(process.pid), [])
+
+    def test_stop_ends_the_leader_and_its_orphans(self):
+        process = self.leader("(sleep 60 &); exec sleep 60")
+        engine_local.stop(process)
+        self.assertIsNotNone(process.returncode)
+        self.assertEqual(engine_local.session_members(process.pid), [])
+
+    def test_one_that_ignores_sigterm_is_killed_after_the_grace(self):
+        process = self.leader("(trap '' TERM; exec sleep 60) & exec sleep 60")
+        process.terminate()
+        process.wait()
+        start = time.monotonic()
+        self.assertEqual(engine_local.stop_session(process.pid, grace_s=0.5), 1)
+        self.assertGreaterEqual(time.monotonic() - start, 0.5)
+        deadline = time.monotonic() + 5  # SIGKILL is delivered asynchronously
+        while engine_local.session_members(process.pid) and time.monotonic() < deadline:
+            time.sleep(0.02)
+        self.assertEqual(engine_local.session_members(process.pid), [])
 
 
 class StatsTest(unittest.TestCase):
