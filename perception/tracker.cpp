@@ -94,6 +94,12 @@ void Tracker::ReseedHeading(Track& track, const BoxFit& detection) const {
   track.width_m = std::min(detection.box.width_m, config_.max_width_m);
   Initialise(track, MeasuredCentre(track, detection, nullptr), yaw);
   track.yaw_disagreements = 0;
+  track.forward_updates = 0;
+}
+
+double Tracker::FlipSpeed(const Track& track) const {
+  return track.forward_updates >= config_.settled_heading_updates ? config_.settled_flip_speed_mps
+                                                                  : config_.flip_speed_mps;
 }
 
 void Tracker::UpdateTrack(Track& track, const BoxFit& detection) const {
@@ -112,8 +118,11 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& detection) const {
   ImmUpdatePose(Measurement(track, centre, detection, axes_agree), track.filter);
   // Moving tracks: the heading follows the velocity (never drive backwards at speed).
   const double speed_std = std::sqrt(track.filter.combined.P(kSpeed, kSpeed));
-  if (track.x()(kSpeed) < -std::max(config_.flip_speed_mps, 2.0 * speed_std)) {
+  if (track.x()(kSpeed) < -std::max(FlipSpeed(track), 2.0 * speed_std)) {
     ImmFlipHeading(track.filter);
+    track.forward_updates = 0;
+  } else if (track.x()(kSpeed) > config_.moving_speed_mps) {
+    ++track.forward_updates;
   }
   // Size: a robust upper envelope of the extents seen (a partial view only ever shows less
   // than the car; a one-off merge with a neighbour should not stick).
@@ -275,7 +284,7 @@ core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double eg
     o.box.centre = {x(kX), x(kY)};
     // Once moving, the box points along the velocity, also before the filter's own heading
     // flip has enough evidence (a car pulling away from a box whose yaw pointed back).
-    const bool backwards = x(kSpeed) < -config_.flip_speed_mps;
+    const bool backwards = x(kSpeed) < -FlipSpeed(track);
     o.box.yaw_rad = backwards ? core::WrapAngle(x(kYaw) + core::kPi) : x(kYaw);
     o.box.length_m = track.length_m;
     o.box.width_m = track.width_m;

@@ -47,11 +47,17 @@ struct TrackerConfig {
                                ///< of the centre) and restarts from the box's
   double reseed_min_length_m = 1.5;  ///< boxes of clusters this long at least (a vehicle's end)
   double moving_speed_mps = 1.0;     ///< faster tracks are "moving"
-  double flip_speed_mps = 0.3;       ///< a track whose speed is below minus this (and below minus
+  double flip_speed_mps = 0.2;       ///< a track whose speed is below minus this (and below minus
                                 ///< twice its std) turns around: vehicles drive forwards, and a
                                 ///< car pulling away from a box whose yaw (mod pi) pointed back
                                 ///< should show its heading before it reaches walking pace
-  double init_speed_std_mps = 8.0;  ///< unknown speed at birth (0 +- 8 m/s)
+  int settled_heading_updates = 20;  ///< a track updated this many times while moving forwards
+                                     ///< (faster than moving_speed_mps) has a settled heading ...
+  double settled_flip_speed_mps = 1.0;  ///< ... and turns around only below minus this: a car
+                                        ///< seen driving one way does not reverse at walking
+                                        ///< pace, its box centre jumping back does (a follower
+                                        ///< seen from the front as it stops: 0.4 m in 3 frames)
+  double init_speed_std_mps = 8.0;      ///< unknown speed at birth (0 +- 8 m/s)
   double init_yaw_std_rad = 0.3;
   double init_yaw_rate_std_radps = 0.3;
   double init_accel_std_mps2 = 2.0;
@@ -75,6 +81,7 @@ struct Track {
   int hits = 0;
   int misses = 0;             ///< consecutive
   int yaw_disagreements = 0;  ///< consecutive updates whose box yaw was not used
+  int forward_updates = 0;    ///< updates faster than moving_speed_mps since the heading was set
   int age = 0;                ///< ticks since birth
   TrackState state = TrackState::kTentative;
   bool updated = false;  ///< had a detection this tick
@@ -123,6 +130,9 @@ class Tracker {
   /// The track's heading restarts from the box's (the direction nearer its motion), its speed
   /// from the motion along it, its size from the box.
   void ReseedHeading(Track& track, const BoxFit& detection) const;
+  /// The speed below minus which the track turns around (flip_speed_mps, or
+  /// settled_flip_speed_mps once its heading is settled).
+  double FlipSpeed(const Track& track) const;
   /// The track's filter restarts at the centre and yaw with the birth covariance.
   void Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad) const;
   /// An unassociated detection: restarts the nearest confirmed track within birth_exclusion_m

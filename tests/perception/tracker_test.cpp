@@ -301,6 +301,37 @@ TEST(Tracker, OncomingCarHeadingFollowsItsVelocity) {
   EXPECT_NEAR(out[0].velocity_mps.y(), 0.0, 0.3);
 }
 
+// A car seen driving +x for 2 s slows to 0.8 m/s; then its box centre jumps back 0.45 m over
+// three frames (a follower seen from the front as it stops, on the 5-minute town01 drive) and
+// stays there. The filter's speed dips below zero; a car seen driving one way does not reverse
+// at walking pace, so the box keeps pointing +x. Returns the largest heading error (2 pi) of
+// the output box after the jump began, rad.
+double WorstHeadingThroughABackwardJump(const TrackerConfig& config) {
+  const core::CounterRng rng(12, core::RandomPurpose::kPerception, 4);
+  uint64_t k = 0;
+  Tracker tracker(config);
+  double x = -30.0, speed = 3.0, worst = 0.0;
+  for (int step = 0; step < 100; ++step) {
+    if (step >= 40 && step < 60) speed -= (3.0 - 0.8) / 20.0;
+    x += speed * kDt;
+    const double bias = step < 65 ? 0.0 : -0.15 * std::min(3, step - 64);
+    const core::Obstacles out =
+        tracker.Update({See(core::Pose2{}, {x + bias, -3.5}, 0.0, rng, k, 0.03)}, 0.0, 0.0, kDt);
+    if (step >= 65 && out.size() == 1)
+      worst = std::max(worst, std::abs(core::WrapAngle(out[0].box.yaw_rad)));
+  }
+  return worst;
+}
+
+TEST(Tracker, CarSeenDrivingOneWayDoesNotTurnAroundWhenItsBoxJumpsBack) {
+  const TrackerConfig settled;
+  EXPECT_LT(WorstHeadingThroughABackwardJump(settled), 0.05);
+  // Without the settled heading the same track turns around.
+  TrackerConfig unsettled;
+  unsettled.settled_flip_speed_mps = unsettled.flip_speed_mps;
+  EXPECT_GT(WorstHeadingThroughABackwardJump(unsettled), 3.0);
+}
+
 TEST(Tracker, StaticCarKeepsTheBoxHeading) {
   const core::CounterRng rng(9, core::RandomPurpose::kPerception, 8);
   uint64_t k = 0;
