@@ -47,7 +47,7 @@ struct TrackerConfig {
                                ///< of the centre) and restarts from the box's
   double reseed_min_length_m = 1.5;  ///< boxes of clusters this long at least (a vehicle's end)
   double moving_speed_mps = 1.0;     ///< faster tracks are "moving"
-  double flip_speed_mps = 0.2;       ///< a track whose speed is below minus this (and below minus
+  double flip_speed_mps = 0.1;       ///< a track whose speed is below minus this (and below minus
                                 ///< twice its std) turns around: vehicles drive forwards, and a
                                 ///< car pulling away from a box whose yaw (mod pi) pointed back
                                 ///< should show its heading before it reaches walking pace

@@ -121,13 +121,27 @@ class ResumeRuleTest(SweepCase):
 class StopSessionTest(unittest.TestCase):
     """engine_local.stop: the leader's end does not end a job it did not know of."""
 
+    @staticmethod
+    def sleeps(session_id):
+        """The session's members, if every one of them is a `sleep` by now, else None."""
+        pids = engine_local.session_members(session_id)
+        try:
+            names = [open(f"/proc/{pid}/comm", encoding="utf-8").read().strip() for pid in pids]
+        except OSError:
+            return None
+        return pids if all(name == "sleep" for name in names) else None
+
     def leader(self, script):
+        """A session leader running script, once it and its orphan are both `sleep`."""
         process = subprocess.Popen(["sh", "-c", script], start_new_session=True)
         self.addCleanup(lambda: engine_local.stop_session(process.pid, grace_s=0.0))
-        deadline = time.monotonic() + 10
-        while len(engine_local.session_members(process.pid)) < 2 and time.monotonic() < deadline:
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            pids = self.sleeps(process.pid)
+            if pids is not None and len(pids) == 2:
+                return process
             time.sleep(0.02)
-        return process
+        self.fail(f"the session of {script!r} did not settle into two sleeps")
 
     def test_an_orphan_left_in_the_session_is_stopped(self):
         # The subshell's sleep is nobody's job: terminating the leader leaves it running.
