@@ -105,15 +105,21 @@ TEST(Voxel, EqualsThePlainDefinition) {
     it->second.first += p.cast<double>();
     ++it->second.second;
   }
-  Points3f out;
-  VoxelWorkspace ws;
-  tbb::task_arena arena(3);
-  arena.execute([&] { VoxelDownsample(in, config, ws, out); });
-  ASSERT_EQ(out.size(), order.size());
-  ASSERT_GT(out.size(), 20000u);
-  for (size_t i = 0; i < order.size(); ++i) {
-    const auto& [sum, count] = voxels.at(order[i]);
-    ASSERT_EQ(out[i], (sum / count).cast<float>()) << "voxel " << i;
+  // Any thread count (the keys and means run over fixed chunks), and a second call reusing the
+  // emptied table.
+  for (const int threads : {1, 2, 3}) {
+    Points3f out;
+    VoxelWorkspace ws;
+    tbb::task_arena arena(threads);
+    for (int call = 0; call < 2; ++call) {  // the second call reuses the emptied tables
+      arena.execute([&] { VoxelDownsample(in, config, ws, out); });
+      ASSERT_EQ(out.size(), order.size()) << threads << " threads";
+      ASSERT_GT(out.size(), 20000u);
+      for (size_t i = 0; i < order.size(); ++i) {
+        const auto& [sum, count] = voxels.at(order[i]);
+        ASSERT_EQ(out[i], (sum / count).cast<float>()) << "voxel " << i << ", " << threads;
+      }
+    }
   }
 }
 
