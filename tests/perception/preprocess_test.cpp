@@ -111,7 +111,7 @@ TEST(Voxel, EqualsThePlainDefinition) {
     Points3f out;
     VoxelWorkspace ws;
     tbb::task_arena arena(threads);
-    for (int call = 0; call < 2; ++call) {  // the second call reuses the emptied tables
+    for (int call = 0; call < 2; ++call) {
       arena.execute([&] { VoxelDownsample(in, config, ws, out); });
       ASSERT_EQ(out.size(), order.size()) << threads << " threads";
       ASSERT_GT(out.size(), 20000u);
