@@ -92,6 +92,7 @@ struct LidarScene::Impl {
   struct Vehicle {
     GeometryPtr instance;  ///< null until the actor's first pose
     int prototype = -1;
+    bool hidden = false;  ///< disabled: out of the top level's build (HideVehicle)
   };
   EmbreeDevice device;
   ScenePtr static_scene;
@@ -191,6 +192,10 @@ void LidarScene::SetVehicleMotion(int actor_id, const core::Pose2& T_start,
                                  d.prototypes[static_cast<size_t>(prototype)].scene.get());
     v.prototype = prototype;
   }
+  if (v.hidden) {
+    rtcEnableGeometry(v.instance.get());
+    v.hidden = false;
+  }
   if (motion_blur_)
     SetPlanarMotion(v.instance.get(), T_start, T_end);
   else
@@ -209,6 +214,15 @@ void LidarScene::SetVehicleMotion(int actor_id, const core::Pose2& T_start,
   label.yaw_start_rad = static_cast<float>(T_start.yaw_rad);
   label.yaw_change_rad = static_cast<float>(core::WrapAngle(T_end.yaw_rad - T_start.yaw_rad));
   label.prototype = v.prototype;
+}
+
+void LidarScene::HideVehicle(int actor_id) {
+  Impl& d = *impl_;
+  if (actor_id < 0 || static_cast<size_t>(actor_id) >= d.vehicles.size()) return;
+  Impl::Vehicle& v = d.vehicles[static_cast<size_t>(actor_id)];
+  if (v.instance == nullptr || v.hidden) return;
+  rtcDisableGeometry(v.instance.get());
+  v.hidden = true;
 }
 
 void LidarScene::SetVehiclePaint(int actor_id, PaintColour paint) {

@@ -66,6 +66,9 @@ class LidarScene {
   /// The actor's paint (materials.h), its reflectivity from the scene's table; a vehicle keeps
   /// silver until this is called.
   void SetVehiclePaint(int actor_id, PaintColour paint);
+  /// Leaves the actor's vehicle out of the next commits (no ray can reach it) until its next
+  /// SetVehicleMotion; nothing for an actor not placed yet.
+  void HideVehicle(int actor_id);
   /// Rebuilds the top level over the moved instances (the static and prototype BVHs stay).
   void Commit();
 

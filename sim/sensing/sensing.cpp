@@ -1,5 +1,6 @@
 #include "sim/sensing/sensing.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -9,6 +10,9 @@ namespace jointsim::sim {
 namespace {
 
 constexpr int kMaxLatencyTicks = 1000;
+// Beyond the lidar's range: its mount on the ego and a truck's half-diagonal (under 5 m), and
+// more than the 2 m either moves in a tick.
+constexpr double kReachMarginM = 15.0;
 
 perception::PipelineConfig PipelineConfigOf(const Scenario& scenario) {
   perception::PipelineConfig config = scenario.perception.pipeline;
@@ -81,6 +85,7 @@ LidarSensing::LidarSensing(const Scenario& scenario, const Town& town, int threa
     : seed_(scenario.seed),
       latency_ticks_(scenario.perception.latency_ticks),
       revolution_s_(scenario.lidar.motion_distortion ? scenario.dt_s : 0.0),
+      reach_m_(scenario.lidar.max_range_m + kReachMarginM),
       scene_(town, LoadVehicleMeshes(VehicleModels()), scenario.lidar.motion_distortion,
              scenario.lidar.materials.reflectivity),
       lidar_(scenario.lidar, threads),
@@ -98,8 +103,23 @@ LidarSensing::~LidarSensing() = default;
 void LidarSensing::UpdateScene(const std::vector<VehicleState>& before,
                                const std::vector<VehicleState>& now,
                                const std::vector<Actor>& actors) {
+  const auto ego =
+      std::find_if(actors.begin(), actors.end(), [](const Actor& a) { return a.id == 0; });
+  const size_t e = static_cast<size_t>(ego - actors.begin());
+  const auto out_of_reach = [&](size_t i) {
+    if (ego == actors.end()) return false;
+    const auto gap = [](const VehicleState& a, const VehicleState& b) {
+      return (a.T_world_vehicle.translation() - b.T_world_vehicle.translation()).norm();
+    };
+    return std::min({gap(before[i], before[e]), gap(now[i], now[e]), gap(before[i], now[e]),
+                     gap(now[i], before[e])}) > reach_m_;
+  };
   for (size_t i = 0; i < actors.size(); ++i) {
     if (actors[i].id == 0) continue;  // the lidar sits on the ego: it never sees its own body
+    if (out_of_reach(i)) {
+      scene_.HideVehicle(actors[i].id);
+      continue;
+    }
     scene_.SetVehicleMotion(actors[i].id, before[i].T_world_vehicle, now[i].T_world_vehicle,
                             *actors[i].model);
     scene_.SetVehiclePaint(actors[i].id, PaintForActor(seed_, actors[i].id));

@@ -60,6 +60,8 @@ class LidarSensing {
   }
   /// Places every actor but the ego moving from its state at the revolution's start (`before`,
   /// one tick earlier) to `now` (motion blur; without motion distortion at `now`), and commits.
+  /// Vehicles beyond the lidar's reach from the ego (id 0, when among the actors) are left out
+  /// of the scene: the same cloud, a cheaper commit.
   void UpdateScene(const std::vector<VehicleState>& before, const std::vector<VehicleState>& now,
                    const std::vector<Actor>& actors);
   /// One revolution at `tick` with the ego standing at T_world_ego; the cloud is cloud().
@@ -92,6 +94,8 @@ class LidarSensing {
   uint64_t seed_;
   int latency_ticks_;
   double revolution_s_;  ///< one tick with motion distortion, 0 for the idealised snapshot
+  double reach_m_;       ///< a vehicle further from the ego (both ends of the tick) than this
+                         ///< cannot be hit: the lidar's range, its mount and a truck's size
   LidarScene scene_;
   Lidar lidar_;
   perception::Pipeline pipeline_;

@@ -316,6 +316,28 @@ TEST(Lidar, MovingAnInstanceMovesItsReturns) {
   EXPECT_EQ(scene.vehicle_count(), 1u);
 }
 
+TEST(Lidar, AHiddenVehicleIsNotHitUntilItIsPlacedAgain) {
+  LidarScene scene(TownOf({}), LoadVehicleMeshes(VehicleModels()));
+  const VehicleModel& van = *FindVehicleModel("van");
+  const auto van_points = [&] {
+    scene.Commit();
+    size_t n = 0;
+    for (const LidarPoint& p : ScanOnce(scene, Noiseless(), {})) n += p.actor_id == 1;
+    return n;
+  };
+  scene.HideVehicle(2);  // never placed: nothing to hide
+  scene.SetVehiclePose(1, {10.0, 0.0, 0.0}, van);
+  const size_t seen = van_points();
+  EXPECT_GT(seen, 500u);
+  scene.HideVehicle(1);
+  EXPECT_EQ(van_points(), 0u);
+  scene.HideVehicle(1);  // twice: still hidden
+  EXPECT_EQ(van_points(), 0u);
+  scene.SetVehiclePose(1, {10.0, 0.0, 0.0}, van);
+  EXPECT_EQ(van_points(), seen);
+  EXPECT_EQ(scene.vehicle_count(), 1u);
+}
+
 TEST(Lidar, SetUpErrorsNameTheProblem) {
   LidarScene scene(TownOf({}), {});
   EXPECT_THROW(scene.SetVehiclePose(0, {}, *FindVehicleModel("sedan")), std::invalid_argument);
