@@ -111,8 +111,9 @@ void LidarSensing::UpdateScene(const std::vector<VehicleState>& before,
     const auto gap = [](const VehicleState& a, const VehicleState& b) {
       return (a.T_world_vehicle.translation() - b.T_world_vehicle.translation()).norm();
     };
-    return std::min({gap(before[i], before[e]), gap(now[i], now[e]), gap(before[i], now[e]),
-                     gap(now[i], before[e])}) > reach_m_;
+    // At both ends of the tick; in between it can be nearer by their motion, which the
+    // margin covers.
+    return std::min(gap(before[i], before[e]), gap(now[i], now[e])) > reach_m_;
   };
   for (size_t i = 0; i < actors.size(); ++i) {
     if (actors[i].id == 0) continue;  // the lidar sits on the ego: it never sees its own body

@@ -95,7 +95,8 @@ class LidarSensing {
   int latency_ticks_;
   double revolution_s_;  ///< one tick with motion distortion, 0 for the idealised snapshot
   double reach_m_;       ///< a vehicle further from the ego (both ends of the tick) than this
-                         ///< cannot be hit: the lidar's range, its mount and a truck's size
+                         ///< cannot be hit: the lidar's range, its mount, a truck's size and
+                         ///< a tick's motion
   LidarScene scene_;
   Lidar lidar_;
   perception::Pipeline pipeline_;
