@@ -88,10 +88,12 @@ ClassReason Classify(const BoxFit& fit, const ClassifierConfig& config) {
     return ClassReason::kTooSquare;
   }
   if (long_vehicle &&
-      (width < config.long_min_width_m || fit.z_max_m < config.long_min_top_m - slack ||
-       fit.z_min_m > config.long_max_bottom_m + slack)) {
+      (width < config.long_min_width_m || fit.z_max_m < config.long_min_top_m - slack)) {
     return ClassReason::kNotTruck;
   }
+  // A truck-sized cluster that does not come down to the ground floats: its lower part may be
+  // hidden (SelectVehicles decides), or it is a wall above a fence.
+  const bool long_floating = long_vehicle && fit.z_min_m > config.long_max_bottom_m + slack;
   if (length >= config.wall_min_length_m && width < config.wall_max_width_m &&
       fit.z_max_m >= config.wall_min_top_m - range_slack) {
     return ClassReason::kWall;
@@ -102,7 +104,7 @@ ClassReason Classify(const BoxFit& fit, const ClassifierConfig& config) {
        fit.z_max_m - fit.z_min_m < config.range_slack_min_height_m)) {
     return ClassReason::kTooLow;
   }
-  if (fit.z_min_m > config.max_bottom_m) return ClassReason::kFloating;
+  if (long_floating || fit.z_min_m > config.max_bottom_m) return ClassReason::kFloating;
   return ClassReason::kVehicle;
 }
 

@@ -33,7 +33,9 @@ struct ClassifierConfig {
   double long_max_area_m2 = 22.0;  ///< ... may cover up to this (a truck with mirrors) ...
   double long_min_width_m = 0.8;   ///< ... if this deep (walls and fences are thin) ...
   double long_min_top_m = 1.9;     ///< ... this tall (the truck reaches the region ceiling) ...
-  double long_max_bottom_m = 0.5;  ///< ... and down to the ground (walls above fences are not)
+  double long_max_bottom_m = 0.5;  ///< ... and down to the ground, else it floats: kept only
+                                   ///< when a nearer vehicle or wall hides its lower part (as a
+                                   ///< car's top seen over a car), not as a wall above a fence
   // A thin cluster this long at least, up to the region ceiling, is a wall: a car's side
   // comes with its roof, a van's and a truck's with the wheels and body below (town clouds
   // within 30 m: 12 wall clusters, no vehicle).

@@ -158,6 +158,13 @@ void Tracker::Reclaim(Track& track, const BoxFit& detection) const {
   track.state = TrackState::kConfirmed;
 }
 
+bool Tracker::InsideBox(const Track& track, const Eigen::Vector2d& point) {
+  const Eigen::Vector2d d = point - track.x().head<2>();
+  const double c = std::cos(track.x()[kYaw]), s = std::sin(track.x()[kYaw]);
+  return std::abs(c * d.x() + s * d.y()) <= 0.5 * track.length_m &&
+         std::abs(-s * d.x() + c * d.y()) <= 0.5 * track.width_m;
+}
+
 void Tracker::Birth(const BoxFit& detection) {
   // The nearest unseen confirmed track within the exclusion radius takes the detection; any
   // other track there forbids a birth.
@@ -178,6 +185,11 @@ void Tracker::Birth(const BoxFit& detection) {
     return;
   }
   if (excluded) return;
+  if (config_.exclude_fragments) {
+    for (const Track& t : tracks_) {
+      if (t.confirmed() && t.updated && InsideBox(t, detection.observed.centre)) return;
+    }
+  }
   Track track;
   track.id = next_id_++;
   Initialise(track, detection.box.centre, detection.box.yaw_rad);

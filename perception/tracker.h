@@ -30,6 +30,10 @@ struct TrackerConfig {
   int coast_output_misses = 6;     ///< a coasting track is handed to the planner (predicted) for
                                    ///< this many misses at most
   double birth_exclusion_m = 2.0;  ///< no new track this close to an existing one
+  bool exclude_fragments = true;   ///< no new track from a detection whose centre lies in the
+                                   ///< box of a confirmed track updated this tick: a part of
+                                   ///< that vehicle the clustering split off (a truck's rear
+                                   ///< 4 m behind its track's centre; vehicles never overlap)
   int reclaim_misses = 3;  ///< a detection outside the gates of every track restarts the nearest
                            ///< track within birth_exclusion_m unseen this long (its prediction
                            ///< went astray behind an occluder: the id is the object's)
@@ -133,11 +137,14 @@ class Tracker {
   /// The speed below minus which the track turns around (flip_speed_mps, or
   /// settled_flip_speed_mps once its heading is settled).
   double FlipSpeed(const Track& track) const;
+  /// True when the point lies in the track's box (its centre, yaw and size estimates).
+  static bool InsideBox(const Track& track, const Eigen::Vector2d& point);
   /// The track's filter restarts at the centre and yaw with the birth covariance.
   void Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad) const;
   /// An unassociated detection: restarts the nearest confirmed track within birth_exclusion_m
   /// unseen for reclaim_misses (Reclaim), else is dropped next to any track (a split cluster,
-  /// or a jump the gate refused), else starts a track.
+  /// or a jump the gate refused) or centred in the box of a confirmed track updated this tick
+  /// (exclude_fragments), else starts a track.
   void Birth(const BoxFit& detection);
   /// The track restarts at the detection with its id, keeping its speed as the prior mean.
   void Reclaim(Track& track, const BoxFit& detection) const;

@@ -289,6 +289,8 @@ const Schema& TrackerSchema() {
                "a coasting track goes to the planner for this many misses at most"),
        Number("birth_exclusion_m", &T::birth_exclusion_m, NonNegative(),
               "no new track this close to an existing one, m"),
+       Bool("exclude_fragments", &T::exclude_fragments,
+            "no new track from a detection centred in the box of a track updated this tick"),
        Integer("reclaim_misses", &T::reclaim_misses, In(1, 1000),
                "a detection outside every gate restarts a confirmed track within "
                "birth_exclusion_m unseen this long (same id)"),

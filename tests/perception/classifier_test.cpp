@@ -41,7 +41,8 @@ TEST(Classifier, EachRule) {
   EXPECT_EQ(Classify(Fit(7.9, 2.95, 600, 0.25, 2.1), c), ClassReason::kTooLarge);
   EXPECT_EQ(Classify(Fit(6.5, 2.5), c), ClassReason::kNotTruck);                 // too low
   EXPECT_EQ(Classify(Fit(7.0, 0.1, 600, 0.3, 2.1), c), ClassReason::kNotTruck);  // a wall
-  EXPECT_EQ(Classify(Fit(7.0, 2.0, 600, 0.9, 2.1), c), ClassReason::kNotTruck);  // above a fence
+  // Truck-sized but floating: a wall above a fence, or a truck behind one (SelectVehicles).
+  EXPECT_EQ(Classify(Fit(7.0, 2.0, 600, 0.9, 2.1), c), ClassReason::kFloating);
   EXPECT_EQ(Classify(Fit(4.5, 0.1, 300, 0.3, 2.1), c), ClassReason::kWall);     // up to the ceiling
   EXPECT_EQ(Classify(Fit(4.5, 0.1, 300, 0.3, 1.6), c), ClassReason::kVehicle);  // a car's side
   EXPECT_EQ(Classify(Fit(3.5, 3.0), c), ClassReason::kTooSquare);               // canopy, bush
@@ -247,6 +248,38 @@ TEST(Classifier, FloatingClusterHiddenBehindAWallIsOne) {
   EXPECT_TRUE(out.empty());
 }
 
+TEST(Classifier, TruckBehindAGardenWallIsKeptAWallAboveAFenceIsNot) {
+  // The seed-9 CI truck crossing 24 m ahead (7.2 m x 2.4 m, returns from z 0.87 m up: its
+  // wheels and lower body hidden) behind a 1.2 m garden wall 20 m ahead; the sensor 1.9 m up.
+  // The ray through its lowest return at its nearest side (22.8 m) passes the wall 1.0 m up.
+  // Before, every truck-sized cluster not reaching the ground was rejected (not_truck): this
+  // one for 23 frames at 19-24 m.
+  ClassifierConfig config;
+  config.sensor_z_m = 1.9;
+  const LShapeConfig lshape;
+  BoxFit truck = Fit(7.2, 2.4, 300, 0.87, 2.08);
+  truck.observed.centre = {24.0, 0.0};
+  truck.observed.yaw_rad = 0.5 * core::kPi;
+  truck.box = truck.observed;
+  ASSERT_EQ(Classify(truck, config), ClassReason::kFloating);
+  std::vector<BoxFit> out;
+  SelectVehicles({truck}, config, lshape, out, Wall(20.0, -5.0, 5.0, 1.2));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(out[0].occluded);
+  EXPECT_NEAR(out[0].box.centre.y(), 0.0, 1e-9);
+  EXPECT_GE(out[0].box.length_m, 7.2);
+  // Nothing nearer hides its lower part (a wall above a fence, the fence at its own face):
+  // rejected, as are thin truck-sized clusters (walls) behind the garden wall.
+  SelectVehicles({truck}, config, lshape, out, Wall(22.9, -5.0, 5.0, 0.9));
+  EXPECT_TRUE(out.empty());
+  BoxFit wall = truck;
+  wall.observed.width_m = 0.1;
+  wall.box = wall.observed;
+  EXPECT_EQ(Classify(wall, config), ClassReason::kNotTruck);
+  SelectVehicles({wall}, config, lshape, out, Wall(20.0, -5.0, 5.0, 1.2));
+  EXPECT_TRUE(out.empty());
+}
+
 TEST(Classifier, OccludedBoxExtendsAlongTheLineOfSight) {
   const Eigen::Vector2d sensor = Eigen::Vector2d::Zero();
   // A van's upper rear seen end-on over a car 24 m ahead: observed 1.9 m across, 0.7 m deep
@@ -298,7 +331,7 @@ TEST(Classifier, HeightRulesRelaxWithRangeForDeepClustersOnly) {
   EXPECT_EQ(Classify(at(Fit(4.5, 0.1, 300, 0.3, 1.9), 10.0), c), ClassReason::kVehicle);
   // A truck seen at 40 m whose lowest return is 0.6 m (long_max_bottom_m 0.5 + 0.17).
   EXPECT_EQ(Classify(at(Fit(7.2, 2.4, 300, 0.6, 2.05), 40.0), c), ClassReason::kVehicle);
-  EXPECT_EQ(Classify(at(Fit(7.2, 2.4, 300, 0.6, 2.05), 15.0), c), ClassReason::kNotTruck);
+  EXPECT_EQ(Classify(at(Fit(7.2, 2.4, 300, 0.6, 2.05), 15.0), c), ClassReason::kFloating);
 }
 
 TEST(Classifier, BoxFreeRulesRejectOnlyWhatClassifyRejects) {

@@ -262,6 +262,48 @@ TEST(Tracker, OccludedCarCoastsAndKeepsItsId) {
   }
 }
 
+TEST(Tracker, PartOfATruckSplitOffByTheClusteringStartsNoTrack) {
+  // A 7.4 m truck at 4 m/s, seen whole; from frame 20 its rear also comes as a cluster of its
+  // own, 2.9 m behind the centre (beyond birth_exclusion_m, inside the truck's box), and a car
+  // waits 1 m behind the truck's rear. The rear part starts no track (the seed-9 CI truck's
+  // did: 25 frames of a false positive at 25-42 m); the car does. Without the rule the rear
+  // part is a confirmed track of its own.
+  for (const bool exclude : {true, false}) {
+    TrackerConfig config;
+    config.exclude_fragments = exclude;
+    ASSERT_LT(config.birth_exclusion_m, 2.9);
+    Tracker tracker(config);
+    core::Obstacles out;
+    for (int step = 0; step < 40; ++step) {
+      core::OrientedBox truck;
+      truck.centre = {-10.0 - 4.0 * kDt * step, 3.0};
+      truck.length_m = 7.4;
+      truck.width_m = 2.5;
+      std::vector<BoxFit> detections{Detect(truck)};
+      if (step >= 20) {
+        core::OrientedBox rear;
+        rear.centre = truck.centre - Eigen::Vector2d(2.9, 0.6);
+        rear.length_m = 2.8;  // the seed-9 truck's rear: 2.83 m x 0.86 m, 43 points
+        rear.width_m = 0.9;
+        detections.push_back(Detect(rear));
+        core::OrientedBox car;
+        car.centre = truck.centre - Eigen::Vector2d(3.7 + 1.0 + 2.3, 0.0);
+        detections.push_back(Detect(car));
+      }
+      out = tracker.Update(detections, 0.0, 0.0, kDt);
+    }
+    int near_rear = 0, cars = 0;
+    for (const core::Obstacle& o : out) {
+      const double behind = -10.0 - 4.0 * kDt * 39 - o.box.centre.x();
+      near_rear += std::abs(behind - 2.9) < 0.5 ? 1 : 0;
+      cars += std::abs(behind - 7.0) < 0.5 ? 1 : 0;
+    }
+    EXPECT_EQ(cars, 1) << "exclude_fragments " << exclude;
+    EXPECT_EQ(near_rear, exclude ? 0 : 1) << "exclude_fragments " << exclude;
+    EXPECT_EQ(out.size(), exclude ? 2u : 3u) << "exclude_fragments " << exclude;
+  }
+}
+
 TEST(Tracker, ChiSquareGateRejectsAnImplausibleJump) {
   // A parked car tracked for 2 s has a tight prediction: a box 1.5 m off (inside gate_m, far
   // outside the chi-square gate) is not associated; the track misses instead of jumping.
