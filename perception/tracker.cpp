@@ -97,12 +97,36 @@ void Tracker::ReseedHeading(Track& track, const BoxFit& detection) const {
   track.forward_updates = 0;
 }
 
+void Tracker::FollowMotion(Track& track, const Eigen::Vector2d& centre, double dt_s) const {
+  if (track.motion_anchor_age >= 0 &&
+      ++track.motion_anchor_updates < config_.motion_window_updates) {
+    return;
+  }
+  const Eigen::Vector2d moved = centre - track.motion_anchor;
+  const double elapsed_s = (track.age - track.motion_anchor_age) * dt_s;
+  const bool first = track.motion_anchor_age < 0;
+  track.motion_anchor = centre;
+  track.motion_anchor_age = track.age;
+  track.motion_anchor_updates = 0;
+  if (first) return;
+  const double speed = moved.norm() / elapsed_s;
+  if (speed <= config_.motion_reseed_speed_mps) return;
+  const double heading = std::atan2(moved.y(), moved.x());
+  const double off = std::abs(AlignYaw(heading, track.x()(kYaw)) - track.x()(kYaw));
+  if (off <= config_.motion_reseed_angle_rad) return;
+  Initialise(track, centre, heading);
+  for (GaussianState& model : track.filter.models) model.x(kSpeed) = speed;
+  track.filter.combined.x(kSpeed) = speed;
+  track.yaw_disagreements = 0;
+  track.forward_updates = 0;
+}
+
 double Tracker::FlipSpeed(const Track& track) const {
   return track.forward_updates >= config_.settled_heading_updates ? config_.settled_flip_speed_mps
                                                                   : config_.flip_speed_mps;
 }
 
-void Tracker::UpdateTrack(Track& track, const BoxFit& detection) const {
+void Tracker::UpdateTrack(Track& track, const BoxFit& detection, double dt_s) const {
   bool axes_agree = false;
   MeasuredCentre(track, detection, &axes_agree);
   // Only boxes with a face or side of some length tell the heading (small pieces do not).
@@ -116,6 +140,7 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& detection) const {
   if (track.yaw_disagreements >= config_.yaw_reseed_updates) ReseedHeading(track, detection);
   const Eigen::Vector2d centre = MeasuredCentre(track, detection, &axes_agree);
   ImmUpdatePose(Measurement(track, centre, detection, axes_agree), track.filter);
+  FollowMotion(track, centre, dt_s);
   // Moving tracks: the heading follows the velocity (never drive backwards at speed).
   const double speed_std = std::sqrt(track.filter.combined.P(kSpeed, kSpeed));
   if (track.x()(kSpeed) < -std::max(FlipSpeed(track), 2.0 * speed_std)) {
@@ -240,6 +265,7 @@ core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double eg
   for (Track& track : tracks_) {
     ImmPredict(config_.imm, dt_s, track.filter);
     TransformFilter(T_curr_prev, track.filter);
+    track.motion_anchor = T_curr_prev * track.motion_anchor;
     track.updated = false;
     ++track.age;
   }
@@ -270,7 +296,7 @@ core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double eg
     const int j = track_to_detection_[static_cast<size_t>(i)];
     Track& track = tracks_[static_cast<size_t>(i)];
     if (j >= 0) {
-      UpdateTrack(track, detections[static_cast<size_t>(j)]);
+      UpdateTrack(track, detections[static_cast<size_t>(j)], dt_s);
       detection_used_[static_cast<size_t>(j)] = 1;
     } else {
       ++track.misses;

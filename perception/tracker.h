@@ -57,11 +57,21 @@ struct TrackerConfig {
                                 ///< should show its heading before it reaches walking pace
   int settled_heading_updates = 20;  ///< a track updated this many times while moving forwards
                                      ///< (faster than moving_speed_mps) has a settled heading ...
-  double settled_flip_speed_mps = 1.0;  ///< ... and turns around only below minus this: a car
-                                        ///< seen driving one way does not reverse at walking
-                                        ///< pace, its box centre jumping back does (a follower
-                                        ///< seen from the front as it stops: 0.4 m in 3 frames)
-  double init_speed_std_mps = 8.0;      ///< unknown speed at birth (0 +- 8 m/s)
+  double settled_flip_speed_mps = 1.0;     ///< ... and turns around only below minus this: a car
+                                           ///< seen driving one way does not reverse at walking
+                                           ///< pace, its box centre jumping back does (a follower
+                                           ///< seen from the front as it stops: 0.4 m in 3 frames)
+  int motion_window_updates = 20;          ///< a track whose measured centre moved, over this many
+                                           ///< updates, ...
+  double motion_reseed_speed_mps = 2.0;    ///< ... faster than this ...
+  double motion_reseed_angle_rad = 0.785;  ///< ... this far off its axis (mod pi) restarts its
+                                           ///< heading along the motion: a car seen from its
+                                           ///< side as a short box across it (30 m, 22 points)
+                                           ///< kept a heading 90 deg off and no speed while it
+                                           ///< drove away at 4 m/s; the CV/CTRV/CA models move
+                                           ///< only along the heading, so the filter cannot
+                                           ///< correct it itself
+  double init_speed_std_mps = 8.0;         ///< unknown speed at birth (0 +- 8 m/s)
   double init_yaw_std_rad = 0.3;
   double init_yaw_rate_std_radps = 0.3;
   double init_accel_std_mps2 = 2.0;
@@ -86,7 +96,11 @@ struct Track {
   int misses = 0;             ///< consecutive
   int yaw_disagreements = 0;  ///< consecutive updates whose box yaw was not used
   int forward_updates = 0;    ///< updates faster than moving_speed_mps since the heading was set
-  int age = 0;                ///< ticks since birth
+  Eigen::Vector2d motion_anchor = Eigen::Vector2d::Zero();  ///< a measured centre (current ego
+                                                            ///< frame), ...
+  int motion_anchor_age = -1;     ///< ... the age it was measured at (-1: none) ...
+  int motion_anchor_updates = 0;  ///< ... and the updates since
+  int age = 0;                    ///< ticks since birth
   TrackState state = TrackState::kTentative;
   bool updated = false;  ///< had a detection this tick
 
@@ -130,10 +144,13 @@ class Tracker {
   /// The association's cost: the centre innovation's negative log-likelihood (squared
   /// Mahalanobis distance + log det S), or kForbidden outside the chi-square gate or gate_m.
   double AssociationCost(const Track& track, const BoxFit& detection) const;
-  void UpdateTrack(Track& track, const BoxFit& detection) const;
+  void UpdateTrack(Track& track, const BoxFit& detection, double dt_s) const;
   /// The track's heading restarts from the box's (the direction nearer its motion), its speed
   /// from the motion along it, its size from the box.
   void ReseedHeading(Track& track, const BoxFit& detection) const;
+  /// Over each motion_window_updates, the measured centre's motion: restarts the heading and
+  /// speed along it when it is fast and off the track's axis.
+  void FollowMotion(Track& track, const Eigen::Vector2d& centre, double dt_s) const;
   /// The speed below minus which the track turns around (flip_speed_mps, or
   /// settled_flip_speed_mps once its heading is settled).
   double FlipSpeed(const Track& track) const;

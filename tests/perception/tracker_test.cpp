@@ -304,6 +304,37 @@ TEST(Tracker, PartOfATruckSplitOffByTheClusteringStartsNoTrack) {
   }
 }
 
+TEST(Tracker, CarSeenAsABoxAcrossItsMotionGetsItsHeadingFromTheMotion) {
+  // A car driving away across the line of sight at 4 m/s, 30 m ahead, whose sparse cluster
+  // is fitted across its motion (a box turned a quarter, from a 1.2 m piece: too short to
+  // reseed the heading by the box). The filter's models move only along the heading, so the
+  // track sat with no speed, lost and reclaimed every few frames (the 5-minute drive's car 49
+  // at 26-34 m). Its measured motion restarts the heading: within 1 s of the first window
+  // the heading is the motion's within 10 deg and the speed within 0.5 m/s.
+  for (const bool follow : {true, false}) {
+    TrackerConfig config;
+    if (!follow) config.motion_reseed_speed_mps = 1e9;
+    Tracker tracker(config);
+    const core::CounterRng rng(5, core::RandomPurpose::kPerception, 17);
+    uint64_t k = 0;
+    core::Obstacles out;
+    for (int step = 0; step < 60; ++step) {
+      const Eigen::Vector2d p(30.0, 4.0 * kDt * step);
+      BoxFit fit = See(core::Pose2{}, p, 0.0, rng, k);  // yaw 0: across the motion (+y)
+      fit.observed.length_m = 1.2;
+      out = tracker.Update({fit}, 0.0, 0.0, kDt);
+    }
+    ASSERT_EQ(out.size(), 1u);
+    const double heading_err = std::abs(core::WrapAngle(out[0].box.yaw_rad - 0.5 * core::kPi));
+    if (follow) {
+      EXPECT_LT(heading_err, 10.0 * core::kPi / 180.0);
+      EXPECT_NEAR(out[0].speed_mps(), 4.0, 0.5);
+    } else {
+      EXPECT_GT(std::abs(out[0].speed_mps() - 4.0), 2.0);
+    }
+  }
+}
+
 TEST(Tracker, ChiSquareGateRejectsAnImplausibleJump) {
   // A parked car tracked for 2 s has a tight prediction: a box 1.5 m off (inside gate_m, far
   // outside the chi-square gate) is not associated; the track misses instead of jumping.
