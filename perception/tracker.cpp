@@ -34,19 +34,7 @@ Eigen::Vector2d Tracker::MeasuredCentre(const Track& track, const BoxFit& detect
   const double yaw = AlignYaw(detection.box.yaw_rad, track.x()(kYaw));
   const bool agree = std::abs(yaw - track.x()(kYaw)) <= config_.max_yaw_innovation_rad;
   if (axes_agree != nullptr) *axes_agree = agree;
-  if (!agree) return detection.box.centre;
-  if (detection.occluded) {
-    // Seen over a nearer vehicle: the box was completed to a car's size away from the sensor
-    // from its seen part. A track that knows a larger vehicle (a truck seen whole before)
-    // extends it further the same way.
-    const core::OrientedBox& box = detection.box;
-    const Eigen::Vector2d away = box.centre.normalized();
-    const bool length_along = std::abs(box.axis().dot(away)) >= std::abs(box.normal().dot(away));
-    const Eigen::Vector2d depth = length_along ? box.axis() : box.normal();
-    const double extra = length_along ? std::max(0.0, track.length_m - box.length_m)
-                                      : std::max(0.0, track.width_m - box.width_m);
-    return box.centre + 0.5 * extra * (depth.dot(away) >= 0.0 ? depth : Eigen::Vector2d(-depth));
-  }
+  if (!agree || detection.occluded) return detection.box.centre;
   // Partly seen vehicles: the seen corner is right, the far sides come from the track's size.
   return AnchorBoxAtCorner(detection.box, detection.seen_corner,
                            std::max(track.length_m, detection.box.length_m),
@@ -162,9 +150,8 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& detection, double dt_s) co
     ++track.forward_updates;
   }
   // Size: a robust upper envelope of the extents seen (a partial view only ever shows less
-  // than the car; a one-off merge with a neighbour should not stick). The box of a vehicle seen
-  // over another is a car-sized guess about its top: it tells no size.
-  if (axes_agree && !detection.occluded) {
+  // than the car; a one-off merge with a neighbour should not stick).
+  if (axes_agree) {
     const auto envelope = [this](double current, double seen, double max_m) {
       if (seen > max_m) return current;
       const double gain = seen > current ? config_.size_gain_grow : config_.size_gain_shrink;

@@ -335,30 +335,6 @@ TEST(Tracker, CarSeenAsABoxAcrossItsMotionGetsItsHeadingFromTheMotion) {
   }
 }
 
-TEST(Tracker, TruckSeenOverACarKeepsItsLength) {
-  // A parked 7.4 m truck 20 m ahead, end-on, seen whole for 1 s; then only its top shows over a
-  // car that parks in between, and the classifier completes that to a car's 4.8 m from the
-  // truck's near end (centre 18.7 m). The track keeps the truck's centre (before: it slid
-  // 1.3 m towards the sensor, out of the evaluation's 2 m gate with the car's own error).
-  Tracker tracker;
-  core::OrientedBox truck;
-  truck.centre = {20.0, 0.0};
-  truck.length_m = 7.4;
-  truck.width_m = 2.5;
-  for (int step = 0; step < 20; ++step) tracker.Update({Detect(truck)}, 0.0, 0.0, kDt);
-  core::OrientedBox top = truck;
-  top.centre.x() = 20.0 - 3.7 + 2.4;
-  top.length_m = 4.8;
-  BoxFit seen = Detect(top);
-  seen.occluded = true;
-  seen.observed.length_m = 2.5;  // the top's face across the line of sight
-  core::Obstacles out;
-  for (int step = 0; step < 40; ++step) out = tracker.Update({seen}, 0.0, 0.0, kDt);
-  ASSERT_EQ(out.size(), 1u);
-  EXPECT_NEAR(out[0].box.centre.x(), 20.0, 0.05);
-  EXPECT_NEAR(out[0].box.length_m, 7.4, 0.05);
-}
-
 TEST(Tracker, ChiSquareGateRejectsAnImplausibleJump) {
   // A parked car tracked for 2 s has a tight prediction: a box 1.5 m off (inside gate_m, far
   // outside the chi-square gate) is not associated; the track misses instead of jumping.
