@@ -28,6 +28,7 @@ DYNAMIC_SPEED = 0.5
 GATE = 2.0
 FORBIDDEN = 1e9
 RECALL_POINTS = 40
+REENTRY_GAP_S = 5.0  # sim/metrics/mot_eval.h kMotReentryGapS
 
 
 def mean_std(values):
@@ -93,8 +94,8 @@ def frames_of(records):
     for r in records:
         if r["frame"] != current:
             current = r["frame"]
-            frames.append(([], []))
-        truth, preds = frames[-1]
+            frames.append(([], [], float(r["time_s"])))
+        truth, preds, _ = frames[-1]
         p = None
         if r["pred_id"] != "":
             p = len(preds)
@@ -125,18 +126,18 @@ def rematch(truth, preds, min_age):
 
 def mot_pass(frames, radius, dynamic, min_age=None, identity=None):
     """One row's CLEAR-MOT counts; min_age None: the CSV's own matches (all predictions)."""
-    n_gt = tp = fp = idsw = frag = 0
+    n_gt = tp = fp = idsw = reentries = frag = 0
     dist, scores, state = 0.0, [], {}
-    for truth, preds in frames:
+    for truth, preds, time_s in frames:
         match = [t[5] for t in truth] if min_age is None else rematch(truth, preds, min_age)
         matched_here = set()
         for t, p in zip(truth, match):
             if not in_row(t, radius, dynamic):
                 continue
             n_gt += 1
-            last_id, matched_last = state.get(t[0], (None, False))
+            last_id, matched_last, last_s = state.get(t[0], (None, False, 0.0))
             if p is None:
-                state[t[0]] = (last_id, False)
+                state[t[0]] = (last_id, False, last_s)
                 continue
             matched_here.add(p)
             tp += 1
@@ -145,9 +146,11 @@ def mot_pass(frames, radius, dynamic, min_age=None, identity=None):
                 scores.append(preds[p][4])
             if last_id is not None and preds[p][0] != last_id:
                 idsw += 1
+                if time_s - last_s > REENTRY_GAP_S + 1e-3:
+                    reentries += 1
             if last_id is not None and not matched_last:
                 frag += 1
-            state[t[0]] = (preds[p][0], True)
+            state[t[0]] = (preds[p][0], True, time_s)
         for i, p in enumerate(preds):
             if min_age is not None and p[4] < min_age:
                 continue
@@ -164,7 +167,8 @@ def mot_pass(frames, radius, dynamic, min_age=None, identity=None):
                 if d < GATE:
                     key = (t[0], p[0])
                     identity["pairs"][key] = identity["pairs"].get(key, 0) + 1
-    return {"gt": n_gt, "tp": tp, "fp": fp, "idsw": idsw, "frag": frag, "dist": dist,
+    return {"gt": n_gt, "tp": tp, "fp": fp, "idsw": idsw, "reentries": reentries, "frag": frag,
+            "dist": dist,
             "scores": scores}
 
 
@@ -200,6 +204,8 @@ def tracking(frames, radius, dynamic, miou, n_frames):
     out = {"score": "track_age_frames", "mota": None,
            "motp_m": base["dist"] / tp if tp else None, "motp_iou": miou, "fn": n_gt - tp,
            "idsw": base["idsw"], "idsw_per_1000_frames": per_1000(base["idsw"]),
+           "idsw_reentries": base["reentries"],
+           "idsw_reentries_per_1000_frames": per_1000(base["reentries"]),
            "fragmentations": base["frag"],
            "fragmentations_per_1000_frames": per_1000(base["frag"]),
            "idtp": None, "idfp": None, "idfn": None, "idf1": None, "samota": None,

@@ -162,17 +162,18 @@ def heading(d):
 
 
 TRACKING_HEADER = ["range", "MOTA", "MOTP (m)", "MOTP (IoU)", "IDSW", "IDSW / 1000 frames",
-                   "frag.", "frag. / 1000 frames", "IDF1", "sAMOTA", "AMOTA"]
+                   "re-entries", "frag.", "frag. / 1000 frames", "IDF1", "sAMOTA", "AMOTA"]
 TRACKING_CAPTION = ("Tracking per row (CLEAR-MOT, IDF1, sAMOTA / AMOTA over recall 1/40 … 1; "
                     "score: track age in frames; Dyn. rows count no false positives, so no MOTA, "
-                    "IDF1 or sAMOTA):")
+                    "IDF1 or sAMOTA; re-entries: the ID switches of vehicles unmatched for more "
+                    "than 5 s, among IDSW):")
 
 
 def mot(d):
     def cells(t):
         return [num(t.get("mota"), 3), num(t.get("motp_m"), 3), num(t.get("motp_iou"), 3),
                 integer(t.get("idsw")), num(t.get("idsw_per_1000_frames"), 1),
-                integer(t.get("fragmentations")),
+                integer(t.get("idsw_reentries")), integer(t.get("fragmentations")),
                 num(t.get("fragmentations_per_1000_frames"), 1), num(t.get("idf1"), 3),
                 num(t.get("samota"), 3), num(t.get("amota"), 3)]
     return Table("mot", TRACKING_HEADER,

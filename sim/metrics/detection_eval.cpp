@@ -190,12 +190,12 @@ void DetectionEvaluator::AddFrame(int64_t frame, double time_s,
       if (specs[k].HoldsTruth(r_gt, g.speed_mps())) in_rows |= uint32_t{1} << k;
     }
     mot_records_.push_back(
-        {frames_, 0, g.actor, g.box.centre.x(), g.box.centre.y(), r_gt, 0, in_rows});
+        {frames_, time_s, 0, g.actor, g.box.centre.x(), g.box.centre.y(), r_gt, 0, in_rows});
   }
   for (int c = 0; c < cols; ++c) {
     const core::Obstacle& p = predictions[pred_index_[static_cast<size_t>(c)]];
-    mot_records_.push_back({frames_, 1, p.id, p.box.centre.x(), p.box.centre.y(), range(p.box),
-                            age_[static_cast<size_t>(c)], 0});
+    mot_records_.push_back({frames_, time_s, 1, p.id, p.box.centre.x(), p.box.centre.y(),
+                            range(p.box), age_[static_cast<size_t>(c)], 0});
   }
 }
 
@@ -232,6 +232,7 @@ std::vector<MotFrame> DetectionEvaluator::LoadMotFrames() const {
   for (const MotRecord& r : mot_records_.Load()) {
     if (frames.empty() || r.frame != current) {
       frames.emplace_back();
+      frames.back().time_s = r.time_s;
       current = r.frame;
     }
     if (r.kind == 0)
@@ -307,6 +308,8 @@ nlohmann::ordered_json DetectionEvaluator::ToJson() const {
     t["fn"] = f.fn;
     t["idsw"] = f.idsw;
     t["idsw_per_1000_frames"] = per_1000_frames(f.idsw);
+    t["idsw_reentries"] = f.idsw_reentries;
+    t["idsw_reentries_per_1000_frames"] = per_1000_frames(f.idsw_reentries);
     t["fragmentations"] = f.fragmentations;
     t["fragmentations_per_1000_frames"] = per_1000_frames(f.fragmentations);
     t["idtp"] = fp_known ? Json(f.idtp) : Json(nullptr);

@@ -74,6 +74,7 @@ class DetectionEvaluator {
   /// order the frame's matching took them, for the tracking figures (kept on disk).
   struct MotRecord {
     int64_t frame;
+    double time_s;
     int32_t kind, id;
     double x, y, range_m;
     int64_t age_frames;  ///< predictions: the sAMOTA score

@@ -18,7 +18,7 @@ constexpr int64_t kKeepAll = std::numeric_limits<int64_t>::min();
 
 // One row's counts at one score threshold.
 struct Counts {
-  int64_t gt = 0, tp = 0, fp = 0, idsw = 0, fragmentations = 0;
+  int64_t gt = 0, tp = 0, fp = 0, idsw = 0, idsw_reentries = 0, fragmentations = 0;
   double dist_sum = 0.0;
 };
 
@@ -34,6 +34,7 @@ struct IdentityCounts {
 struct IdState {
   int last_id = -1;
   bool matched_last = false;
+  double last_matched_s = 0.0;
 };
 
 class Pass {
@@ -66,10 +67,16 @@ class Pass {
           ++c.tp;
           c.dist_sum += (t.centre - pred.centre).norm();
           if (tp_scores) (*tp_scores)[k].push_back(pred.age_frames);
-          if (s.last_id >= 0 && pred.id != s.last_id) ++c.idsw;
+          if (s.last_id >= 0 && pred.id != s.last_id) {
+            ++c.idsw;
+            // A millisecond's margin: frame times are a tick's multiples, and detections.csv
+            // (which recompute_detection.py reads) rounds them to 0.01 s.
+            if (f.time_s - s.last_matched_s > kMotReentryGapS + 1e-3) ++c.idsw_reentries;
+          }
           if (s.last_id >= 0 && !s.matched_last) ++c.fragmentations;
           s.last_id = pred.id;
           s.matched_last = true;
+          s.last_matched_s = f.time_s;
         }
         for (size_t p = 0; p < f.predictions.size(); ++p) {
           const MotFrame::Prediction& pred = f.predictions[p];
@@ -207,6 +214,7 @@ std::vector<MotRowFigures> EvaluateMot(const std::vector<MotFrame>& frames,
     f.fn = c.gt - c.tp;
     f.fp = c.fp;
     f.idsw = c.idsw;
+    f.idsw_reentries = c.idsw_reentries;
     f.fragmentations = c.fragmentations;
     if (c.tp > 0) f.motp_m = c.dist_sum / double(c.tp);
     if (rows[k].dynamic || c.gt == 0) continue;

@@ -20,6 +20,7 @@ struct DetectionRowSpec;
 /// One frame as the tracking figures see it: the visible ground truth and the confirmed
 /// predictions within the widest row, in the order the frame's matching takes them.
 struct MotFrame {
+  double time_s = 0.0;
   struct Truth {
     int id = -1;
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
@@ -40,6 +41,11 @@ struct MotFrame {
 /// set, so those rows count no false positives — the rows' `fp` is null too).
 struct MotRowFigures {
   int64_t gt = 0, tp = 0, fn = 0, fp = 0, idsw = 0, fragmentations = 0;
+  /// The ID switches of vehicles last matched more than kMotReentryGapS before: they left the
+  /// row (or the sensor's view) and came back, which no tracker without re-identification
+  /// bridges. Counted within idsw (CLEAR-MOT's switches are unchanged), reported apart so
+  /// that the tracker's own switches (idsw - idsw_reentries) show.
+  int64_t idsw_reentries = 0;
   double mota = NAN, motp_m = NAN;
   int64_t idtp = 0, idfp = 0, idfn = 0;
   double idf1 = NAN;
@@ -47,7 +53,8 @@ struct MotRowFigures {
   int recall_points = 0;  ///< recall thresholds reached (of 40)
 };
 
-inline constexpr int kMotRecallPoints = 40;  ///< r in {1/40, ..., 1} (AB3DMOT)
+inline constexpr int kMotRecallPoints = 40;     ///< r in {1/40, ..., 1} (AB3DMOT)
+inline constexpr double kMotReentryGapS = 5.0;  ///< more than 3x the tracker's 1.5 s memory
 
 /// Every row's figures over `frames`.
 std::vector<MotRowFigures> EvaluateMot(const std::vector<MotFrame>& frames,

@@ -113,10 +113,11 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
        << tr["fragmentations"].get<int64_t>() << " fragmentations, " << tr["tracks"].get<size_t>()
        << " tracks, mean lifetime " << Num(tr["mean_track_lifetime_frames"], 1) << " frames.\n\n";
     md << "Tracking per row (CLEAR-MOT, IDF1, sAMOTA / AMOTA over recall 1/40 … 1; score: track "
-          "age in frames; Dyn. rows count no false positives, so no MOTA, IDF1 or sAMOTA):\n\n"
-          "| range | MOTA | MOTP (m) | MOTP (IoU) | IDSW | IDSW / 1000 frames | frag. | "
-          "frag. / 1000 frames | IDF1 | sAMOTA | AMOTA |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "age in frames; Dyn. rows count no false positives, so no MOTA, IDF1 or sAMOTA; "
+          "re-entries: the ID switches of vehicles unmatched for more than 5 s, among IDSW):\n\n"
+          "| range | MOTA | MOTP (m) | MOTP (IoU) | IDSW | IDSW / 1000 frames | re-entries | "
+          "frag. | frag. / 1000 frames | IDF1 | sAMOTA | AMOTA |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : m["detection"]["rows"]) {
       const auto get = [&r](const char* key) {
         return r.contains("tracking") && r["tracking"].contains(key) ? r["tracking"][key]
@@ -127,9 +128,10 @@ std::string ReportMarkdown(const nlohmann::ordered_json& m, const nlohmann::orde
       };
       md << "| " << r["name"].get<std::string>() << " | " << Num(get("mota"), 3) << " | "
          << Num(get("motp_m"), 3) << " | " << Num(get("motp_iou"), 3) << " | " << count(get("idsw"))
-         << " | " << Num(get("idsw_per_1000_frames"), 1) << " | " << count(get("fragmentations"))
-         << " | " << Num(get("fragmentations_per_1000_frames"), 1) << " | " << Num(get("idf1"), 3)
-         << " | " << Num(get("samota"), 3) << " | " << Num(get("amota"), 3) << " |\n";
+         << " | " << Num(get("idsw_per_1000_frames"), 1) << " | " << count(get("idsw_reentries"))
+         << " | " << count(get("fragmentations")) << " | "
+         << Num(get("fragmentations_per_1000_frames"), 1) << " | " << Num(get("idf1"), 3) << " | "
+         << Num(get("samota"), 3) << " | " << Num(get("amota"), 3) << " |\n";
     }
     md << "\n";
   }

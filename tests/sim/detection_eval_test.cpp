@@ -161,6 +161,28 @@ TEST(DetectionEvaluatorMot, PerfectTrackerScoresOne) {
   EXPECT_TRUE(Mot(j, "dyn_r20")["motp_m"].is_null());
 }
 
+TEST(DetectionEvaluatorMot, ASwitchAfterTheVehicleWasAwayIsAReentry) {
+  // Track 4 follows the vehicle for 1 s; the vehicle is gone (out of the frame's ground truth)
+  // for 5 s or 6 s, then track 9 follows it. Both are ID switches; only the one after more
+  // than 5 s since the last match (kMotReentryGapS) is a re-entry.
+  for (const double away_s : {5.0, 6.0}) {
+    DetectionEvaluator eval({0.0, 0.0});
+    const std::vector<GroundTruthView> truth = {Truth(1, 10.0, 0.0, 5.0, 80)};
+    int64_t frame = 0;
+    for (int f = 0; f < 20; ++f, ++frame)
+      eval.AddFrame(frame, 0.05 * frame, truth, {Prediction(4, 10.3, 0.0, 0.0, 5.0)});
+    const int away = static_cast<int>(std::lround(away_s / 0.05)) - 1;  // frames unseen
+    for (int f = 0; f < away; ++f, ++frame) eval.AddFrame(frame, 0.05 * frame, {}, {});
+    for (int f = 0; f < 20; ++f, ++frame)
+      eval.AddFrame(frame, 0.05 * frame, truth, {Prediction(9, 10.3, 0.0, 0.0, 5.0)});
+    const auto j = eval.ToJson();
+    const auto& t = Mot(j, "r20");
+    EXPECT_EQ(t["idsw"], 1) << away_s;
+    EXPECT_EQ(t["idsw_reentries"], away_s > 5.5 ? 1 : 0) << away_s;
+    EXPECT_EQ(t["fragmentations"], 0) << away_s;  // absent, not missed: no fragmentation
+  }
+}
+
 TEST(DetectionEvaluatorMot, OneIdSwitchInTheMiddle) {
   DetectionEvaluator eval({0.0, 0.0});
   // One vehicle moving at 5 m/s, followed by track 4 for frames 0-4 and by track 9 for 5-9.
@@ -172,6 +194,7 @@ TEST(DetectionEvaluatorMot, OneIdSwitchInTheMiddle) {
   // |G| = 10, TP = 10, FN = FP = 0, IDSW = 1: MOTA = 1 - 1/10 = 0.9.
   EXPECT_EQ(t["idsw"], 1);
   EXPECT_NEAR(D(t["idsw_per_1000_frames"]), 100.0, 1e-9);  // 1 in 10 frames
+  EXPECT_EQ(t["idsw_reentries"], 0);  // the vehicle was matched the frame before
   EXPECT_EQ(t["fragmentations"], 0);
   EXPECT_NEAR(D(t["mota"]), 0.9, 1e-12);
   EXPECT_NEAR(D(t["motp_m"]), 0.3, 1e-9);
