@@ -203,6 +203,14 @@ Points3f Wall(double x, double y0, double y1, double top) {
   return points;
 }
 
+// The fit as a vehicle crossing x metres ahead: its length across the line of sight.
+BoxFit CrossingAhead(BoxFit fit, double x) {
+  fit.observed.centre = {x, 0.0};
+  fit.observed.yaw_rad = 0.5 * core::kPi;
+  fit.box = fit.observed;
+  return fit;
+}
+
 TEST(Classifier, FloatingClusterHiddenBehindAWallIsOne) {
   // The upper body of a car crossing 30 m ahead (z 1.1-1.6 m, 4 m x 1.8 m), seen over a garden
   // wall 20 m ahead; the sensor 1.9 m up. The ray through its lowest return at its nearest
@@ -211,10 +219,7 @@ TEST(Classifier, FloatingClusterHiddenBehindAWallIsOne) {
   ClassifierConfig config;
   config.sensor_z_m = 1.9;
   const LShapeConfig lshape;
-  BoxFit top = Fit(4.0, 1.8, 90, 1.1, 1.6);
-  top.observed.centre = {30.0, 0.0};
-  top.observed.yaw_rad = 0.5 * core::kPi;  // crossing: its length across the line of sight
-  top.box = top.observed;
+  const BoxFit top = CrossingAhead(Fit(4.0, 1.8, 90, 1.1, 1.6), 30.0);
   ASSERT_EQ(Classify(top, config), ClassReason::kFloating);
   const Eigen::Vector2d sensor = lshape.sensor_xy_ego;
   const double tol = config.occluder_tolerance_rad;
@@ -246,23 +251,15 @@ TEST(Classifier, FloatingClusterHiddenBehindAWallIsOne) {
   config.occluded_by_static = false;
   SelectVehicles({top}, config, lshape, out, wall);
   EXPECT_TRUE(out.empty());
-}
-
-TEST(Classifier, TruckBehindAGardenWallIsKeptAWallAboveAFenceIsNot) {
+  config.occluded_by_static = true;
   // The seed-9 CI truck crossing 24 m ahead (7.2 m x 2.4 m, returns from z 0.87 m up: its
   // wheels and lower body hidden) behind a 1.2 m garden wall 20 m ahead; the sensor 1.9 m up.
   // The ray through its lowest return at its nearest side (22.8 m) passes the wall 1.0 m up.
   // Before, every truck-sized cluster not reaching the ground was rejected (not_truck): this
   // one for 23 frames at 19-24 m.
-  ClassifierConfig config;
-  config.sensor_z_m = 1.9;
-  const LShapeConfig lshape;
-  BoxFit truck = Fit(7.2, 2.4, 300, 0.87, 2.08);
-  truck.observed.centre = {24.0, 0.0};
-  truck.observed.yaw_rad = 0.5 * core::kPi;
-  truck.box = truck.observed;
+  const BoxFit truck = CrossingAhead(Fit(7.2, 2.4, 300, 0.87, 2.08), 24.0);
   ASSERT_EQ(Classify(truck, config), ClassReason::kFloating);
-  std::vector<BoxFit> out;
+  out.clear();
   SelectVehicles({truck}, config, lshape, out, Wall(20.0, -5.0, 5.0, 1.2));
   ASSERT_EQ(out.size(), 1u);
   EXPECT_TRUE(out[0].occluded);
@@ -272,11 +269,11 @@ TEST(Classifier, TruckBehindAGardenWallIsKeptAWallAboveAFenceIsNot) {
   // rejected, as are thin truck-sized clusters (walls) behind the garden wall.
   SelectVehicles({truck}, config, lshape, out, Wall(22.9, -5.0, 5.0, 0.9));
   EXPECT_TRUE(out.empty());
-  BoxFit wall = truck;
-  wall.observed.width_m = 0.1;
-  wall.box = wall.observed;
-  EXPECT_EQ(Classify(wall, config), ClassReason::kNotTruck);
-  SelectVehicles({wall}, config, lshape, out, Wall(20.0, -5.0, 5.0, 1.2));
+  BoxFit thin = truck;
+  thin.observed.width_m = 0.1;
+  thin.box = thin.observed;
+  EXPECT_EQ(Classify(thin, config), ClassReason::kNotTruck);
+  SelectVehicles({thin}, config, lshape, out, Wall(20.0, -5.0, 5.0, 1.2));
   EXPECT_TRUE(out.empty());
 }
 
