@@ -70,7 +70,29 @@ PoseMeasurement Tracker::Measurement(const Track& track, const Eigen::Vector2d& 
   return z;
 }
 
-double Tracker::AssociationCost(const Track& track, const BoxFit& detection) const {
+const BoxFit& Tracker::Unturned(const Track& track, const BoxFit& detection,
+                                BoxFit& scratch) const {
+  if (track.forward_updates < config_.settled_heading_updates || detection.occluded)
+    return detection;
+  const double heading = track.x()(kYaw);
+  const auto off = [heading](double yaw) { return std::abs(AlignYaw(yaw, heading) - heading); };
+  const double turn = std::abs(AlignYaw(detection.box.yaw_rad, detection.observed.yaw_rad) -
+                               detection.observed.yaw_rad);
+  if (turn < 0.25 * core::kPi || off(detection.box.yaw_rad) <= config_.max_yaw_innovation_rad ||
+      off(detection.observed.yaw_rad) > config_.max_yaw_innovation_rad) {
+    return detection;
+  }
+  scratch = detection;
+  scratch.box = AnchorBoxAtCorner(detection.observed, detection.seen_corner,
+                                  std::max(detection.observed.length_m, track.length_m),
+                                  std::max(detection.observed.width_m, track.width_m),
+                                  Eigen::Vector2d::Zero());
+  return scratch;
+}
+
+double Tracker::AssociationCost(const Track& track, const BoxFit& seen) const {
+  BoxFit scratch;
+  const BoxFit& detection = Unturned(track, seen, scratch);
   const Eigen::Vector2d centre = MeasuredCentre(track, detection, nullptr);
   const Eigen::Vector2d predicted(track.x()(kX), track.x()(kY));
   if ((centre - predicted).norm() > config_.gate_m) return kForbidden;
@@ -126,7 +148,9 @@ double Tracker::FlipSpeed(const Track& track) const {
                                                                   : config_.flip_speed_mps;
 }
 
-void Tracker::UpdateTrack(Track& track, const BoxFit& detection, double dt_s) const {
+void Tracker::UpdateTrack(Track& track, const BoxFit& seen, double dt_s) const {
+  BoxFit scratch;
+  const BoxFit& detection = Unturned(track, seen, scratch);
   bool axes_agree = false;
   MeasuredCentre(track, detection, &axes_agree);
   // Only boxes with a face or side of some length tell the heading (small pieces do not).

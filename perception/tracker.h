@@ -141,10 +141,17 @@ class Tracker {
   /// pi), used when the axes agree, with the noise of the track's situation.
   PoseMeasurement Measurement(const Track& track, const Eigen::Vector2d& centre,
                               const BoxFit& detection, bool axes_agree) const;
+  /// The detection as the track takes it: a short cluster whose box the L-shape stage turned
+  /// end-on (its length along the line of sight) is taken unturned, completed along its
+  /// observed axes to the track's size, when the track's heading is settled (forward_updates)
+  /// along those axes and not the turned box's. Far cars crossing the line of sight show a
+  /// short piece of their side (30-48 m on the 5-minute drive: 95 frames of missed vehicles
+  /// whose turned box lay 90 deg off). `scratch` holds the unturned fit when it is returned.
+  const BoxFit& Unturned(const Track& track, const BoxFit& detection, BoxFit& scratch) const;
   /// The association's cost: the centre innovation's negative log-likelihood (squared
   /// Mahalanobis distance + log det S), or kForbidden outside the chi-square gate or gate_m.
-  double AssociationCost(const Track& track, const BoxFit& detection) const;
-  void UpdateTrack(Track& track, const BoxFit& detection, double dt_s) const;
+  double AssociationCost(const Track& track, const BoxFit& seen) const;
+  void UpdateTrack(Track& track, const BoxFit& seen, double dt_s) const;
   /// The track's heading restarts from the box's (the direction nearer its motion), its speed
   /// from the motion along it, its size from the box.
   void ReseedHeading(Track& track, const BoxFit& detection) const;

@@ -335,6 +335,51 @@ TEST(Tracker, CarSeenAsABoxAcrossItsMotionGetsItsHeadingFromTheMotion) {
   }
 }
 
+TEST(Tracker, FarCarCrossingSeenByAPieceOfItsSideKeepsItsAxes) {
+  // A car 35 m ahead drives across the line of sight (+y) at 8 m/s, seen whole for 2 s, then
+  // only by the rear 2.4 m of its near side: a short cluster, whose box the L-shape stage
+  // turns end-on (its length along the line of sight, 90 deg off). The track's settled
+  // heading takes the piece along its own axes: centre within 0.3 m, heading within 5 deg.
+  // (Taking the turned box put the centre 1.5 m off; the 5-minute drive missed 95 frames of
+  // crossing cars at 30-48 m that way.)
+  const core::CounterRng rng(11, core::RandomPurpose::kPerception, 23);
+  uint64_t k = 0;
+  Tracker tracker;
+  const LShapeConfig lshape;
+  core::Obstacles out;
+  for (int step = 0; step < 80; ++step) {
+    const Eigen::Vector2d p(35.0, 4.0 + 8.0 * kDt * step);
+    BoxFit fit = See(core::Pose2{}, p, 0.5 * core::kPi, rng, k, 0.02);
+    if (step >= 40) {
+      core::OrientedBox piece;  // x 34.05 .. 34.35, y from the rear (p.y - 2.3) on 2.4 m
+      piece.centre = {p.x() - 0.8, p.y() - 2.3 + 1.2};
+      piece.yaw_rad = 0.5 * core::kPi;
+      piece.length_m = 2.4;
+      piece.width_m = 0.3;
+      fit.observed = piece;
+      fit.seen_corner = piece.Corners()[0];
+      for (const Eigen::Vector2d& c : piece.Corners()) {
+        if (c.squaredNorm() < fit.seen_corner.squaredNorm()) fit.seen_corner = c;
+      }
+      core::OrientedBox turned = piece;  // the end-on rule's axes
+      turned.yaw_rad = 0.0;
+      turned.length_m = piece.width_m;
+      turned.width_m = piece.length_m;
+      fit.box =
+          AnchorBoxAtCorner(turned, fit.seen_corner, lshape.min_length_m,
+                            std::max(turned.width_m, lshape.min_width_m), Eigen::Vector2d::Zero());
+      fit.num_points = 30;
+    }
+    out = tracker.Update({fit}, 0.0, 0.0, kDt);
+    if (step < 45) continue;
+    ASSERT_EQ(out.size(), 1u) << "step " << step;
+    EXPECT_LT((out[0].box.centre - p).norm(), 0.3) << "step " << step;
+    EXPECT_LT(std::abs(core::WrapAngle(out[0].box.yaw_rad - 0.5 * core::kPi)),
+              5.0 * core::kPi / 180.0)
+        << "step " << step;
+  }
+}
+
 TEST(Tracker, ChiSquareGateRejectsAnImplausibleJump) {
   // A parked car tracked for 2 s has a tight prediction: a box 1.5 m off (inside gate_m, far
   // outside the chi-square gate) is not associated; the track misses instead of jumping.
