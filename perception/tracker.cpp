@@ -72,7 +72,7 @@ PoseMeasurement Tracker::Measurement(const Track& track, const Eigen::Vector2d& 
 
 const BoxFit& Tracker::Unturned(const Track& track, const BoxFit& detection,
                                 BoxFit& scratch) const {
-  if (track.forward_updates < config_.settled_heading_updates || detection.occluded)
+  if (track.forward_updates < config_.unturn_forward_updates || detection.occluded)
     return detection;
   const double heading = track.x()(kYaw);
   const auto off = [heading](double yaw) { return std::abs(AlignYaw(yaw, heading) - heading); };

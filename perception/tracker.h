@@ -57,12 +57,14 @@ struct TrackerConfig {
                                 ///< should show its heading before it reaches walking pace
   int settled_heading_updates = 20;  ///< a track updated this many times while moving forwards
                                      ///< (faster than moving_speed_mps) has a settled heading ...
-  double settled_flip_speed_mps = 1.0;     ///< ... and turns around only below minus this: a car
-                                           ///< seen driving one way does not reverse at walking
-                                           ///< pace, its box centre jumping back does (a follower
-                                           ///< seen from the front as it stops: 0.4 m in 3 frames)
-  int motion_window_updates = 20;          ///< a track whose measured centre moved, over this many
-                                           ///< updates, ...
+  double settled_flip_speed_mps = 1.0;  ///< ... and turns around only below minus this: a car
+                                        ///< seen driving one way does not reverse at walking
+                                        ///< pace, its box centre jumping back does (a follower
+                                        ///< seen from the front as it stops: 0.4 m in 3 frames)
+  int unturn_forward_updates = 5;       ///< a track updated this many times moving forwards takes a
+                                        ///< short cluster's end-on-turned box unturned (Unturned)
+  int motion_window_updates = 20;       ///< a track whose measured centre moved, over this many
+                                        ///< updates, ...
   double motion_reseed_speed_mps = 2.0;    ///< ... faster than this ...
   double motion_reseed_angle_rad = 0.785;  ///< ... this far off its axis (mod pi) restarts its
                                            ///< heading along the motion: a car seen from its
@@ -143,10 +145,11 @@ class Tracker {
                               const BoxFit& detection, bool axes_agree) const;
   /// The detection as the track takes it: a short cluster whose box the L-shape stage turned
   /// end-on (its length along the line of sight) is taken unturned, completed along its
-  /// observed axes to the track's size, when the track's heading is settled (forward_updates)
-  /// along those axes and not the turned box's. Far cars crossing the line of sight show a
-  /// short piece of their side (30-48 m on the 5-minute drive: 95 frames of missed vehicles
-  /// whose turned box lay 90 deg off). `scratch` holds the unturned fit when it is returned.
+  /// observed axes to the track's size, when the track has moved forwards for
+  /// unturn_forward_updates updates along those axes and not the turned box's. Far cars crossing
+  /// the line of sight show a short piece of their side (30-48 m on the 5-minute drive: 95 frames
+  /// of missed vehicles whose turned box lay 90 deg off). `scratch` holds the unturned fit when it
+  /// is returned.
   const BoxFit& Unturned(const Track& track, const BoxFit& detection, BoxFit& scratch) const;
   /// The association's cost: the centre innovation's negative log-likelihood (squared
   /// Mahalanobis distance + log det S), or kForbidden outside the chi-square gate or gate_m.

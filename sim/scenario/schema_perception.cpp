@@ -315,6 +315,9 @@ const Schema& TrackerSchema() {
                "updates moving forwards after which a track's heading is settled"),
        Number("settled_flip_speed_mps", &T::settled_flip_speed_mps, NonNegative(),
               "a settled track turns around only this fast backwards, m/s"),
+       Integer("unturn_forward_updates", &T::unturn_forward_updates, In(1, 100000),
+               "updates moving forwards after which a short end-on-turned box is taken along "
+               "the track's axes"),
        Integer("motion_window_updates", &T::motion_window_updates, In(2, 100000),
                "updates over which a track's measured motion is compared with its axis"),
        Number("motion_reseed_speed_mps", &T::motion_reseed_speed_mps, Positive(),
