@@ -25,6 +25,11 @@ struct OrientedBox {
     return {centre - l - w, centre + l - w, centre + l + w, centre - l + w};
   }
   double area() const { return length_m * width_m; }
+  /// True when the point lies in the box (its outline included).
+  bool Contains(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d d = p - centre;
+    return std::abs(d.dot(axis())) <= 0.5 * length_m && std::abs(d.dot(normal())) <= 0.5 * width_m;
+  }
 };
 
 /// True when two boxes overlap (separating-axis test on the four edge normals); touching

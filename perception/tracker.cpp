@@ -120,14 +120,11 @@ void Tracker::ReseedHeading(Track& track, const BoxFit& detection) const {
 }
 
 void Tracker::FollowMotion(Track& track, const Eigen::Vector2d& centre, double dt_s) const {
-  if (track.motion_anchor_age >= 0 &&
-      ++track.motion_anchor_updates < config_.motion_window_updates) {
-    return;
-  }
+  const bool first = track.motion_anchor_age < 0;
+  if (!first && ++track.motion_anchor_updates < config_.motion_window_updates) return;
   const Eigen::Vector2d moved = centre - track.motion_anchor;
   const double elapsed_s = (track.age - track.motion_anchor_age) * dt_s;
-  const bool first = track.motion_anchor_age < 0;
-  track.motion_anchor = centre;
+  track.motion_anchor = centre;  // the next window starts here
   track.motion_anchor_age = track.age;
   track.motion_anchor_updates = 0;
   if (first) return;
@@ -207,13 +204,6 @@ void Tracker::Reclaim(Track& track, const BoxFit& detection) const {
   track.state = TrackState::kConfirmed;
 }
 
-bool Tracker::InsideBox(const Track& track, const Eigen::Vector2d& point) {
-  const Eigen::Vector2d d = point - track.x().head<2>();
-  const double c = std::cos(track.x()[kYaw]), s = std::sin(track.x()[kYaw]);
-  return std::abs(c * d.x() + s * d.y()) <= 0.5 * track.length_m &&
-         std::abs(-s * d.x() + c * d.y()) <= 0.5 * track.width_m;
-}
-
 void Tracker::Birth(const BoxFit& detection) {
   // The nearest unseen confirmed track within the exclusion radius takes the detection; any
   // other track there forbids a birth.
@@ -236,7 +226,8 @@ void Tracker::Birth(const BoxFit& detection) {
   if (excluded) return;
   if (config_.exclude_fragments) {
     for (const Track& t : tracks_) {
-      if (t.confirmed() && t.updated && InsideBox(t, detection.observed.centre)) return;
+      const core::OrientedBox box{t.x().head<2>(), t.x()(kYaw), t.length_m, t.width_m};
+      if (t.confirmed() && t.updated && box.Contains(detection.observed.centre)) return;
     }
   }
   Track track;

@@ -164,8 +164,6 @@ class Tracker {
   /// The speed below minus which the track turns around (flip_speed_mps, or
   /// settled_flip_speed_mps once its heading is settled).
   double FlipSpeed(const Track& track) const;
-  /// True when the point lies in the track's box (its centre, yaw and size estimates).
-  static bool InsideBox(const Track& track, const Eigen::Vector2d& point);
   /// The track's filter restarts at the centre and yaw with the birth covariance.
   void Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad) const;
   /// An unassociated detection: restarts the nearest confirmed track within birth_exclusion_m

@@ -16,6 +16,16 @@ TEST(OrientedBox, CornersCounterClockwiseFromRearRight) {
   EXPECT_NEAR((c[OrientedBox::kRearLeft] - Eigen::Vector2d(0.0, 0.0)).norm(), 0.0, 1e-12);
 }
 
+TEST(OrientedBox, ContainsAlongItsOwnAxes) {
+  const OrientedBox box{{1.0, 2.0}, kPi / 2, 4.0, 2.0};  // x 0..2, y 0..4
+  EXPECT_TRUE(box.Contains({1.0, 2.0}));
+  EXPECT_TRUE(box.Contains({1.9, 3.9}));
+  EXPECT_TRUE(box.Contains({2.0 - 1e-9, 0.0 + 1e-9}));  // at the outline
+  EXPECT_FALSE(box.Contains({2.1, 2.0}));               // beyond the width, within the length
+  EXPECT_FALSE(box.Contains({1.0, 4.1}));               // beyond the length
+  EXPECT_FALSE(box.Contains({3.0, 2.0}));  // where it would reach if its axes were x and y
+}
+
 TEST(BoxesOverlap, SeparatedTouchingAndRotated) {
   const OrientedBox a{{0.0, 0.0}, 0.0, 4.0, 2.0};
   EXPECT_TRUE(BoxesOverlap(a, {{3.9, 0.0}, 0.0, 4.0, 2.0}));
