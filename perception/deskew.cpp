@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/pose2.h"
 #include "perception/ego_motion.h"
@@ -12,7 +13,8 @@ namespace jointsim::perception {
 
 namespace {
 
-constexpr size_t kChunk = 8192;  ///< points per parallel chunk (never the thread count)
+constexpr size_t kChunk = 8192;     ///< points per parallel chunk (never the thread count)
+constexpr double kGridCells = 128;  ///< cells along the longer side of the moving tracks' grid
 
 }  // namespace
 
@@ -66,21 +68,47 @@ void DeskewTrackedObjects(const std::vector<TrackMotion>& tracks, const ObjectDe
     sweeps.push_back(sweep);
     all.extend(sweep);
   }
+  // Then a coarse grid over the box around all, with a ring of empty cells outside it: each
+  // cell holds a bit for every track whose sweep it meets (bit 15 for the 16th track and all
+  // after it), so a point tests only those tracks, and most points only look up their cell
+  // (clamped into the grid, so without a branch). A point in a sweep lies in a cell marked for
+  // it (the cell index is monotonic in the coordinate), so the result is that of testing every
+  // track.
+  const Eigen::Vector2d extent = all.sizes();
+  const double cell_m = std::max(1.0, std::max(extent.x(), extent.y()) / kGridCells);
+  const double inv_cell = 1.0 / cell_m;
+  const Eigen::Vector2d origin = all.min() - Eigen::Vector2d::Constant(cell_m);
+  const double nx = std::floor((extent.x() + cell_m) * inv_cell) + 2.0;
+  const double ny = std::floor((extent.y() + cell_m) * inv_cell) + 2.0;
+  const auto cell_of = [&](double coordinate, double origin_m, double cells) {
+    // std::max first: a NaN coordinate goes to the empty cell 0.
+    return static_cast<size_t>(
+        std::min(cells - 1.0, std::max(0.0, (coordinate - origin_m) * inv_cell)));
+  };
+  const auto row = static_cast<size_t>(nx);
+  std::vector<uint16_t> grid(row * static_cast<size_t>(ny), 0);
+  for (size_t k = 0; k < tracks.size(); ++k) {
+    const auto bit = static_cast<uint16_t>(1u << std::min<size_t>(k, 15));
+    const Eigen::Vector2d lo = sweeps[k].min(), hi = sweeps[k].max();
+    for (size_t iy = cell_of(lo.y(), origin.y(), ny); iy <= cell_of(hi.y(), origin.y(), ny); ++iy)
+      for (size_t ix = cell_of(lo.x(), origin.x(), nx); ix <= cell_of(hi.x(), origin.x(), nx); ++ix)
+        grid[iy * row + ix] |= bit;
+  }
   ForEachChunk(cloud.size(), kChunk, [&](size_t, size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       core::CloudPoint& p = cloud[i];
-      if (p.age_s <= 0.0f) continue;
+      const uint16_t cell =
+          grid[cell_of(p.y_m, origin.y(), ny) * row + cell_of(p.x_m, origin.x(), nx)];
+      if (cell == 0 || p.age_s <= 0.0f) continue;
       const Eigen::Vector2d xy(p.x_m, p.y_m);
-      if (!all.contains(xy)) continue;
       const double age = p.age_s;
       for (size_t k = 0; k < tracks.size(); ++k) {
-        if (!sweeps[k].contains(xy)) continue;
+        if (!(cell & (1u << std::min<size_t>(k, 15))) || !sweeps[k].contains(xy)) continue;
         const TrackMotion& t = tracks[k];
         // The car's motion over the point's age, as a rigid move: its centre then was
         // centre - v age; it has since turned by yaw_rate age about it. The turn keeps the
         // distance to the centre, so the bounding circle is tested before any trigonometry.
-        const Eigen::Vector2d then =
-            Eigen::Vector2d(p.x_m, p.y_m) - (t.box.centre - t.velocity_mps * age);
+        const Eigen::Vector2d then = xy - (t.box.centre - t.velocity_mps * age);
         if (then.squaredNorm() > reach_m[k] * reach_m[k]) continue;
         const double turn = t.yaw_rate_radps * age;
         const Eigen::Vector2d d(std::cos(turn) * then.x() - std::sin(turn) * then.y(),

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "perception/parallel.h"
 
@@ -14,14 +15,19 @@ constexpr size_t kChunk = 4096;  ///< points per parallel chunk (never the threa
 constexpr int64_t kMaxCells = int64_t{1} << 22;
 
 // A uniform grid over the near region whose cell is at least the largest search radius, so a
-// point's neighbours lie in its own and the 26 adjacent cells.
+// point's neighbours lie in its own and the 26 adjacent cells; an empty layer of cells all
+// round, so that every near point has all 26 (no bounds to test). Which cell a point falls in
+// only has to keep that property (the queries' answer does not depend on the cells), so the
+// index is taken with a multiplication by the inverse side, and the side is a little over the
+// radius so that no rounding can put a pair at the radius two cells apart.
 struct Grid {
-  double x0 = 0.0, y0 = 0.0, z0 = 0.0, cell = 1.0;
+  double x0 = 0.0, y0 = 0.0, z0 = 0.0, cell = 1.0, inv_cell = 1.0;
   int nx = 0, ny = 0, nz = 0;
+  std::array<int32_t, 27> around{};  ///< the offsets of a cell's 27 cells (itself included)
   int32_t Cell(const core::CloudPoint& p) const {
-    const int ix = static_cast<int>((p.x_m - x0) / cell);
-    const int iy = static_cast<int>((p.y_m - y0) / cell);
-    const int iz = static_cast<int>((p.z_m - z0) / cell);
+    const auto ix = static_cast<int32_t>((p.x_m - x0) * inv_cell);
+    const auto iy = static_cast<int32_t>((p.y_m - y0) * inv_cell);
+    const auto iz = static_cast<int32_t>((p.z_m - z0) * inv_cell);
     return (iz * ny + iy) * nx + ix;
   }
 };
@@ -36,80 +42,93 @@ double Radius(double range_m, const WeatherFilterConfig& c) {
 }
 
 // The grid over the near points (those within max_range_m) and, per point, its cell or -1.
+// The near points and their height range are found in parallel over fixed chunks (the range
+// combined in chunk order), the counting sort runs in input order.
 Grid BuildGrid(const core::PointCloud& in, const WeatherFilterConfig& c,
                WeatherFilterWorkspace& ws) {
   Grid g;
-  double z_lo = 0.0, z_hi = 0.0;
-  bool any = false;
-  for (const core::CloudPoint& p : in) {
-    if (HorizontalRange(p, c.sensor_xy_ego) >= c.max_range_m) continue;
-    z_lo = any ? std::min(z_lo, double(p.z_m)) : p.z_m;
-    z_hi = any ? std::max(z_hi, double(p.z_m)) : p.z_m;
-    any = true;
+  const size_t chunks = (in.size() + kChunk - 1) / kChunk;
+  std::vector<std::array<float, 2>> z_range(
+      chunks, {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()});
+  ws.cell_of.resize(in.size());
+  ForEachChunk(in.size(), kChunk, [&](size_t chunk, size_t begin, size_t end) {
+    float z_lo = z_range[chunk][0], z_hi = z_range[chunk][1];
+    for (size_t i = begin; i < end; ++i) {
+      const bool near = HorizontalRange(in[i], c.sensor_xy_ego) < c.max_range_m;
+      ws.cell_of[i] = near ? 0 : -1;
+      z_lo = near ? std::min(z_lo, in[i].z_m) : z_lo;
+      z_hi = near ? std::max(z_hi, in[i].z_m) : z_hi;
+    }
+    z_range[chunk] = {z_lo, z_hi};
+  });
+  double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
+  for (const auto& [lo, hi] : z_range) {
+    z_lo = std::min(z_lo, double(lo));
+    z_hi = std::max(z_hi, double(hi));
   }
-  g.cell = Radius(c.max_range_m, c);
+  g.cell = Radius(c.max_range_m, c) * (1.0 + 1e-6);
   const double span = 2.0 * c.max_range_m;
   for (;;) {  // grow the cells until the grid fits (still exact: the radius stays below a cell)
-    g.nx = g.ny = static_cast<int>(span / g.cell) + 2;
-    g.nz = static_cast<int>((z_hi - z_lo) / g.cell) + 2;
+    g.nx = g.ny = static_cast<int>(span / g.cell) + 4;
+    g.nz = static_cast<int>((z_hi - z_lo) / g.cell) + 4;
     if (int64_t{g.nx} * g.ny * g.nz <= kMaxCells) break;
     g.cell *= 1.5;
   }
-  g.x0 = c.sensor_xy_ego.x() - c.max_range_m - 0.5 * g.cell;
-  g.y0 = c.sensor_xy_ego.y() - c.max_range_m - 0.5 * g.cell;
-  g.z0 = z_lo - 0.5 * g.cell;
+  g.inv_cell = 1.0 / g.cell;
+  g.x0 = c.sensor_xy_ego.x() - c.max_range_m - 1.5 * g.cell;
+  g.y0 = c.sensor_xy_ego.y() - c.max_range_m - 1.5 * g.cell;
+  g.z0 = z_lo - 1.5 * g.cell;
+  size_t a = 0;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) g.around[a++] = (dz * g.ny + dy) * g.nx + dx;
+  ForEachChunk(in.size(), kChunk, [&](size_t, size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i)
+      if (ws.cell_of[i] == 0) ws.cell_of[i] = g.Cell(in[i]);
+  });
   const size_t cells = static_cast<size_t>(g.nx) * static_cast<size_t>(g.ny * g.nz);
-  ws.cell_of.assign(in.size(), -1);
   ws.cell_start.assign(cells + 1, 0);
-  for (size_t i = 0; i < in.size(); ++i) {
-    if (HorizontalRange(in[i], c.sensor_xy_ego) >= c.max_range_m) continue;
-    ws.cell_of[i] = g.Cell(in[i]);
-    ++ws.cell_start[static_cast<size_t>(ws.cell_of[i]) + 1];
-  }
+  for (const int32_t cell : ws.cell_of)
+    if (cell >= 0) ++ws.cell_start[static_cast<size_t>(cell) + 1];
   for (size_t k = 1; k <= cells; ++k) ws.cell_start[k] += ws.cell_start[k - 1];
   ws.cell_points.resize(static_cast<size_t>(ws.cell_start[cells]));
   ws.cursor.assign(ws.cell_start.begin(), ws.cell_start.end() - 1);
-  if (c.require_bright_neighbour) ws.cell_bright.assign(cells, 0);
+  if (c.require_bright_neighbour) {
+    ws.cell_bright.assign(cells, 0);
+    ws.bright_around.assign(cells, 0);
+    ws.bright_cells.clear();
+  }
   for (size_t i = 0; i < in.size(); ++i) {
     if (ws.cell_of[i] < 0) continue;
     const auto cell = static_cast<size_t>(ws.cell_of[i]);
     ws.cell_points[static_cast<size_t>(ws.cursor[cell]++)] = static_cast<int32_t>(i);
-    if (c.require_bright_neighbour && in[i].intensity >= c.max_intensity) ws.cell_bright[cell] = 1;
+    if (c.require_bright_neighbour && in[i].intensity >= c.max_intensity && !ws.cell_bright[cell]) {
+      ws.cell_bright[cell] = 1;
+      ws.bright_cells.push_back(static_cast<int32_t>(cell));
+    }
   }
+  // Every cell that has a bright point among its 27 (most queries end on this one flag).
+  for (const int32_t cell : ws.bright_cells)
+    for (const int32_t offset : g.around) ws.bright_around[static_cast<size_t>(cell + offset)] = 1;
   return g;
 }
 
-// Whether point i has at least min_neighbours other points within its dynamic radius.
+// Whether point i has at least min_neighbours other points within its dynamic radius (and,
+// with require_bright_neighbour, a bright one among them: the answer does not depend on the
+// order the cells are visited in).
 bool HasNeighbours(const core::PointCloud& in, size_t i, const Grid& g,
                    const WeatherFilterConfig& c, const WeatherFilterWorkspace& ws) {
+  const int32_t cell = ws.cell_of[i];
+  // No bright point in the 27 cells around the point's: none within the radius either.
+  if (c.require_bright_neighbour && !ws.bright_around[static_cast<size_t>(cell)]) return false;
   const core::CloudPoint& p = in[i];
   const double r = Radius(HorizontalRange(p, c.sensor_xy_ego), c);
   const double r2 = r * r;
-  const int cell = ws.cell_of[i];
-  const int ix = cell % g.nx, iy = (cell / g.nx) % g.ny, iz = cell / (g.nx * g.ny);
-  // The (up to) 27 cells around the point's: the radius is below a cell.
-  std::array<size_t, 27> around;
-  size_t n = 0;
-  bool bright_around = false;
-  for (int dz = -1; dz <= 1; ++dz) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (iz + dz < 0 || iz + dz >= g.nz || iy + dy < 0 || iy + dy >= g.ny || ix + dx < 0 ||
-            ix + dx >= g.nx) {
-          continue;
-        }
-        const auto k = static_cast<size_t>(((iz + dz) * g.ny + iy + dy) * g.nx + ix + dx);
-        around[n++] = k;
-        bright_around = bright_around || (c.require_bright_neighbour && ws.cell_bright[k]);
-      }
-    }
-  }
-  // No bright point in any of them: none within the radius either.
-  if (c.require_bright_neighbour && !bright_around) return false;
+  // The 27 cells around the point's: the radius is below a cell.
   int found = 0;
   bool bright = !c.require_bright_neighbour;
-  for (size_t a = 0; a < n; ++a) {
-    const size_t k = around[a];
+  for (const int32_t offset : g.around) {
+    const auto k = static_cast<size_t>(cell + offset);
     // Enough neighbours already: only a bright one can still change the answer.
     if (c.require_bright_neighbour && found >= c.min_neighbours && !ws.cell_bright[k]) continue;
     for (int32_t j = ws.cell_start[k]; j < ws.cell_start[k + 1]; ++j) {

@@ -53,8 +53,10 @@ struct WeatherFilterWorkspace {
   std::vector<int32_t> cell_start;  ///< counting sort of the near points by cell
   std::vector<int32_t> cell_points;
   std::vector<int32_t> cursor;
-  std::vector<uint8_t> cell_bright;  ///< per cell: 1 when a point in it is bright
-  std::vector<uint8_t> outlier;      ///< per input point: 1 when removed
+  std::vector<uint8_t> cell_bright;    ///< per cell: 1 when a point in it is bright
+  std::vector<uint8_t> bright_around;  ///< per cell: 1 when one of its 27 cells is bright
+  std::vector<int32_t> bright_cells;   ///< the cells with a bright point
+  std::vector<uint8_t> outlier;        ///< per input point: 1 when removed
 };
 
 /// Returns how many points it removed, with their input indices in `removed`. When that is

@@ -7,7 +7,8 @@
 //    speed and yaw rate with each, processed in order as in the closed loop.
 // Reports the mean and p99 of every stage over the frames as counters (ms), and the stage's
 // share of the total. BM_PerceptionRealism: the pipeline with de-skew and the weather filter on
-// the realistic sensor's clouds against the pipeline before them on the idealised sensor's.
+// the realistic sensor's clouds against the pipeline before them on the idealised sensor's
+// (with the realism pipeline's mean time per stage).
 
 #include <benchmark/benchmark.h>
 #include <tbb/task_arena.h>
@@ -192,6 +193,7 @@ void BM_PerceptionRealism(benchmark::State& state) {
   before.weather_filter.enabled = false;
   Pipeline pipeline_today(before, 1), pipeline_realism({}, 1);
   double today_ms = 0.0, realism_ms = 0.0;
+  std::array<double, kStageCount> realism_stage_ms{};
   size_t k = 0;
   for (auto _ : state) {
     const size_t i = k % today.clouds.size(), j = k % realism.clouds.size();
@@ -203,11 +205,16 @@ void BM_PerceptionRealism(benchmark::State& state) {
     benchmark::DoNotOptimize(b.obstacles.data());
     today_ms += a.times.ms[kStageTotal];
     realism_ms += b.times.ms[kStageTotal];
+    for (size_t s = 0; s < kStageTotal; ++s) realism_stage_ms[s] += b.times.ms[s];
     ++k;
   }
   state.counters["today_ms"] = today_ms / static_cast<double>(k);
   state.counters["realism_ms"] = realism_ms / static_cast<double>(k);
   state.counters["vs_today"] = realism_ms / today_ms;
+  for (size_t s = 0; s < kStageTotal; ++s) {  // the realism pipeline's stages (ms)
+    state.counters[std::string(kPerceptionStageNames[s])] =
+        realism_stage_ms[s] / static_cast<double>(k);
+  }
   state.counters["points_today"] = today.mean_points;
   state.counters["points_realism"] = realism.mean_points;
 }

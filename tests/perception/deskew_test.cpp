@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <random>
+#include <vector>
 
 namespace jointsim::perception {
 namespace {
@@ -86,6 +88,66 @@ TEST(Deskew, ATurningTrackTurnsItsPointsAboutItsCentre) {
                                        std::sin(turn) * r.x() + std::cos(turn) * r.y());
   EXPECT_NEAR(cloud[0].x_m, expected.x(), kTolM);
   EXPECT_NEAR(cloud[0].y_m, expected.y(), kTolM);
+}
+
+// Twenty moving tracks (more than the 16 bits of the pre-test's grid: the last five share one),
+// some overlapping, with points around them and elsewhere at ages over a revolution: each
+// point is moved by the first track (birth order) whose box, grown by the margin and within
+// its bounding circle, holds it at its age, exactly as the definition computed point by point
+// and track by track says; every other point keeps its bytes.
+TEST(Deskew, ManyTracksMoveExactlyThePointsTheDefinitionGivesThem) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<TrackMotion> tracks(20);
+  for (size_t k = 0; k < tracks.size(); ++k) {
+    TrackMotion& t = tracks[k];
+    // Every fourth track beside the one before it (their grown boxes overlap).
+    t.box.centre = k % 4 == 3
+                       ? tracks[k - 1].box.centre + Eigen::Vector2d(1.0, 1.5)
+                       : Eigen::Vector2d(-60.0 + 120.0 * unit(rng), -60.0 + 120.0 * unit(rng));
+    t.box.yaw_rad = 2.0 * core::kPi * unit(rng);
+    t.box.length_m = 4.0 + 3.0 * unit(rng);
+    t.box.width_m = 1.7 + 0.8 * unit(rng);
+    t.velocity_mps = (2.0 + 14.0 * unit(rng)) * t.box.axis();
+    t.yaw_rate_radps = -0.8 + 1.6 * unit(rng);
+  }
+  core::PointCloud cloud;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector2d at =
+        i % 2 == 0 ? tracks[static_cast<size_t>(i / 2) % tracks.size()].box.centre +
+                         Eigen::Vector2d(-4.0 + 8.0 * unit(rng), -3.0 + 6.0 * unit(rng))
+                   : Eigen::Vector2d(-70.0 + 140.0 * unit(rng), -70.0 + 140.0 * unit(rng));
+    cloud.push_back({static_cast<float>(at.x()), static_cast<float>(at.y()), 0.5f, 0.3f,
+                     static_cast<float>(0.05 * unit(rng))});
+  }
+  const ObjectDeskewConfig config;
+  core::PointCloud expected = cloud;
+  size_t moved = 0;
+  for (core::CloudPoint& p : expected) {
+    if (p.age_s <= 0.0f) continue;
+    for (const TrackMotion& t : tracks) {
+      const double age = p.age_s;
+      const Eigen::Vector2d then =
+          Eigen::Vector2d(p.x_m, p.y_m) - (t.box.centre - t.velocity_mps * age);
+      const double reach = 0.5 * std::hypot(t.box.length_m, t.box.width_m) + config.margin_m;
+      if (then.squaredNorm() > reach * reach) continue;
+      const double turn = t.yaw_rate_radps * age;
+      const Eigen::Vector2d d(std::cos(turn) * then.x() - std::sin(turn) * then.y(),
+                              std::sin(turn) * then.x() + std::cos(turn) * then.y());
+      if (std::abs(d.dot(t.box.axis())) > 0.5 * t.box.length_m + config.margin_m ||
+          std::abs(d.dot(t.box.normal())) > 0.5 * t.box.width_m + config.margin_m) {
+        continue;
+      }
+      p.x_m = static_cast<float>(t.box.centre.x() + d.x());
+      p.y_m = static_cast<float>(t.box.centre.y() + d.y());
+      ++moved;
+      break;
+    }
+  }
+  ASSERT_GT(moved, 2000u);
+  DeskewTrackedObjects(tracks, config, cloud);
+  for (size_t i = 0; i < cloud.size(); ++i)
+    ASSERT_EQ(std::memcmp(&cloud[i], &expected[i], sizeof(core::CloudPoint)), 0) << i;
 }
 
 }  // namespace

@@ -5,6 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <random>
+#include <vector>
+
 namespace jointsim::perception {
 namespace {
 
@@ -99,6 +104,74 @@ TEST(WeatherFilter, DisabledOrClearCopiesNothing) {
   off.enabled = false;
   EXPECT_EQ(FilterWeather(cloud, off, ws, out, removed), 0u);
   EXPECT_EQ(FilterWeather(cloud, WeatherFilterConfig{}, ws, out, removed), 1u);
+}
+
+// The filter's answer is the definition's, whatever cells the grid puts points in: on a cloud
+// of dim and bright points spread so that their spacing is about the search radius (at 2, 4
+// and 6.5-7.5 m, across the near region's edge) and of clumps, every removed index is the one
+// an all-pairs search gives (neighbours among the near points, as the filter searches), with
+// and without the bright-neighbour rule, the sensor off the ego's origin. A grid whose cells
+// were smaller than the radius fails it.
+TEST(WeatherFilter, RemovesWhatAnAllPairsSearchRemoves) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  core::PointCloud cloud;
+  const Eigen::Vector2d sensor(1.2, -0.3);
+  const auto intensity = [&] { return unit(rng) < 0.2f ? kBright : kDim; };
+  // {range of the box's near face, its depth and width, height, points}
+  for (const auto& [range, side, height, points] : std::vector<std::array<float, 4>>{
+           {2.0f, 0.5f, 0.2f, 800}, {4.0f, 1.0f, 0.4f, 1100}, {6.5f, 1.0f, 0.4f, 400}}) {
+    for (int k = 0; k < static_cast<int>(points); ++k) {
+      cloud.push_back({float(sensor.x()) + range + side * unit(rng),
+                       float(sensor.y()) + side * (unit(rng) - 0.5f), height * unit(rng),
+                       intensity()});
+    }
+  }
+  for (int clump = 0; clump < 60; ++clump) {
+    const float range = 1.0f + 7.5f * unit(rng), azimuth = 6.2832f * unit(rng);
+    const float x = float(sensor.x()) + range * std::cos(azimuth);
+    const float y = float(sensor.y()) + range * std::sin(azimuth);
+    const float z = -1.5f + 3.0f * unit(rng), spread = 0.02f + 0.2f * unit(rng);
+    const int points = 1 + static_cast<int>(12 * unit(rng));
+    for (int k = 0; k < points; ++k) {
+      cloud.push_back({x + spread * (unit(rng) - 0.5f), y + spread * (unit(rng) - 0.5f),
+                       z + spread * (unit(rng) - 0.5f), intensity()});
+    }
+  }
+  for (const bool bright_rule : {false, true}) {
+    WeatherFilterConfig config;
+    config.require_bright_neighbour = bright_rule;
+    config.sensor_xy_ego = sensor;
+    const auto range = [&](const core::CloudPoint& p) {
+      return std::sqrt((p.x_m - sensor.x()) * (p.x_m - sensor.x()) +
+                       (p.y_m - sensor.y()) * (p.y_m - sensor.y()));
+    };
+    std::vector<int32_t> expected;
+    for (size_t i = 0; i < cloud.size(); ++i) {
+      const core::CloudPoint& p = cloud[i];
+      if (range(p) >= config.max_range_m || p.intensity >= config.max_intensity) continue;
+      const double r = std::max(config.min_radius_m,
+                                config.radius_multiplier * range(p) * config.azimuth_step_rad);
+      int neighbours = 0;
+      bool bright = !bright_rule;
+      for (size_t j = 0; j < cloud.size(); ++j) {
+        const core::CloudPoint& q = cloud[j];
+        const double dx = q.x_m - p.x_m, dy = q.y_m - p.y_m, dz = q.z_m - p.z_m;
+        if (j == i || range(q) >= config.max_range_m || dx * dx + dy * dy + dz * dz > r * r)
+          continue;
+        ++neighbours;
+        bright = bright || q.intensity >= config.max_intensity;
+      }
+      if (neighbours < config.min_neighbours || !bright) expected.push_back(int32_t(i));
+    }
+    WeatherFilterWorkspace ws;
+    core::PointCloud out;
+    std::vector<int32_t> removed;
+    FilterWeather(cloud, config, ws, out, removed);
+    ASSERT_GT(expected.size(), 20u) << bright_rule;
+    ASSERT_LT(expected.size(), cloud.size() / 2) << bright_rule;
+    EXPECT_EQ(removed, expected) << bright_rule;
+  }
 }
 
 }  // namespace
