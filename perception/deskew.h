@@ -14,6 +14,9 @@
 // step moves the points of each confirmed moving track by the track's predicted velocity over
 // the point's age, which joins the halves and puts every tracked car where it is at the stamp.
 
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/point_cloud.h"
@@ -28,6 +31,10 @@ namespace jointsim::perception {
 /// comes out unchanged.
 void DeskewCloud(const core::PointCloud& in, double ego_speed_mps, double ego_yaw_rate_radps,
                  core::PointCloud& out);
+/// The same for a piece of a cloud (one thread): out[i] for in[i]; the same bits as DeskewCloud
+/// gives those points.
+void DeskewPoints(std::span<const core::CloudPoint> in, double ego_speed_mps,
+                  double ego_yaw_rate_radps, core::CloudPoint* out);
 
 struct ObjectDeskewConfig {
   bool enabled = true;  ///< with de-skew on: the points of moving tracks are moved too
@@ -42,5 +49,30 @@ struct ObjectDeskewConfig {
 /// points of age 0, are left alone.
 void DeskewTrackedObjects(const std::vector<TrackMotion>& tracks, const ObjectDeskewConfig& config,
                           core::PointCloud& cloud);
+
+/// DeskewTrackedObjects in pieces: made once for the tracks and a cloud whose points are at
+/// most oldest_s old (OldestAge), then Apply on pieces of it (any threads, any pieces: the same
+/// result as DeskewTrackedObjects on the whole).
+class TrackDeskew {
+ public:
+  TrackDeskew(const std::vector<TrackMotion>& tracks, const ObjectDeskewConfig& config,
+              float oldest_s);
+  void Apply(std::span<core::CloudPoint> points) const;
+
+ private:
+  size_t Cell(double coordinate, double origin_m, double cells) const;
+
+  std::vector<TrackMotion> tracks_;
+  ObjectDeskewConfig config_;
+  std::vector<double> reach_m_;                       ///< per track: its bounding circle's radius
+  std::vector<Eigen::AlignedBox2d> sweeps_;           ///< per track: the box that circle sweeps
+  Eigen::AlignedBox2d all_;                           ///< around every sweep
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();  ///< the grid over all_ (see deskew.cpp)
+  double inv_cell_ = 1.0, nx_ = 0.0, ny_ = 0.0;
+  std::vector<uint16_t> grid_;  ///< per cell: a bit per track whose sweep meets it
+};
+
+/// The largest CloudPoint::age_s of a cloud (0 for none).
+float OldestAge(const core::PointCloud& cloud);
 
 }  // namespace jointsim::perception

@@ -1,7 +1,12 @@
 #include "perception/pipeline.h"
 
+#include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+#include <atomic>
+#include <optional>
+#include <span>
 #include <stdexcept>
 
 #include "perception/parallel.h"
@@ -11,6 +16,8 @@ namespace jointsim::perception {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+constexpr size_t kPieceSize = 4096;  ///< points per piece of the fused pass (never the threads)
 
 double MsSince(Clock::time_point& start) {
   const Clock::time_point now = Clock::now();
@@ -103,23 +110,70 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
   frame.weather_removed = weather_removed_;
   const double weather_ms = MsSince(t);
 
-  // 0b. De-skew into the ego frame at the stamp (a no-op copy is skipped when off).
-  if (config_.deskew) {
-    DeskewCloud(*cloud, ego_speed_mps, ego_yaw_rate_radps, deskewed_);
-    if (config_.deskew_tracks.enabled) {
-      DeskewTrackedObjects(tracker_.PredictMoving(ego_speed_mps, ego_yaw_rate_radps, dt_s),
-                           config_.deskew_tracks, deskewed_);
-    }
-    cloud = &deskewed_;
+  // 0b + 1. De-skew into the ego frame at the stamp (skipped when off), the region of interest
+  //    and the voxel filter, fused over fixed pieces of the cloud (tbb::parallel_pipeline): a
+  //    piece is de-skewed, cropped and keyed on any thread, and the voxel sums take the pieces
+  //    one after another in input order (serial_in_order), so the serial sums run beside the
+  //    parallel work, and every point gets the bits the stages one after another give it (the
+  //    same on any thread count). De-skew's time is its CPU time summed over the pieces; the
+  //    rest of the pass, with the weather filter, is roi_voxel's.
+  const core::PointCloud& in = *cloud;
+  const size_t n = in.size();
+  std::optional<TrackDeskew> track_deskew;
+  if (config_.deskew && config_.deskew_tracks.enabled) {
+    track_deskew.emplace(tracker_.PredictMoving(ego_speed_mps, ego_yaw_rate_radps, dt_s),
+                         config_.deskew_tracks, OldestAge(in));
   }
-  frame.times.ms[kStageDeskew] = MsSince(t);
-
-  // 1. Region of interest and voxel down-sampling.
-  CropRegionOfInterest(*cloud, config_.roi, roi_, point_parts_);
-  VoxelDownsample(roi_, config_.voxel, voxel_ws_, voxels_);
+  if (config_.deskew) deskewed_.resize(n);
+  const size_t pieces = (n + kPieceSize - 1) / kPieceSize;
+  if (pieces_.size() < pieces) pieces_.resize(pieces);
+  roi_.clear();
+  VoxelBegin(n, voxel_ws_);
+  std::atomic<int64_t> deskew_ns{0};
+  size_t next = 0;
+  tbb::parallel_pipeline(
+      static_cast<size_t>(2 * threads_),
+      tbb::make_filter<void, size_t>(tbb::filter_mode::serial_in_order,
+                                     [&](tbb::flow_control& control) -> size_t {
+                                       if (next == pieces) control.stop();
+                                       return next++;
+                                     }) &
+          tbb::make_filter<size_t, size_t>(
+              tbb::filter_mode::parallel,
+              [&](size_t k) {
+                const size_t begin = k * kPieceSize,
+                             count = std::min(n, begin + kPieceSize) - begin;
+                std::span<const core::CloudPoint> points = std::span(in).subspan(begin, count);
+                if (config_.deskew) {
+                  const Clock::time_point start = Clock::now();
+                  const std::span<core::CloudPoint> out(deskewed_.data() + begin, count);
+                  DeskewPoints(points, ego_speed_mps, ego_yaw_rate_radps, out.data());
+                  if (track_deskew) track_deskew->Apply(out);
+                  points = out;
+                  deskew_ns +=
+                      std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start)
+                          .count();
+                }
+                Piece& piece = pieces_[k];
+                piece.points.clear();
+                CropRegionOfInterest(points, config_.roi, piece.points);
+                piece.keys.resize(piece.points.size());
+                piece.homes.resize(piece.points.size());
+                VoxelKeys(piece.points, config_.voxel, voxel_ws_, piece.keys.data(),
+                          piece.homes.data());
+                return k;
+              }) &
+          tbb::make_filter<size_t, void>(tbb::filter_mode::serial_in_order, [&](size_t k) {
+            const Piece& piece = pieces_[k];
+            roi_.insert(roi_.end(), piece.points.begin(), piece.points.end());
+            VoxelAdd(piece.points, piece.keys.data(), piece.homes.data(), voxel_ws_);
+          }));
+  VoxelFinish(voxel_ws_, voxels_);
   frame.counts.roi_points = static_cast<int>(roi_.size());
   frame.counts.voxel_points = static_cast<int>(voxels_.size());
-  frame.times.ms[kStageRoiVoxel] = MsSince(t) + weather_ms;
+  frame.times.ms[kStageDeskew] = 1e-6 * static_cast<double>(deskew_ns.load());
+  frame.times.ms[kStageRoiVoxel] =
+      std::max(0.0, MsSince(t) - frame.times.ms[kStageDeskew]) + weather_ms;
 
   // 2. Ground removal (RANSAC keyed by the frame index).
   plane_ = FitGroundPlane(voxels_, config_.ground, frame_index_, ground_ws_);

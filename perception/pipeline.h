@@ -63,6 +63,9 @@ inline constexpr std::array<std::string_view, kStageCount> kPerceptionStageNames
     "deskew", "roi_voxel", "ground", "clustering", "lshape", "classifier", "tracking", "total"};
 
 /// Wall-clock time of each stage of the last frame, in ms (never reaches deterministic output).
+/// De-skew, the region of interest and the voxel filter run as one pass over pieces of the cloud
+/// (pipeline.cpp): "deskew" is the de-skew's time summed over the pieces (on several threads,
+/// CPU time), "roi_voxel" the rest of that pass's wall time and the weather filter's.
 struct PerceptionTimes {
   std::array<double, kStageCount> ms{};
 };
@@ -144,6 +147,12 @@ class Pipeline {
   WeatherFilterWorkspace weather_ws_;
   Points3f roi_, voxels_, non_ground_;
   std::vector<Points3f> point_parts_;
+  struct Piece {  ///< a piece of the fused de-skew, region of interest and voxel keys
+    Points3f points;
+    std::vector<uint64_t> keys;
+    std::vector<uint32_t> homes;
+  };
+  std::vector<Piece> pieces_;
   VoxelWorkspace voxel_ws_;
   GroundWorkspace ground_ws_;
   GroundPlane plane_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 
 #include "perception/parallel.h"
 
@@ -14,8 +15,8 @@ constexpr size_t kChunk = 8192;  ///< points per parallel chunk (fixed: never th
 
 }  // namespace
 
-void CropRegionOfInterest(const core::PointCloud& cloud_ego, const RoiConfig& config,
-                          Points3f& out_ego, std::vector<Points3f>& parts) {
+void CropRegionOfInterest(std::span<const core::CloudPoint> points, const RoiConfig& config,
+                          Points3f& out_ego) {
   const float r2 = static_cast<float>(config.radius_m * config.radius_m);
   const float x_min = static_cast<float>(config.x_min_m);
   const float x_max = static_cast<float>(config.x_max_m);
@@ -33,13 +34,17 @@ void CropRegionOfInterest(const core::PointCloud& cloud_ego, const RoiConfig& co
     }
     return !(std::abs(p.x_m) < ego_l && std::abs(p.y_m) < ego_w);  // the ego's own body
   };
-  CollectInOrder(cloud_ego.size(), kChunk, parts, out_ego,
-                 [&](size_t begin, size_t end, Points3f& part) {
-                   for (size_t i = begin; i < end; ++i) {
-                     const core::CloudPoint& p = cloud_ego[i];
-                     if (keep(p)) part.emplace_back(p.x_m, p.y_m, p.z_m);
-                   }
-                 });
+  for (const core::CloudPoint& p : points)
+    if (keep(p)) out_ego.emplace_back(p.x_m, p.y_m, p.z_m);
+}
+
+void CropRegionOfInterest(const core::PointCloud& cloud_ego, const RoiConfig& config,
+                          Points3f& out_ego, std::vector<Points3f>& parts) {
+  CollectInOrder(
+      cloud_ego.size(), kChunk, parts, out_ego, [&](size_t begin, size_t end, Points3f& part) {
+        CropRegionOfInterest(
+            std::span<const core::CloudPoint>(cloud_ego).subspan(begin, end - begin), config, part);
+      });
 }
 
 void CropRegionOfInterest(const core::PointCloud& cloud_ego, const RoiConfig& config,
@@ -77,52 +82,51 @@ uint64_t HashKey(uint64_t key) {
 
 }  // namespace
 
-void VoxelDownsample(const Points3f& in_ego, const VoxelConfig& config, VoxelWorkspace& workspace,
-                     Points3f& out_ego) {
-  out_ego.clear();
+void VoxelBegin(size_t max_points, VoxelWorkspace& workspace) {
   workspace.sums.clear();
   workspace.counts.clear();
-  if (in_ego.empty()) return;
-  const size_t n = in_ego.size();
+  workspace.used.clear();
   // Table size: a power of two at least twice the point count (load factor <= 0.5). It only
   // grows, and stays empty between calls: the entries a call fills are cleared at its end.
   size_t capacity = std::max<size_t>(workspace.table.size(), 1024);
-  while (capacity < 2 * n) capacity *= 2;
+  while (capacity < 2 * max_points) capacity *= 2;
   if (capacity != workspace.table.size()) workspace.table.assign(capacity, {kEmptyKey, 0});
-  auto& table = workspace.table;
-  const uint64_t mask = capacity - 1;
+}
+
+// Every point's key and home entry, so that the probes of VoxelAdd can prefetch ahead. The home
+// keeps 4 x 4 voxel columns together (16 adjacent entries, 4 cache lines): the points of
+// neighbouring lidar columns fall into neighbouring voxels, so their probes mostly hit the
+// cache; the blocks themselves are spread by the hash.
+void VoxelKeys(std::span<const Eigen::Vector3f> points, const VoxelConfig& config,
+               const VoxelWorkspace& workspace, uint64_t* keys, uint32_t* homes) {
+  const uint64_t mask = workspace.table.size() - 1;
   const double inv_size = 1.0 / config.voxel_size_m;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f& p = points[i];
+    const int64_t ix = FloorToInt(p.x() * inv_size), iy = FloorToInt(p.y() * inv_size),
+                  iz = FloorToInt(p.z() * inv_size);
+    keys[i] = PackVoxel(ix, iy, iz);
+    const uint64_t block = HashKey(PackVoxel(ix >> 2, iy >> 2, iz));
+    homes[i] = static_cast<uint32_t>(
+        ((block << 4) | static_cast<uint64_t>((ix & 3) << 2 | (iy & 3))) & mask);
+  }
+}
 
-  // 1. Every point's key and home entry, so that the probes below can prefetch ahead. The home
-  //    keeps 4 x 4 voxel columns together (16 adjacent entries, 4 cache lines): the points of
-  //    neighbouring lidar columns fall into neighbouring voxels, so their probes mostly hit the
-  //    cache; the blocks themselves are spread by the hash. In parallel over fixed chunks.
-  workspace.point_keys.resize(n);
-  workspace.point_home.resize(n);
-  ForEachChunk(n, kChunk, [&](size_t, size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i) {
-      const Eigen::Vector3f& p = in_ego[i];
-      const int64_t ix = FloorToInt(p.x() * inv_size), iy = FloorToInt(p.y() * inv_size),
-                    iz = FloorToInt(p.z() * inv_size);
-      workspace.point_keys[i] = PackVoxel(ix, iy, iz);
-      const uint64_t block = HashKey(PackVoxel(ix >> 2, iy >> 2, iz));
-      workspace.point_home[i] = static_cast<uint32_t>(
-          ((block << 4) | static_cast<uint64_t>((ix & 3) << 2 | (iy & 3))) & mask);
-    }
-  });
-
-  // 2. Sums in input order. The lidar's points arrive column by column, so a point often falls
-  //    into the voxel of the one before: that voxel is remembered and the table not probed.
+// The sums, in input order. The lidar's points arrive column by column, so a point often falls
+// into the voxel of the one before: that voxel is remembered and the table not probed.
+void VoxelAdd(std::span<const Eigen::Vector3f> points, const uint64_t* keys, const uint32_t* homes,
+              VoxelWorkspace& workspace) {
   constexpr size_t kPrefetchAhead = 12;
-  workspace.used.clear();
+  auto& table = workspace.table;
+  const uint64_t mask = table.size() - 1;
+  const size_t n = points.size();
   uint64_t last_key = kEmptyKey;
   size_t last_slot = 0;
   for (size_t i = 0; i < n; ++i) {
-    if (i + kPrefetchAhead < n)
-      __builtin_prefetch(&table[workspace.point_home[i + kPrefetchAhead]]);
-    const uint64_t key = workspace.point_keys[i];
+    if (i + kPrefetchAhead < n) __builtin_prefetch(&table[homes[i + kPrefetchAhead]]);
+    const uint64_t key = keys[i];
     if (key != last_key) {
-      uint64_t h = workspace.point_home[i];
+      uint64_t h = homes[i];
       while (table[h].key != kEmptyKey && table[h].key != key) h = (h + 1) & mask;
       if (table[h].key == kEmptyKey) {
         table[h] = {key, static_cast<int32_t>(workspace.sums.size())};
@@ -133,17 +137,33 @@ void VoxelDownsample(const Points3f& in_ego, const VoxelConfig& config, VoxelWor
       last_key = key;
       last_slot = static_cast<size_t>(table[h].slot);
     }
-    workspace.sums[last_slot] += in_ego[i].cast<double>();
+    workspace.sums[last_slot] += points[i].cast<double>();
     ++workspace.counts[last_slot];
   }
-  for (const uint32_t h : workspace.used) table[h].key = kEmptyKey;
+}
 
-  // 3. The means, in parallel over fixed chunks of voxels.
+void VoxelFinish(VoxelWorkspace& workspace, Points3f& out_ego) {
+  for (const uint32_t h : workspace.used) workspace.table[h].key = kEmptyKey;
+  // The means, in parallel over fixed chunks of voxels.
   out_ego.resize(workspace.sums.size());
   ForEachChunk(out_ego.size(), kChunk, [&](size_t, size_t begin, size_t end) {
     for (size_t v = begin; v < end; ++v)
       out_ego[v] = (workspace.sums[v] / workspace.counts[v]).cast<float>();
   });
+}
+
+void VoxelDownsample(const Points3f& in_ego, const VoxelConfig& config, VoxelWorkspace& workspace,
+                     Points3f& out_ego) {
+  const size_t n = in_ego.size();
+  VoxelBegin(n, workspace);
+  workspace.point_keys.resize(n);
+  workspace.point_home.resize(n);
+  ForEachChunk(n, kChunk, [&](size_t, size_t begin, size_t end) {
+    VoxelKeys(std::span<const Eigen::Vector3f>(in_ego).subspan(begin, end - begin), config,
+              workspace, workspace.point_keys.data() + begin, workspace.point_home.data() + begin);
+  });
+  VoxelAdd(in_ego, workspace.point_keys.data(), workspace.point_home.data(), workspace);
+  VoxelFinish(workspace, out_ego);
 }
 
 }  // namespace jointsim::perception

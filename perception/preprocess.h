@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/point_cloud.h"
@@ -37,6 +38,9 @@ void CropRegionOfInterest(const core::PointCloud& cloud_ego, const RoiConfig& co
                           Points3f& out_ego, std::vector<Points3f>& parts);
 void CropRegionOfInterest(const core::PointCloud& cloud_ego, const RoiConfig& config,
                           Points3f& out_ego);
+/// The same for a piece of a cloud, appending its kept points to out_ego (one thread).
+void CropRegionOfInterest(std::span<const core::CloudPoint> points, const RoiConfig& config,
+                          Points3f& out_ego);
 
 /// Buffers of the voxel filter, kept by the caller between frames so that a warmed-up filter
 /// does not allocate.
@@ -63,5 +67,17 @@ struct VoxelWorkspace {
 /// neighbouring voxels in neighbouring entries.
 void VoxelDownsample(const Points3f& in_ego, const VoxelConfig& config, VoxelWorkspace& workspace,
                      Points3f& out_ego);
+
+/// VoxelDownsample fed in pieces, for a caller that produces the points piece by piece:
+/// VoxelBegin with at most how many points will come; VoxelKeys for each piece (any thread,
+/// once VoxelBegin returned) into the caller's keys and homes; VoxelAdd for each piece in input
+/// order (one thread at a time); VoxelFinish for the means. The output is VoxelDownsample's on
+/// the pieces joined, bit for bit (which pieces, and the table's size, change nothing).
+void VoxelBegin(size_t max_points, VoxelWorkspace& workspace);
+void VoxelKeys(std::span<const Eigen::Vector3f> points, const VoxelConfig& config,
+               const VoxelWorkspace& workspace, uint64_t* keys, uint32_t* homes);
+void VoxelAdd(std::span<const Eigen::Vector3f> points, const uint64_t* keys, const uint32_t* homes,
+              VoxelWorkspace& workspace);
+void VoxelFinish(VoxelWorkspace& workspace, Points3f& out_ego);
 
 }  // namespace jointsim::perception

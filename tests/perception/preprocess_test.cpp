@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <random>
+#include <span>
 #include <tuple>
 
 namespace jointsim::perception {
@@ -81,7 +84,7 @@ TEST(Voxel, DenseCloudKeepsOnePointPerOccupiedVoxel) {
 
 // The filter against the plain definition (a map of voxels, sums in input
 // order, emitted in first-arrival order) on 60,000 clustered points, run in an arena of 3
-// threads as the pipeline runs it: identical coordinates.
+// threads as the pipeline runs it: identical coordinates; and in pieces, identical bits.
 TEST(Voxel, EqualsThePlainDefinition) {
   std::mt19937 rng(7);
   std::normal_distribution<float> around(0.0f, 0.4f);
@@ -121,6 +124,23 @@ TEST(Voxel, EqualsThePlainDefinition) {
       }
     }
   }
+  // Fed in uneven pieces (as the pipeline's fused pass feeds it), with room for more points
+  // than come: the same bits.
+  Points3f whole, pieces;
+  VoxelWorkspace ws;
+  VoxelDownsample(in, config, ws, whole);
+  VoxelBegin(3 * in.size(), ws);
+  for (size_t begin = 0, size = 1; begin < in.size(); begin += size, size = size * 7 + 3) {
+    const std::span<const Eigen::Vector3f> piece =
+        std::span(in).subspan(begin, std::min(size, in.size() - begin));
+    std::vector<uint64_t> keys(piece.size());
+    std::vector<uint32_t> homes(piece.size());
+    VoxelKeys(piece, config, ws, keys.data(), homes.data());
+    VoxelAdd(piece, keys.data(), homes.data(), ws);
+  }
+  VoxelFinish(ws, pieces);
+  ASSERT_EQ(pieces.size(), whole.size());
+  EXPECT_EQ(std::memcmp(pieces.data(), whole.data(), whole.size() * sizeof(Eigen::Vector3f)), 0);
 }
 
 }  // namespace
