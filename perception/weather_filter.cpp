@@ -1,5 +1,6 @@
 #include "perception/weather_filter.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,9 +15,9 @@ constexpr size_t kChunk = 4096;  ///< points per parallel chunk (never the threa
 
 constexpr int64_t kMaxCells = int64_t{1} << 22;
 
-// A uniform grid over the near region whose cell is at least the largest search radius, so a
-// point's neighbours lie in its own and the 26 adjacent cells; an empty layer of cells all
-// round, so that every near point has all 26 (no bounds to test). Which cell a point falls in
+// A uniform grid whose cell is at least the largest search radius, so a point's neighbours lie
+// in its own and the 26 adjacent cells; the points of its outer layer of cells are left out, so
+// that every point in it has all 26 (no bounds to test). Which cell a point falls in
 // only has to keep that property (the queries' answer does not depend on the cells), so the
 // index is taken with a multiplication by the inverse side, and the side is a little over the
 // radius so that no rounding can put a pair at the radius two cells apart.
@@ -24,11 +25,12 @@ struct Grid {
   double x0 = 0.0, y0 = 0.0, z0 = 0.0, cell = 1.0, inv_cell = 1.0;
   int nx = 0, ny = 0, nz = 0;
   std::array<int32_t, 27> around{};  ///< the offsets of a cell's 27 cells (itself included)
+  /// The point's cell, or -1 when it lies in the outer layer or beyond (NaN: beyond).
   int32_t Cell(const core::CloudPoint& p) const {
-    const auto ix = static_cast<int32_t>((p.x_m - x0) * inv_cell);
-    const auto iy = static_cast<int32_t>((p.y_m - y0) * inv_cell);
-    const auto iz = static_cast<int32_t>((p.z_m - z0) * inv_cell);
-    return (iz * ny + iy) * nx + ix;
+    const double u = (p.x_m - x0) * inv_cell, v = (p.y_m - y0) * inv_cell,
+                 w = (p.z_m - z0) * inv_cell;
+    if (!(u >= 1.0 && u < nx - 1 && v >= 1.0 && v < ny - 1 && w >= 1.0 && w < nz - 1)) return -1;
+    return (static_cast<int32_t>(w) * ny + static_cast<int32_t>(v)) * nx + static_cast<int32_t>(u);
   }
 };
 
@@ -41,43 +43,47 @@ double Radius(double range_m, const WeatherFilterConfig& c) {
   return std::max(c.min_radius_m, c.radius_multiplier * range_m * c.azimuth_step_rad);
 }
 
-// The grid over the near points (those within max_range_m) and, per point, its cell or -1.
-// The near points and their height range are found in parallel over fixed chunks (the range
-// combined in chunk order), the counting sort runs in input order.
+// The grid over the box around the candidates (near and dim points) grown by a cell on every
+// side, and per point its cell, or -1 for points that are not near or outside that box (no
+// candidate has them within its radius). Sized by the candidates, a clear frame with a few dim
+// points near the ego builds a few cells, not the whole near region up to the tallest wall
+// within it (3-8 ms on one frame in fifty of the town01 clouds; bounding only the heights by the
+// candidates' left those). The near points and the candidates' box are found in parallel over
+// fixed chunks (the boxes combined in chunk order); the counting sort runs in input order.
 Grid BuildGrid(const core::PointCloud& in, const WeatherFilterConfig& c,
                WeatherFilterWorkspace& ws) {
   Grid g;
   const size_t chunks = (in.size() + kChunk - 1) / kChunk;
-  std::vector<std::array<float, 2>> z_range(
-      chunks, {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()});
+  std::vector<Eigen::AlignedBox3f> candidates(chunks);
   ws.cell_of.resize(in.size());
   ForEachChunk(in.size(), kChunk, [&](size_t chunk, size_t begin, size_t end) {
-    float z_lo = z_range[chunk][0], z_hi = z_range[chunk][1];
+    Eigen::AlignedBox3f box;
     for (size_t i = begin; i < end; ++i) {
-      const bool near = HorizontalRange(in[i], c.sensor_xy_ego) < c.max_range_m;
+      const core::CloudPoint& p = in[i];
+      const bool near = HorizontalRange(p, c.sensor_xy_ego) < c.max_range_m;
       ws.cell_of[i] = near ? 0 : -1;
-      z_lo = near ? std::min(z_lo, in[i].z_m) : z_lo;
-      z_hi = near ? std::max(z_hi, in[i].z_m) : z_hi;
+      if (near && p.intensity < c.max_intensity) box.extend(Eigen::Vector3f(p.x_m, p.y_m, p.z_m));
     }
-    z_range[chunk] = {z_lo, z_hi};
+    candidates[chunk] = box;
   });
-  double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
-  for (const auto& [lo, hi] : z_range) {
-    z_lo = std::min(z_lo, double(lo));
-    z_hi = std::max(z_hi, double(hi));
-  }
+  Eigen::AlignedBox3d box;
+  for (const Eigen::AlignedBox3f& part : candidates)
+    if (!part.isEmpty()) box.extend(part.cast<double>());
   g.cell = Radius(c.max_range_m, c) * (1.0 + 1e-6);
-  const double span = 2.0 * c.max_range_m;
   for (;;) {  // grow the cells until the grid fits (still exact: the radius stays below a cell)
-    g.nx = g.ny = static_cast<int>(span / g.cell) + 4;
-    g.nz = static_cast<int>((z_hi - z_lo) / g.cell) + 4;
+    const Eigen::Vector3d cells = box.sizes() / g.cell;
+    g.nx = static_cast<int>(cells.x()) + 6;
+    g.ny = static_cast<int>(cells.y()) + 6;
+    g.nz = static_cast<int>(cells.z()) + 6;
     if (int64_t{g.nx} * g.ny * g.nz <= kMaxCells) break;
     g.cell *= 1.5;
   }
   g.inv_cell = 1.0 / g.cell;
-  g.x0 = c.sensor_xy_ego.x() - c.max_range_m - 1.5 * g.cell;
-  g.y0 = c.sensor_xy_ego.y() - c.max_range_m - 1.5 * g.cell;
-  g.z0 = z_lo - 1.5 * g.cell;
+  // The candidates' box, grown by a cell, lies in cells 1 .. n - 2 along each axis (all 27
+  // around them exist); a near point outside those cells is no candidate's neighbour.
+  g.x0 = box.min().x() - 2.5 * g.cell;
+  g.y0 = box.min().y() - 2.5 * g.cell;
+  g.z0 = box.min().z() - 2.5 * g.cell;
   size_t a = 0;
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
