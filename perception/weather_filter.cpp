@@ -34,6 +34,14 @@ struct Grid {
   }
 };
 
+// Makes room for n items with a quarter to spare, so that a frame a little larger than any
+// before does not move a buffer to fresh memory: the first touches of fresh pages (page
+// faults) cost 2-3 ms a megabyte on these machines.
+template <typename T>
+void Room(std::vector<T>& v, size_t n) {
+  if (v.capacity() < n) v.reserve(n + n / 4);
+}
+
 double HorizontalRange(const core::CloudPoint& p, const Eigen::Vector2d& sensor) {
   const double dx = p.x_m - sensor.x(), dy = p.y_m - sensor.y();
   return std::sqrt(dx * dx + dy * dy);  // not std::hypot: a third of the filter's time
@@ -55,6 +63,7 @@ Grid BuildGrid(const core::PointCloud& in, const WeatherFilterConfig& c,
   Grid g;
   const size_t chunks = (in.size() + kChunk - 1) / kChunk;
   std::vector<Eigen::AlignedBox3f> candidates(chunks);
+  Room(ws.cell_of, in.size());
   ws.cell_of.resize(in.size());
   ForEachChunk(in.size(), kChunk, [&](size_t chunk, size_t begin, size_t end) {
     Eigen::AlignedBox3f box;
@@ -93,13 +102,18 @@ Grid BuildGrid(const core::PointCloud& in, const WeatherFilterConfig& c,
       if (ws.cell_of[i] == 0) ws.cell_of[i] = g.Cell(in[i]);
   });
   const size_t cells = static_cast<size_t>(g.nx) * static_cast<size_t>(g.ny * g.nz);
+  Room(ws.cell_start, cells + 1);
+  Room(ws.cursor, cells);
   ws.cell_start.assign(cells + 1, 0);
   for (const int32_t cell : ws.cell_of)
     if (cell >= 0) ++ws.cell_start[static_cast<size_t>(cell) + 1];
   for (size_t k = 1; k <= cells; ++k) ws.cell_start[k] += ws.cell_start[k - 1];
+  Room(ws.cell_points, static_cast<size_t>(ws.cell_start[cells]));
   ws.cell_points.resize(static_cast<size_t>(ws.cell_start[cells]));
   ws.cursor.assign(ws.cell_start.begin(), ws.cell_start.end() - 1);
   if (c.require_bright_neighbour) {
+    Room(ws.cell_bright, cells);
+    Room(ws.bright_around, cells);
     ws.cell_bright.assign(cells, 0);
     ws.bright_around.assign(cells, 0);
     ws.bright_cells.clear();
@@ -164,18 +178,23 @@ size_t FilterWeather(const core::PointCloud& in_ego, const WeatherFilterConfig& 
   }
   if (!config.enabled || !any_candidate) return 0;
   const Grid grid = BuildGrid(in_ego, config, workspace);
-  // The neighbour queries in parallel over fixed chunks (each point's flag its own), then the
-  // split in input order.
+  // The neighbour queries in parallel over fixed chunks (each point's flag its own, each
+  // chunk's count), then the split in input order (clear frames with no outlier copy nothing).
+  Room(workspace.outlier, in_ego.size());
   workspace.outlier.resize(in_ego.size());
-  ForEachChunk(in_ego.size(), kChunk, [&](size_t, size_t begin, size_t end) {
+  std::vector<size_t> outliers((in_ego.size() + kChunk - 1) / kChunk, 0);
+  ForEachChunk(in_ego.size(), kChunk, [&](size_t chunk, size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       const bool candidate =
           workspace.cell_of[i] >= 0 && in_ego[i].intensity < config.max_intensity;
       workspace.outlier[i] =
           candidate && !HasNeighbours(in_ego, i, grid, config, workspace) ? 1 : 0;
+      outliers[chunk] += workspace.outlier[i];
     }
   });
-  out_ego.reserve(in_ego.size());
+  if (std::all_of(outliers.begin(), outliers.end(), [](size_t n) { return n == 0; })) return 0;
+  Room(out_ego, in_ego.size());
+  Room(removed, in_ego.size());
   for (size_t i = 0; i < in_ego.size(); ++i) {
     if (workspace.outlier[i]) {
       removed.push_back(static_cast<int32_t>(i));
@@ -183,7 +202,6 @@ size_t FilterWeather(const core::PointCloud& in_ego, const WeatherFilterConfig& 
       out_ego.push_back(in_ego[i]);
     }
   }
-  if (removed.empty()) out_ego.clear();
   return removed.size();
 }
 
