@@ -54,10 +54,11 @@ double Radius(double range_m, const WeatherFilterConfig& c) {
 // The grid over the box around the candidates (near and dim points) grown by a cell on every
 // side, and per point its cell, or -1 for points that are not near or outside that box (no
 // candidate has them within its radius). Sized by the candidates, a clear frame with a few dim
-// points near the ego builds a few cells, not the whole near region up to the tallest wall
-// within it (3-8 ms on one frame in fifty of the town01 clouds; bounding only the heights by the
-// candidates' left those). The near points and the candidates' box are found in parallel over
-// fixed chunks (the boxes combined in chunk order); the counting sort runs in input order.
+// points near the ego builds a few cells, not a quarter of a million over the whole near region
+// (with the buffers' page faults, that made one frame in fifty of the town01 clouds take 3-8 ms;
+// bounding only the heights by the candidates' left those). The near points and the candidates'
+// box are found in parallel over fixed chunks (the boxes combined in chunk order); the counting
+// sort runs in input order.
 Grid BuildGrid(const core::PointCloud& in, const WeatherFilterConfig& c,
                WeatherFilterWorkspace& ws) {
   Grid g;
