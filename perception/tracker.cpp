@@ -42,9 +42,10 @@ Eigen::Vector2d Tracker::MeasuredCentre(const Track& track, const BoxFit& detect
       .centre;
 }
 
-void Tracker::Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad) const {
+void Tracker::Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad,
+                         double speed_mps) const {
   GaussianState state;
-  state.x << centre.x(), centre.y(), core::WrapAngle(yaw_rad), 0.0, 0.0, 0.0;
+  state.x << centre.x(), centre.y(), core::WrapAngle(yaw_rad), speed_mps, 0.0, 0.0;
   state.P = MotionCovariance::Zero();
   state.P.diagonal() << config_.position_std_m * config_.position_std_m,
       config_.position_std_m * config_.position_std_m,
@@ -133,9 +134,7 @@ void Tracker::FollowMotion(Track& track, const Eigen::Vector2d& centre, double d
   const double heading = std::atan2(moved.y(), moved.x());
   const double off = std::abs(AlignYaw(heading, track.x()(kYaw)) - track.x()(kYaw));
   if (off <= config_.motion_reseed_angle_rad) return;
-  Initialise(track, centre, heading);
-  for (GaussianState& model : track.filter.models) model.x(kSpeed) = speed;
-  track.filter.combined.x(kSpeed) = speed;
+  Initialise(track, centre, heading, speed);
   track.yaw_disagreements = 0;
   track.forward_updates = 0;
 }
@@ -194,9 +193,7 @@ void Tracker::Reclaim(Track& track, const BoxFit& detection) const {
   // its pace. (Keeping the track's heading instead was measured worse: seed 7's Dyn. R=20 E_v
   // 0.10 -> 0.31 m/s.)
   Initialise(track, MeasuredCentre(track, detection, nullptr),
-             AlignYaw(detection.box.yaw_rad, before(kYaw)));
-  for (GaussianState& model : track.filter.models) model.x(kSpeed) = before(kSpeed);
-  track.filter.combined.x(kSpeed) = before(kSpeed);
+             AlignYaw(detection.box.yaw_rad, before(kYaw)), before(kSpeed));
   track.yaw_disagreements = 0;
   ++track.hits;
   track.misses = 0;

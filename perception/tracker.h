@@ -164,8 +164,9 @@ class Tracker {
   /// The speed below minus which the track turns around (flip_speed_mps, or
   /// settled_flip_speed_mps once its heading is settled).
   double FlipSpeed(const Track& track) const;
-  /// The track's filter restarts at the centre and yaw with the birth covariance.
-  void Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad) const;
+  /// The track's filter restarts at the centre, yaw and speed with the birth covariance.
+  void Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad,
+                  double speed_mps = 0.0) const;
   /// An unassociated detection: restarts the nearest confirmed track within birth_exclusion_m
   /// unseen for reclaim_misses (Reclaim), else is dropped next to any track (a split cluster,
   /// or a jump the gate refused) or centred in the box of a confirmed track updated this tick
