@@ -4,8 +4,13 @@ if(DEFINED ENV{CI} AND "$ENV{CI}" STREQUAL "true")
   set(JOINTSIM_WERROR ON CACHE BOOL "" FORCE)
 endif()
 
+# -ffp-contract=off: no fused multiply-adds, so a result does not depend on the instruction set.
+# -fno-math-errno: no code of ours reads errno after a math function, and without it GCC puts a
+# branch to libm's sqrt (for errno on a negative argument) into every sqrt, which stops loops
+# from vectorising; the values are IEEE's either way (sqrtss and sqrtps round alike).
 function(jointsim_set_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off
+                                           -fno-math-errno)
   if(JOINTSIM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace jointsim::sim::lidar_detail {
@@ -57,6 +58,36 @@ TEST(RangeNoise, AValueDependsOnItsRayNumberOnly) {
   for (int k = 0; k < 63; ++k) EXPECT_EQ(odd_start[k], whole[k + 1]);
   FillStandardNormals(rng, 64 + 17, 1, one);
   EXPECT_EQ(one[0], whole[17]);
+}
+
+// The definition, one ray at a time: ray r takes the cosine (r even) or the sine (r odd) of the
+// Box-Muller transform of draw r / 2, computed in scalar code.
+float NormalOfRay(const core::CounterRng& rng, uint64_t ray) {
+  const uint64_t bits = rng.Bits(ray >> 1);
+  const float u1 = (static_cast<float>(static_cast<int32_t>(bits >> 40)) + 1.0f) * 0x1.0p-24f;
+  const float u2 = static_cast<float>(static_cast<int32_t>((bits >> 16) & 0xFFFFFFu)) * 0x1.0p-24f;
+  volatile float log_u1 = LogPositive(u1);  // volatile: keep this one scalar
+  const float radius = std::sqrt(-2.0f * log_u1);
+  float s, c;
+  SinCosTurns(u2, &s, &c);
+  return radius * ((ray & 1) ? s : c);
+}
+
+TEST(RangeNoise, ColumnsEqualTheOneRayDefinitionBitForBit) {
+  const core::CounterRng rng(5, core::RandomPurpose::kLidarNoise, 1);
+  // Column sizes across the 32-pair passes, from even and odd first rays.
+  for (const int count : {1, 2, 63, 64, 65, 128, 129, 512}) {
+    for (const uint64_t first : {0ull, 1ull, 64ull * 1041ull, 77ull}) {
+      std::vector<float> out(static_cast<size_t>(count) + 1, -99.0f);
+      FillStandardNormals(rng, first, count, out.data());
+      for (int k = 0; k < count; ++k) {
+        const float want = NormalOfRay(rng, first + static_cast<uint64_t>(k));
+        ASSERT_EQ(std::memcmp(&out[static_cast<size_t>(k)], &want, sizeof want), 0)
+            << "count " << count << " first " << first << " k " << k << ": "
+            << out[static_cast<size_t>(k)] << " vs " << want;
+      }
+    }
+  }
 }
 
 }  // namespace
