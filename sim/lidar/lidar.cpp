@@ -50,6 +50,7 @@ struct Lidar::Frame {
 struct Lidar::Hits {
   uint64_t first_ray;              ///< the noise generators' index of the column's ring 0
   double azimuth_rad;              ///< lidar frame
+  float cos_az, sin_az;            ///< of azimuth_rad
   float t_s;                       ///< firing time since the revolution's start
   float normal[kMaxChannels + 1];  ///< standard normal range-noise draws by ring
 };
@@ -103,6 +104,10 @@ Lidar::Lidar(const LidarConfig& config, int threads)
   for (const double e : pattern_.elevations_rad) {
     cos_elevation_.push_back(static_cast<float>(std::cos(e)));
     sin_elevation_.push_back(static_cast<float>(std::sin(e)));
+  }
+  for (const double a : pattern_.azimuths_rad) {
+    cos_azimuth_.push_back(std::cos(a));
+    sin_azimuth_.push_back(std::sin(a));
   }
   column_counts_.resize(static_cast<size_t>(config_.columns));
   arena_ = std::make_unique<Arena>(threads);
@@ -187,12 +192,12 @@ LidarScanStats Lidar::Scan(const LidarScene& scene, const EgoSweep& sweep, int64
 Lidar::ColumnCount Lidar::TraceColumn(const LidarScene& scene, const Frame& frame, int column,
                                       LidarPoint* slot) const {
   const ColumnPose pose = ColumnPoseOf(frame, column);
-  const double azimuth = pattern_.azimuths_rad[static_cast<size_t>(column)];
+  const auto col = static_cast<size_t>(column);
+  const double azimuth = pattern_.azimuths_rad[col];
+  const double cos_az = cos_azimuth_[col], sin_az = sin_azimuth_[col];
   // World-frame azimuth of the column, rotated in double so every thread rounds alike.
-  const auto cos_w =
-      static_cast<float>(std::cos(azimuth) * pose.cos_yaw - std::sin(azimuth) * pose.sin_yaw);
-  const auto sin_w =
-      static_cast<float>(std::sin(azimuth) * pose.cos_yaw + std::cos(azimuth) * pose.sin_yaw);
+  const auto cos_w = static_cast<float>(cos_az * pose.cos_yaw - sin_az * pose.sin_yaw);
+  const auto sin_w = static_cast<float>(sin_az * pose.cos_yaw + cos_az * pose.sin_yaw);
   const auto tnear = static_cast<float>(config_.min_range_m);
   const auto tfar = static_cast<float>(config_.max_range_m);
   const auto stddev = static_cast<float>(config_.range_stddev_m);
@@ -203,7 +208,8 @@ Lidar::ColumnCount Lidar::TraceColumn(const LidarScene& scene, const Frame& fram
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[kPacket];
-  Hits hits{first_ray, azimuth, pose.t_s, {}};
+  Hits hits{first_ray, azimuth, static_cast<float>(cos_az), static_cast<float>(sin_az), pose.t_s,
+            {}};
   ColumnCount count;
   if (stddev > 0.0f)
     lidar_detail::FillStandardNormals(frame.range_rng, first_ray, channels_, hits.normal);
@@ -261,8 +267,7 @@ static float CosIncidence(const LidarScene& scene, const LidarScene::InstanceLab
 void Lidar::RecordHits(const LidarScene& scene, const Frame& frame, const Hits& hits, int ring0,
                        const RTCRayHit16& packet, const int* valid, LidarPoint* slot,
                        ColumnCount* count) const {
-  const auto cos_az = static_cast<float>(std::cos(hits.azimuth_rad));
-  const auto sin_az = static_cast<float>(std::sin(hits.azimuth_rad));
+  const float cos_az = hits.cos_az, sin_az = hits.sin_az;
   const auto stddev = static_cast<float>(config_.range_stddev_m);
   const auto attenuation = static_cast<float>(config_.attenuation_per_m);
   const IntensityDropoffConfig& dropoff = config_.intensity_dropoff;

@@ -113,6 +113,7 @@ class Lidar {
   int threads_ = 1;
   int channels_ = 0;
   std::vector<float> cos_elevation_, sin_elevation_;  ///< per ring
+  std::vector<double> cos_azimuth_, sin_azimuth_;     ///< per column, lidar frame
   std::vector<ColumnCount> column_counts_;
   std::unique_ptr<Arena> arena_;
 };

@@ -19,7 +19,6 @@ constexpr double kDropReflectivity = 0.02;
 // Fog echo range: Hahner et al.'s noise variant v4 adds 10 Beta(2, 20) m to the peak range
 // (mean 0.91 m); for b >> a that is Gamma(2) scaled by 10 / 22, which one log draws.
 constexpr double kFogRangeScaleM = 10.0 / 22.0;
-constexpr double kMaxNoiseScale = 10.0;
 constexpr double kDropTableEndM = 50.0;
 
 // Counters of one ray in the weather stream.
@@ -114,6 +113,8 @@ ReturnModel::ReturnModel(const WeatherConfig& weather, const MaterialsConfig& ma
       legacy_attenuation_per_m_(legacy_attenuation_per_m),
       alpha_per_m_(WeatherExtinctionPerM(weather)),
       p_min_(DetectionThreshold(materials)) {
+  for (size_t v = 0; v < intensity_levels_.size(); ++v)
+    intensity_levels_[v] = static_cast<float>(static_cast<double>(v) / 255.0);
   if (!weather.false_returns) return;
   if (weather.fog_visibility_m > 0.0 && weather.fog_overlap_range_m >= min_range_m &&
       weather.fog_overlap_range_m < max_range_m) {
@@ -200,45 +201,11 @@ ReturnModel::Echo ReturnModel::DropEcho(double limit_m, const core::CounterRng& 
   return {std::min(full, p_min_ * ratio * ratio), range};
 }
 
-float ReturnModel::Intensity(double power, double range_m) const {
-  // Range-compensated, as Velodyne's calibrated reflectivity: 0..100 for diffuse targets
-  // (percent), 101..255 for retro-reflectors; 8 bits, reported / 255.
-  // round(min(x, 255)) = min(255, round(x)); for 0 <= x <= 255 round half away from zero is
-  // the integer part plus one when the fraction is at least a half (both exact in double).
-  const double x = std::min(255.0, 100.0 * power * range_m * range_m);
-  double value = static_cast<double>(static_cast<int64_t>(x));
-  if (x - value >= 0.5) value += 1.0;
-  return static_cast<float>(value / 255.0);
-}
-
-RayReturn ReturnModel::Evaluate(bool hit, float range_m, float cos_incidence, float reflectivity,
-                                const core::CounterRng& rng, uint64_t ray) const {
-  const double r = range_m;
-  const double transmission =
-      !hit ? 0.0 : (alpha_per_m_ > 0.0 ? TwoWayTransmission(alpha_per_m_, r) : 1.0);
-  RayReturn out;
-  double surface_power = 0.0;
-  if (hit) {
-    const double rho = materials_.enabled ? reflectivity : materials_.reference_reflectivity;
-    surface_power = rho * cos_incidence * transmission / (r * r);
-    const bool detected = (!materials_.enabled && !weather_active()) || surface_power >= p_min_;
-    if (detected) {
-      out.kind = RayReturn::Kind::kSurface;
-      out.range_m = range_m;
-      out.intensity =
-          materials_.enabled
-              ? Intensity(surface_power, r)
-              : static_cast<float>(cos_incidence * std::exp(-legacy_attenuation_per_m_ * r) *
-                                   transmission);
-      out.noise_scale =
-          weather_active()
-              ? static_cast<float>(std::min(kMaxNoiseScale, 1.0 / std::sqrt(transmission)))
-              : 1.0f;
-    }
-  }
-  if (!false_returns_active()) return out;
+void ReturnModel::AddWeatherEcho(bool hit, float range_m, double surface_power,
+                                 const core::CounterRng& rng, uint64_t ray,
+                                 RayReturn& out) const {
   // The strongest echo wins (the HDL-64E's strongest-return mode, as in Hahner et al.).
-  const double limit = hit ? r : max_range_m_;
+  const double limit = hit ? static_cast<double>(range_m) : max_range_m_;
   const double strongest_surface = out.kind == RayReturn::Kind::kSurface ? surface_power : 0.0;
   // A fog echo no stronger than the surface's loses to it whatever the drops do, so FogEcho may
   // skip it: the same cloud as drawing it.
@@ -251,7 +218,6 @@ RayReturn ReturnModel::Evaluate(bool hit, float range_m, float cos_incidence, fl
     out.intensity = Intensity(weather.power, weather.range_m);
     out.noise_scale = 0.0f;  // the false return's range is already a draw
   }
-  return out;
 }
 
 }  // namespace jointsim::sim

@@ -15,6 +15,9 @@
 //    the ray.
 // Every draw comes from a counter-based generator keyed by (seed, tick, ray).
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -69,6 +72,7 @@ class ReturnModel {
 
   /// The ray's return. `hit` false: the ray met nothing (weather may still echo). The surface
   /// reflectivity is used only with materials on; `rng` is the (seed, tick) weather generator.
+  /// Inline: most rays of a clear revolution need only the surface's few operations.
   RayReturn Evaluate(bool hit, float range_m, float cos_incidence, float reflectivity,
                      const core::CounterRng& rng, uint64_t ray) const;
 
@@ -81,6 +85,7 @@ class ReturnModel {
   double ExpectedDrops(double range_m) const;
 
  private:
+  static constexpr double kMaxNoiseScale = 10.0;  ///< the range noise's growth at most
   struct Echo {
     double power = 0.0;  ///< normalised received power, 0: none
     double range_m = 0.0;
@@ -89,6 +94,10 @@ class ReturnModel {
   /// floor_power (it could not win).
   Echo FogEcho(double limit_m, double floor_power, const core::CounterRng& rng, uint64_t ray) const;
   Echo DropEcho(double limit_m, const core::CounterRng& rng, uint64_t ray) const;
+  /// The false returns' part of Evaluate: the strongest weather echo replaces `out` when it
+  /// beats the surface's power.
+  void AddWeatherEcho(bool hit, float range_m, double surface_power, const core::CounterRng& rng,
+                      uint64_t ray, RayReturn& out) const;
   float Intensity(double power, double range_m) const;
 
   WeatherConfig weather_;
@@ -101,6 +110,48 @@ class ReturnModel {
   double drop_step_m_ = 0.05;
   std::vector<double> drop_count_;     ///< cumulative expected drops at min_range + k * step
   double drop_probability_end_ = 0.0;  ///< 1 - exp(-drop_count_.back()): rays past the table
+  std::array<float, 256> intensity_levels_{};  ///< v / 255 for the 8-bit value v
 };
+
+inline float ReturnModel::Intensity(double power, double range_m) const {
+  // Range-compensated, as Velodyne's calibrated reflectivity: 0..100 for diffuse targets
+  // (percent), 101..255 for retro-reflectors; 8 bits, reported / 255.
+  // round(min(x, 255)) = min(255, round(x)); for 0 <= x <= 255 round half away from zero is
+  // the integer part plus one when the fraction is at least a half (both exact in double).
+  const double x = std::min(255.0, 100.0 * power * range_m * range_m);
+  auto value = static_cast<int64_t>(x);
+  if (x - static_cast<double>(value) >= 0.5) ++value;
+  return intensity_levels_[static_cast<size_t>(value)];
+}
+
+inline RayReturn ReturnModel::Evaluate(bool hit, float range_m, float cos_incidence,
+                                       float reflectivity, const core::CounterRng& rng,
+                                       uint64_t ray) const {
+  const double r = range_m;
+  const double transmission =
+      !hit ? 0.0 : (alpha_per_m_ > 0.0 ? TwoWayTransmission(alpha_per_m_, r) : 1.0);
+  RayReturn out;
+  double surface_power = 0.0;
+  if (hit) {
+    const double rho = materials_.enabled ? reflectivity : materials_.reference_reflectivity;
+    surface_power = rho * cos_incidence * transmission / (r * r);
+    const bool detected = (!materials_.enabled && !weather_active()) || surface_power >= p_min_;
+    if (detected) {
+      out.kind = RayReturn::Kind::kSurface;
+      out.range_m = range_m;
+      out.intensity =
+          materials_.enabled
+              ? Intensity(surface_power, r)
+              : static_cast<float>(cos_incidence * std::exp(-legacy_attenuation_per_m_ * r) *
+                                   transmission);
+      out.noise_scale =
+          weather_active()
+              ? static_cast<float>(std::min(kMaxNoiseScale, 1.0 / std::sqrt(transmission)))
+              : 1.0f;
+    }
+  }
+  if (false_returns_active()) AddWeatherEcho(hit, range_m, surface_power, rng, ray, out);
+  return out;
+}
 
 }  // namespace jointsim::sim
