@@ -119,9 +119,11 @@ inline float ReturnModel::Intensity(double power, double range_m) const {
   // round(min(x, 255)) = min(255, round(x)); for 0 <= x <= 255 round half away from zero is
   // the integer part plus one when the fraction is at least a half (both exact in double).
   const double x = std::min(255.0, 100.0 * power * range_m * range_m);
-  auto value = static_cast<int64_t>(x);
-  if (x - static_cast<double>(value) >= 0.5) ++value;
-  return intensity_levels_[static_cast<size_t>(value)];
+  const auto whole = static_cast<int64_t>(x);
+  // Without a branch: the fraction is a coin toss per ray, and a mispredicted branch costs more
+  // than the rest of this function.
+  const int64_t up = x - static_cast<double>(whole) >= 0.5 ? 1 : 0;
+  return intensity_levels_[static_cast<size_t>(whole + up)];
 }
 
 inline RayReturn ReturnModel::Evaluate(bool hit, float range_m, float cos_incidence,
