@@ -8,3 +8,13 @@ target_sources(jointsim_sim PRIVATE
   return_model.cpp
 )
 target_link_libraries(jointsim_sim PRIVATE embree TBB::tbb)
+# The weather model's loops (ReturnModel::EvaluateWeather) vectorise only when the compiler may
+# compute a lane's division, square root and float-to-int conversion whatever its flags say:
+# with the default -ftrapping-math those could raise a floating-point exception the program
+# might trap on, so GCC keeps them under branches. Nothing here enables such traps, and the
+# values are IEEE's either way. -Wno-psabi: its inline code passes eight-lane vectors by value
+# (float_math.h), which GCC notes the AVX calling convention passes differently; every call is
+# inlined within the file, so none crosses the two (GCC reports some without a location, where
+# a pragma cannot reach).
+set_source_files_properties(return_model.cpp TARGET_DIRECTORY jointsim_sim PROPERTIES COMPILE_OPTIONS
+                            "-fno-trapping-math;-Wno-psabi")

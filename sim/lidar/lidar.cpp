@@ -43,7 +43,7 @@ struct Lidar::Frame {
   float still_time;            ///< the ray time of every column without motion distortion
   float cos_mount, sin_mount;  ///< lidar frame -> ego frame
   core::CounterRng range_rng, dropout_rng, intensity_rng;
-  core::CounterRng weather_rng;  ///< the return model's draws, by (seed, tick) then ray
+  WeatherKey weather_key;  ///< the return model's draws, by (seed, tick) then ray
 };
 
 // What the hits of one column share.
@@ -109,6 +109,12 @@ Lidar::Lidar(const LidarConfig& config, int threads)
     cos_azimuth_.push_back(std::cos(a));
     sin_azimuth_.push_back(std::sin(a));
   }
+  if (return_model_.weather_active() &&
+      static_cast<int64_t>(channels_) * config_.columns > kMaxWeatherRays) {
+    throw std::invalid_argument("lidar: " + std::to_string(channels_) + " x " +
+                                std::to_string(config_.columns) + " rays with weather: at most " +
+                                std::to_string(kMaxWeatherRays));
+  }
   column_counts_.resize(static_cast<size_t>(config_.columns));
   arena_ = std::make_unique<Arena>(threads);
 }
@@ -147,7 +153,8 @@ LidarScanStats Lidar::Scan(const LidarScene& scene, const EgoSweep& sweep, int64
       TickRng(seed, tick, NoiseStream::kRange),
       TickRng(seed, tick, NoiseStream::kDropout),
       TickRng(seed, tick, NoiseStream::kIntensityDrop),
-      core::CounterRng(seed, core::RandomPurpose::kLidarWeather, static_cast<uint64_t>(tick))};
+      WeatherKeyOf(core::CounterRng(seed, core::RandomPurpose::kLidarWeather,
+                                    static_cast<uint64_t>(tick)))};
   const int columns = config_.columns;
   const auto slot_size = static_cast<size_t>(channels_);
   // Every column writes its returns into its own slot of `out`, then the slots are compacted in
@@ -267,67 +274,104 @@ static float CosIncidence(const LidarScene& scene, const LidarScene::InstanceLab
 void Lidar::RecordHits(const LidarScene& scene, const Frame& frame, const Hits& hits, int ring0,
                        const RTCRayHit16& packet, const int* valid, LidarPoint* slot,
                        ColumnCount* count) const {
-  const float cos_az = hits.cos_az, sin_az = hits.sin_az;
-  const auto stddev = static_cast<float>(config_.range_stddev_m);
+  if (return_model_.weather_active()) {
+    RecordWeatherHits(scene, frame, hits, ring0, packet, valid, slot, count);
+    return;
+  }
   const auto attenuation = static_cast<float>(config_.attenuation_per_m);
-  const IntensityDropoffConfig& dropoff = config_.intensity_dropoff;
-  const bool radiometric = config_.materials.enabled || return_model_.weather_active();
-  const bool echoes_without_hit = return_model_.false_returns_active();
+  const bool materials = config_.materials.enabled;
   for (int i = 0; i < kPacket; ++i) {
     const bool hit = packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-    if (valid[i] == 0 || (!hit && !echoes_without_hit)) continue;
-    count->hits += hit ? 1 : 0;
+    if (valid[i] == 0 || !hit) continue;
+    ++count->hits;
     const int ring = ring0 + i;
-    const uint64_t ray = hits.first_ray + static_cast<uint64_t>(ring);
     float t = packet.ray.tfar[i];
-    const LidarScene::InstanceLabel& label = scene.label(hit ? packet.hit.instID[0][i] : 0u);
-    SemanticClass semantic = SemanticClass::kNone;
-    float cos_incidence = 0.0f;
-    if (hit) {
-      semantic = label.actor_id < 0 ? scene.static_semantic(packet.hit.geomID[i]) : label.semantic;
-      cos_incidence = CosIncidence(scene, label, packet, i);
-    }
-    // CARLA's intensity (the return model's replaces it when radiometric).
-    float intensity = radiometric ? 0.0f : cos_incidence * std::exp(-attenuation * t);
-    float noise_scale = 1.0f;
-    int32_t actor_id = label.actor_id;
-    if (radiometric) {  // materials and weather: return_model.h
+    const LidarScene::InstanceLabel& label = scene.label(packet.hit.instID[0][i]);
+    const SemanticClass semantic =
+        label.actor_id < 0 ? scene.static_semantic(packet.hit.geomID[i]) : label.semantic;
+    const float cos_incidence = CosIncidence(scene, label, packet, i);
+    // CARLA's intensity, or the materials model's (return_model.h).
+    float intensity = cos_incidence * std::exp(-attenuation * t);
+    if (materials) {
       const float reflectivity =
-          hit ? scene.Reflectivity(label, packet.hit.geomID[i], packet.hit.primID[i]) : 0.0f;
-      const RayReturn r =
-          return_model_.Evaluate(hit, t, cos_incidence, reflectivity, frame.weather_rng, ray);
+          scene.Reflectivity(label, packet.hit.geomID[i], packet.hit.primID[i]);
+      const RayReturn r = return_model_.Evaluate(true, t, cos_incidence, reflectivity);
       if (r.kind == RayReturn::Kind::kLost) continue;
-      if (r.kind == RayReturn::Kind::kWeather) {
-        semantic = SemanticClass::kWeather;
-        actor_id = -1;
-      }
-      t = r.range_m;
       intensity = r.intensity;
-      noise_scale = r.noise_scale;
     }
-    // CARLA's general drop-off, then its intensity drop-off (keep with probability rising
-    // linearly from 1 - zero_intensity_drop at intensity 0 to 1 at the limit).
-    if (config_.dropout_rate > 0.0 && frame.dropout_rng.Uniform(ray) < config_.dropout_rate)
-      continue;
-    if (dropoff.enabled && intensity < dropoff.limit) {
-      const double keep = 1.0 - dropoff.zero_intensity_drop * (1.0 - intensity / dropoff.limit);
-      if (frame.intensity_rng.Uniform(ray) >= keep) continue;
-    }
-    count->weather += semantic == SemanticClass::kWeather ? 1 : 0;
-    // Gaussian noise along the ray; the point in the lidar frame of its firing time.
-    const float range = stddev > 0.0f ? t + noise_scale * stddev * hits.normal[ring] : t;
-    LidarPoint& p = slot[count->kept++];
-    WritePoint(frame, hits, ring, range, cos_az, sin_az, p);
-    p.intensity = intensity;
-    p.actor_id = actor_id;
-    p.semantic = semantic;
+    KeepReturn(frame, hits, ring, t, intensity, 1.0f, label.actor_id, semantic, slot, count);
   }
+}
+
+// RecordHits with weather on: the packet's rays go through the return model together
+// (ReturnModel::EvaluateWeather), then one record per kept return.
+void Lidar::RecordWeatherHits(const LidarScene& scene, const Frame& frame, const Hits& hits,
+                              int ring0, const RTCRayHit16& packet, const int* valid,
+                              LidarPoint* slot, ColumnCount* count) const {
+  const bool echoes_without_hit = return_model_.false_returns_active();
+  WeatherRays rays;
+  int32_t actor_id[kPacket];
+  SemanticClass semantic[kPacket];
+  for (int i = 0; i < kPacket; ++i) {
+    const bool hit = packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    const bool active = valid[i] != 0 && (hit || echoes_without_hit);
+    count->hits += valid[i] != 0 && hit ? 1 : 0;
+    rays.active[i] = active ? 1 : 0;
+    rays.hit[i] = active && hit ? 1 : 0;
+    rays.ray[i] = static_cast<uint32_t>(hits.first_ray) + static_cast<uint32_t>(ring0 + i);
+    rays.range_m[i] = packet.ray.tfar[i];
+    rays.cos_incidence[i] = 0.0f;
+    rays.reflectivity[i] = 0.0f;
+    actor_id[i] = -1;
+    semantic[i] = SemanticClass::kNone;
+    if (active && hit) {
+      const LidarScene::InstanceLabel& label = scene.label(packet.hit.instID[0][i]);
+      actor_id[i] = label.actor_id;
+      semantic[i] =
+          label.actor_id < 0 ? scene.static_semantic(packet.hit.geomID[i]) : label.semantic;
+      rays.cos_incidence[i] = CosIncidence(scene, label, packet, i);
+      rays.reflectivity[i] = scene.Reflectivity(label, packet.hit.geomID[i], packet.hit.primID[i]);
+    }
+  }
+  return_model_.EvaluateWeather(frame.weather_key, rays);
+  for (int i = 0; i < kPacket; ++i) {
+    const auto kind = static_cast<RayReturn::Kind>(rays.kind[i]);
+    if (kind == RayReturn::Kind::kLost) continue;
+    const bool weather = kind == RayReturn::Kind::kWeather;
+    KeepReturn(frame, hits, ring0 + i, rays.out_range_m[i], rays.intensity[i],
+               rays.noise_scale[i], weather ? -1 : actor_id[i],
+               weather ? SemanticClass::kWeather : semantic[i], slot, count);
+  }
+}
+
+// A return that reached the sensor: CARLA's general drop-off, then its intensity drop-off (keep
+// with probability rising linearly from 1 - zero_intensity_drop at intensity 0 to 1 at the
+// limit); a kept one gets Gaussian noise along the ray and its record.
+void Lidar::KeepReturn(const Frame& frame, const Hits& hits, int ring, float t, float intensity,
+                       float noise_scale, int32_t actor_id, SemanticClass semantic,
+                       LidarPoint* slot, ColumnCount* count) const {
+  const uint64_t ray = hits.first_ray + static_cast<uint64_t>(ring);
+  if (config_.dropout_rate > 0.0 && frame.dropout_rng.Uniform(ray) < config_.dropout_rate) return;
+  const IntensityDropoffConfig& dropoff = config_.intensity_dropoff;
+  if (dropoff.enabled && intensity < dropoff.limit) {
+    const double keep = 1.0 - dropoff.zero_intensity_drop * (1.0 - intensity / dropoff.limit);
+    if (frame.intensity_rng.Uniform(ray) >= keep) return;
+  }
+  count->weather += semantic == SemanticClass::kWeather ? 1 : 0;
+  const auto stddev = static_cast<float>(config_.range_stddev_m);
+  const float range = stddev > 0.0f ? t + noise_scale * stddev * hits.normal[ring] : t;
+  LidarPoint& p = slot[count->kept++];
+  WritePoint(frame, hits, ring, range, p);
+  p.intensity = intensity;
+  p.actor_id = actor_id;
+  p.semantic = semantic;
 }
 
 // A return's record (its intensity and labels are the caller's): the point in the lidar frame of
 // its firing time and in the ego frame.
-void Lidar::WritePoint(const Frame& frame, const Hits& hits, int ring, float range, float cos_az,
-                       float sin_az, LidarPoint& p) const {
+void Lidar::WritePoint(const Frame& frame, const Hits& hits, int ring, float range,
+                       LidarPoint& p) const {
+  const float cos_az = hits.cos_az, sin_az = hits.sin_az;
   const float ce = cos_elevation_[static_cast<size_t>(ring)];
   p.x = range * ce * cos_az;
   p.y = range * ce * sin_az;

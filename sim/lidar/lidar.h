@@ -104,8 +104,14 @@ class Lidar {
   void RecordHits(const LidarScene& scene, const Frame& frame, const Hits& hits, int ring0,
                   const RTCRayHit16& packet, const int* valid, LidarPoint* slot,
                   ColumnCount* count) const;
-  void WritePoint(const Frame& frame, const Hits& hits, int ring, float range, float cos_az,
-                  float sin_az, LidarPoint& p) const;
+  void RecordWeatherHits(const LidarScene& scene, const Frame& frame, const Hits& hits, int ring0,
+                         const RTCRayHit16& packet, const int* valid, LidarPoint* slot,
+                         ColumnCount* count) const;
+  void KeepReturn(const Frame& frame, const Hits& hits, int ring, float t, float intensity,
+                  float noise_scale, int32_t actor_id, SemanticClass semantic, LidarPoint* slot,
+                  ColumnCount* count) const;
+  void WritePoint(const Frame& frame, const Hits& hits, int ring, float range,
+                  LidarPoint& p) const;
 
   LidarConfig config_;
   BeamPattern pattern_;

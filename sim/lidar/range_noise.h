@@ -1,68 +1,16 @@
 #pragma once
 // Private to sim/lidar: standard normal range noise for a column's rays, a pure function of
 // (generator, ray number). Box-Muller in single precision on one 64-bit draw per pair of rays,
-// with its own branch-free log and sincos so that the loop over a column vectorises: the
+// with float_math.h's branch-free log and sincos so that the loop over a column vectorises: the
 // libm calls cost as much as the ray casting they decorate.
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 
 #include "core/random.h"
+#include "sim/lidar/float_math.h"
 
 namespace jointsim::sim::lidar_detail {
-
-/// ln(x) for normal positive x: x = m 2^e, m in [sqrt(1/2), sqrt(2)), ln m = 2 atanh(s) with
-/// s = (m - 1) / (m + 1), |s| < 0.172, by its series to s^9 (relative error < 1e-7).
-inline float LogPositive(float x) {
-  uint32_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  const uint32_t mantissa = bits & 0x007FFFFFu;
-  // 1 when 1.mantissa > sqrt(2) (mantissa > 0x3504F3), computed without a branch: the choice
-  // is a coin toss per draw, and a mispredicted branch costs more than this whole function.
-  const uint32_t high = (mantissa + 0x004AFB0Cu) >> 23;
-  const int exponent = static_cast<int>(bits >> 23) - 127 + static_cast<int>(high);
-  const uint32_t m_bits = mantissa | ((127u - high) << 23);  // m in [sqrt(1/2), sqrt(2))
-  float m;
-  std::memcpy(&m, &m_bits, sizeof m);
-  const float s = (m - 1.0f) / (m + 1.0f);
-  const float s2 = s * s;
-  const float series =
-      s *
-      (2.0f + s2 * (2.0f / 3.0f + s2 * (2.0f / 5.0f + s2 * (2.0f / 7.0f + s2 * (2.0f / 9.0f)))));
-  return static_cast<float>(exponent) * 0.693147181f + series;
-}
-
-/// sin and cos of 2 pi t for t in [0, 1): quadrant, then Taylor series on [0, pi/2) to x^11
-/// and x^12 (absolute error < 1e-7).
-inline void SinCosTurns(float t, float* sin_out, float* cos_out) {
-  const float q = 4.0f * t;
-  const int quadrant = static_cast<int>(q);  // 0..3
-  const float x = (q - static_cast<float>(quadrant)) * 1.57079633f;
-  const float x2 = x * x;
-  const float s =
-      x * (1.0f + x2 * (-1.0f / 6 +
-                        x2 * (1.0f / 120 + x2 * (-1.0f / 5040 +
-                                                 x2 * (1.0f / 362880 + x2 * (-1.0f / 39916800))))));
-  const float c =
-      1.0f +
-      x2 * (-0.5f + x2 * (1.0f / 24 + x2 * (-1.0f / 720 +
-                                            x2 * (1.0f / 40320 + x2 * (-1.0f / 3628800 +
-                                                                       x2 * (1.0f / 479001600))))));
-  // Rotate (cos x, sin x) by quadrant * 90 degrees: swap on odd quadrants, then sign flips
-  // (sin < 0 in quadrants 2, 3; cos < 0 in 1, 2), all as bit operations.
-  const uint32_t odd = static_cast<uint32_t>(quadrant) & 1u;
-  uint32_t s_bits, c_bits;
-  std::memcpy(&s_bits, &s, sizeof s_bits);
-  std::memcpy(&c_bits, &c, sizeof c_bits);
-  const uint32_t swap = (s_bits ^ c_bits) & (0u - odd);
-  uint32_t sin_bits = s_bits ^ swap, cos_bits = c_bits ^ swap;
-  sin_bits ^= (static_cast<uint32_t>(quadrant) >> 1) << 31;
-  cos_bits ^= ((static_cast<uint32_t>(quadrant) ^ (static_cast<uint32_t>(quadrant) >> 1)) & 1u)
-              << 31;
-  std::memcpy(sin_out, &sin_bits, sizeof sin_bits);
-  std::memcpy(cos_out, &cos_bits, sizeof cos_bits);
-}
 
 /// Box-Muller from one 64-bit draw: its top 24 bits give u1 in (0, 1], bits 16..39 u2 in [0, 1);
 /// the pair's cosine and sine normal, scaled.

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+
+#include "sim/lidar/float_math.h"
 
 namespace jointsim::sim {
 namespace {
@@ -21,15 +24,35 @@ constexpr double kDropReflectivity = 0.02;
 constexpr double kFogRangeScaleM = 10.0 / 22.0;
 constexpr double kDropTableEndM = 50.0;
 
-// Counters of one ray in the weather stream.
-enum DrawSlot : uint64_t { kFogDetect = 0, kFogPower, kFogRangeA, kFogRangeB, kDrop, kDropSize };
-constexpr uint64_t kSlots = 8;
+// Counters of one ray in the weather stream: ray x 8 + slot.
+constexpr uint32_t kFogDetect = 0, kFogPower = 1, kFogRangeA = 2, kFogRangeB = 3, kDrop = 4,
+                   kDropSize = 5;
+constexpr uint32_t kSlots = 8;
 
-double Draw(const core::CounterRng& rng, uint64_t ray, DrawSlot slot) {
-  return rng.Uniform(ray * kSlots + slot);
+// A 32-bit counter hash: Wellons' "lowbias32" mixer (hash-prospector; bias 0.17 against an ideal
+// 32-bit permutation), applied twice with a half of the key before each. Integer multiplies of
+// 32 bits, so a loop of them vectorises (SSE2 and AVX2 alike).
+template <class U>
+inline U Mix32(U x) {
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
 }
-double OpenDraw(const core::CounterRng& rng, uint64_t ray, DrawSlot slot) {
-  return 1.0 - Draw(rng, ray, slot);  // (0, 1]: safe under a log
+template <class U>
+inline U Hash32(const WeatherKey& key, U counter) {
+  return Mix32(Mix32(counter ^ key.k0) ^ key.k1);
+}
+// The top 24 bits as a uniform in [0, 1), and in (0, 1] (safe under a log).
+template <class U>
+inline auto Uniform24(U h) {
+  return lidar_detail::ToFloat(lidar_detail::ToSigned(h >> 8)) * 0x1.0p-24f;
+}
+template <class U>
+inline auto OpenUniform24(U h) {
+  return lidar_detail::ToFloat(lidar_detail::ToSigned(h >> 8) + 1) * 0x1.0p-24f;
 }
 
 // Principal branch of Lambert's W for x >= 0 (w e^w = x), Halley's iteration.
@@ -115,11 +138,22 @@ ReturnModel::ReturnModel(const WeatherConfig& weather, const MaterialsConfig& ma
       p_min_(DetectionThreshold(materials)) {
   for (size_t v = 0; v < intensity_levels_.size(); ++v)
     intensity_levels_[v] = static_cast<float>(static_cast<double>(v) / 255.0);
+  lanes_.minus_two_alpha_per_m = static_cast<float>(-2.0 * alpha_per_m_);
+  lanes_.p_min = static_cast<float>(p_min_);
+  lanes_.reference_reflectivity = static_cast<float>(materials.reference_reflectivity);
+  lanes_.max_range_m = static_cast<float>(max_range_m);
+  lanes_.materials = materials.enabled;
+  lanes_.fog_overlap_range_m = static_cast<float>(weather.fog_overlap_range_m);
+  lanes_.beam_exit_m = static_cast<float>(weather.beam_exit_diameter_m);
+  lanes_.beam_divergence_rad = static_cast<float>(weather.beam_divergence_rad);
+  lanes_.drop_d_min_per_m2 = static_cast<float>(1000.0 * std::sqrt(p_min_ / kDropReflectivity));
   if (!weather.false_returns) return;
   if (weather.fog_visibility_m > 0.0 && weather.fog_overlap_range_m >= min_range_m &&
       weather.fog_overlap_range_m < max_range_m) {
     fog_mean_power_ = FogEchoMeanPower(weather);
     fog_probability_ = FogFalseReturnProbability(weather, p_min_);
+    lanes_.fog_mean_power = static_cast<float>(fog_mean_power_);
+    lanes_.fog_probability = static_cast<float>(fog_probability_);
   }
   if (weather.rain_mm_per_h <= 0.0) return;
   // Detectable drops per metre of beam: a drop of diameter D at range R intercepts (D / w)^2 of
@@ -139,7 +173,22 @@ ReturnModel::ReturnModel(const WeatherConfig& weather, const MaterialsConfig& ma
     drop_count_.push_back(drop_count_.back() +
                           0.5 * drop_step_m_ * (per_m(r) + per_m(r + drop_step_m_)));
   }
-  drop_probability_end_ = 1.0 - std::exp(-drop_count_.back());
+  // DropRange's table: the range where the expected count reaches each of its steps, by the
+  // forward table's linear interpolation.
+  const double total = drop_count_.back();
+  drop_range_by_count_.resize(kDropInverseSteps + 1);
+  size_t k = 1;
+  for (int j = 0; j <= kDropInverseSteps; ++j) {
+    const double target = total * j / kDropInverseSteps;
+    while (k + 1 < drop_count_.size() && drop_count_[k] < target) ++k;
+    const double f = std::clamp(
+        (target - drop_count_[k - 1]) / std::max(1e-300, drop_count_[k] - drop_count_[k - 1]), 0.0,
+        1.0);
+    drop_range_by_count_[static_cast<size_t>(j)] =
+        static_cast<float>(min_range_m + (static_cast<double>(k - 1) + f) * drop_step_m_);
+  }
+  lanes_.drop_count_max = static_cast<float>(total);
+  lanes_.drop_slope_per_mm = static_cast<float>(drop_slope_per_mm_);
 }
 
 double ReturnModel::ExpectedDrops(double range_m) const {
@@ -151,73 +200,162 @@ double ReturnModel::ExpectedDrops(double range_m) const {
   return drop_count_[i] + f * (drop_count_[i + 1] - drop_count_[i]);
 }
 
-ReturnModel::Echo ReturnModel::FogEcho(double limit_m, double floor_power,
-                                       const core::CounterRng& rng, uint64_t ray) const {
-  if (fog_probability_ <= 0.0 || Draw(rng, ray, kFogDetect) >= fog_probability_) return {};
-  // Exponential (speckle) power conditioned on exceeding P_min: P_min + Exp(mean). An echo no
-  // stronger than the surface's never shows, so its range is not drawn.
-  const double power = p_min_ - fog_mean_power_ * std::log(OpenDraw(rng, ray, kFogPower));
-  if (power <= floor_power) return {};
-  const double range =
-      weather_.fog_overlap_range_m -
-      kFogRangeScaleM * std::log(OpenDraw(rng, ray, kFogRangeA) * OpenDraw(rng, ray, kFogRangeB));
-  if (range >= limit_m) return {};  // the fog in front of the target only
-  return {power, range};
+float ReturnModel::DropRange(float expected) const {
+  const float x = expected / lanes_.drop_count_max * static_cast<float>(kDropInverseSteps);
+  const int j = std::min(static_cast<int>(x), kDropInverseSteps - 1);
+  const float f = x - static_cast<float>(j);
+  const float a = drop_range_by_count_[static_cast<size_t>(j)];
+  return a + f * (drop_range_by_count_[static_cast<size_t>(j) + 1] - a);
 }
 
-ReturnModel::Echo ReturnModel::DropEcho(double limit_m, const core::CounterRng& rng,
-                                        uint64_t ray) const {
-  if (drop_count_.empty()) return {};
-  // The first drop along the ray: P(before R) = 1 - exp(-N(R)); one draw gives both whether
-  // there is one before the limit and where. Most rays have none, which needs no exponential:
-  // 1 - exp(-N) <= N (computed within an ulp of 1), and N(R) is at most the table's last entry.
-  const double u = Draw(rng, ray, kDrop);
-  if (u >= drop_count_.back() + 1e-15) return {};
-  const double expected = ExpectedDrops(limit_m);
-  if (expected <= 0.0 || u >= expected + 1e-15) return {};
-  const double probability =
-      expected == drop_count_.back() ? drop_probability_end_ : 1.0 - std::exp(-expected);
-  if (u >= probability) return {};
-  const double target = -std::log1p(-u);
-  // The first entry >= target (std::lower_bound's), searched from the sensor outwards in
-  // doubling steps: detectable drops are near, so the answer is a few entries in.
-  size_t hi = 1;
-  while (hi < drop_count_.size() && drop_count_[hi] < target) hi *= 2;
-  const auto it = std::lower_bound(
-      drop_count_.begin() + static_cast<std::ptrdiff_t>(hi / 2),
-      drop_count_.begin() + static_cast<std::ptrdiff_t>(std::min(hi, drop_count_.size() - 1) + 1),
-      target);
-  const auto k = static_cast<size_t>(std::max<std::ptrdiff_t>(1, it - drop_count_.begin()));
-  const double f =
-      (target - drop_count_[k - 1]) / std::max(1e-300, drop_count_[k] - drop_count_[k - 1]);
-  const double range = min_range_m_ + (static_cast<double>(k - 1) + f) * drop_step_m_;
-  // Its size beyond D_min is exponential with the Marshall-Palmer slope (memoryless).
-  const double w = weather_.beam_exit_diameter_m + weather_.beam_divergence_rad * range;
-  const double d_min_mm = 1000.0 * w * range * std::sqrt(p_min_ / kDropReflectivity);
-  const double d_mm = d_min_mm - std::log(OpenDraw(rng, ray, kDropSize)) / drop_slope_per_mm_;
-  // P = P_min (D / D_min)^2, at most a drop that fills the beam: rho_w / R^2.
-  const double ratio = d_mm / d_min_mm;
-  const double full = kDropReflectivity / (range * range);
-  return {std::min(full, p_min_ * ratio * ratio), range};
+WeatherKey WeatherKeyOf(const core::CounterRng& rng) {
+  const uint64_t bits = rng.Bits(0);
+  return {static_cast<uint32_t>(bits), static_cast<uint32_t>(bits >> 32)};
 }
 
-void ReturnModel::AddWeatherEcho(bool hit, float range_m, double surface_power,
-                                 const core::CounterRng& rng, uint64_t ray,
-                                 RayReturn& out) const {
-  // The strongest echo wins (the HDL-64E's strongest-return mode, as in Hahner et al.).
-  const double limit = hit ? static_cast<double>(range_m) : max_range_m_;
-  const double strongest_surface = out.kind == RayReturn::Kind::kSurface ? surface_power : 0.0;
-  // A fog echo no stronger than the surface's loses to it whatever the drops do, so FogEcho may
-  // skip it: the same cloud as drawing it.
-  const Echo fog = FogEcho(limit, strongest_surface, rng, ray);
-  const Echo drop = DropEcho(limit, rng, ray);
-  const Echo& weather = fog.power >= drop.power ? fog : drop;
-  if (weather.power > 0.0 && weather.power > strongest_surface) {
-    out.kind = RayReturn::Kind::kWeather;
-    out.range_m = static_cast<float>(weather.range_m);
-    out.intensity = Intensity(weather.power, weather.range_m);
-    out.noise_scale = 0.0f;  // the false return's range is already a draw
+// The weather model over one packet, in three loops: every lane's surface echo, fog echo and
+// drop draw (straight-line code the compiler vectorises); the drops of the few lanes whose draw
+// says one is detectable somewhere along the ray (scalar: a table look-up); the strongest echo
+// of every lane (vectorised). Inlined into both instruction sets' builds.
+namespace {
+[[gnu::always_inline]] inline void EvaluateWeatherLanes(const ReturnModel& model,
+                                                        const WeatherKey& key, WeatherRays& rays) {
+  const ReturnModel::WeatherLanes m = model.weather_lanes();  // a copy: no aliasing with rays
+  using lidar_detail::ExpNonPositive;
+  using lidar_detail::LogPositive;
+  constexpr int n = WeatherRays::kLanes;
+  alignas(64) float surface_power[n], echo_power[n], echo_range[n], drop_expected[n], limit[n];
+  alignas(64) int32_t surface[n];
+  // Eight lanes at a time in GCC's vector types: selects on lane masks, no branch.
+  using lidar_detail::Floats8;
+  using lidar_detail::Ints8;
+  using lidar_detail::Uints8;
+  alignas(64) float transmission[n];
+  for (int i0 = 0; i0 < n; i0 += 8) {
+    const auto load = [i0](const auto* array, auto lanes) {
+      std::memcpy(&lanes, array + i0, sizeof lanes);
+      return lanes;
+    };
+    const auto store = [i0](auto* array, auto lanes) {
+      std::memcpy(array + i0, &lanes, sizeof lanes);
+    };
+    const Floats8 zero{};
+    const Uints8 base = load(rays.ray, Uints8{}) * kSlots;
+    const Ints8 active_flag = load(rays.active, Ints8{});
+    const Ints8 active = active_flag != 0;
+    const Ints8 hit = (active_flag & load(rays.hit, Ints8{})) != 0;
+    const Floats8 r = hit ? load(rays.range_m, Floats8{}) : zero + 1.0f;
+    const Floats8 lane_limit = hit ? r : zero + m.max_range_m;
+    store(limit, lane_limit);
+    // The surface: P = rho cos(theta) exp(-2 alpha r) / r^2, detected from P_min on.
+    const Floats8 through = hit ? ExpNonPositive(m.minus_two_alpha_per_m * r) : zero;
+    store(transmission, through);
+    const Floats8 rho =
+        m.materials ? load(rays.reflectivity, Floats8{}) : zero + m.reference_reflectivity;
+    const Floats8 power = rho * load(rays.cos_incidence, Floats8{}) * through / (r * r);
+    const Ints8 detected = hit & (power >= m.p_min);
+    store(surface, detected & 1);
+    store(surface_power, detected ? power : zero);
+    // The fog: an echo with probability exp(-P_min / P_fog), of power P_min + Exp(P_fog)
+    // (speckle), at R_o + Gamma(2) x 10 / 22 m, shown only in front of the surface.
+    const Ints8 fog = Uniform24(Hash32(key, base + kFogDetect)) < m.fog_probability;
+    const Floats8 fog_power =
+        m.p_min - m.fog_mean_power * LogPositive(OpenUniform24(Hash32(key, base + kFogPower)));
+    const Floats8 fog_range =
+        m.fog_overlap_range_m -
+        static_cast<float>(kFogRangeScaleM) *
+            LogPositive(OpenUniform24(Hash32(key, base + kFogRangeA)) *
+                        OpenUniform24(Hash32(key, base + kFogRangeB)));
+    store(echo_power, (active & fog & (fog_range < lane_limit)) ? fog_power : zero);
+    store(echo_range, fog_range);
+    // The drops: the first detectable one lies where the expected count N(R) reaches -ln(v);
+    // there is one along the ray when that is below N at the ray's end.
+    store(drop_expected, -LogPositive(OpenUniform24(Hash32(key, base + kDrop))));
   }
+  // Range noise sigma_0 / sqrt(T), at most 10 sigma_0 (a plain loop: it vectorises).
+  for (int i = 0; i < n; ++i) {
+    const float scale = 1.0f / __builtin_sqrtf(transmission[i] > 0.0f ? transmission[i] : 1e-30f);
+    rays.noise_scale[i] = scale < 10.0f ? scale : 10.0f;
+  }
+  if (m.drop_count_max > 0.0f) {
+    int candidates[n];
+    int count = 0;
+    for (int i = 0; i < n; ++i) {
+      candidates[count] = i;
+      count += rays.active[i] != 0 && drop_expected[i] < m.drop_count_max ? 1 : 0;
+    }
+    for (int c = 0; c < count; ++c) {
+      const int i = candidates[c];
+      const float range = model.DropRange(drop_expected[i]);
+      if (range >= limit[i]) continue;  // behind the surface
+      // Its size beyond D_min(R) = w R 1000 sqrt(P_min / rho_w) is exponential with the
+      // Marshall-Palmer slope (memoryless); P = P_min (D / D_min)^2, at most rho_w / R^2 (a
+      // drop that fills the beam).
+      const float d_min_mm = (m.beam_exit_m + m.beam_divergence_rad * range) * range *
+                             m.drop_d_min_per_m2;
+      const float d_mm =
+          d_min_mm -
+          LogPositive(OpenUniform24(Hash32(key, rays.ray[i] * kSlots + kDropSize))) /
+              m.drop_slope_per_mm;
+      const float ratio = d_mm / d_min_mm;
+      const float full = static_cast<float>(kDropReflectivity) / (range * range);
+      const float power = std::min(full, m.p_min * ratio * ratio);
+      if (power > echo_power[i]) {  // the stronger of the fog's and the drop's
+        echo_power[i] = power;
+        echo_range[i] = range;
+      }
+    }
+  }
+  // The strongest echo shows (the HDL-64E's strongest-return mode, as in Hahner et al.).
+  for (int i0 = 0; i0 < n; i0 += 8) {
+    const auto load = [i0](const auto* array, auto lanes) {
+      std::memcpy(&lanes, array + i0, sizeof lanes);
+      return lanes;
+    };
+    const auto store = [i0](auto* array, auto lanes) {
+      std::memcpy(array + i0, &lanes, sizeof lanes);
+    };
+    const Floats8 echo = load(echo_power, Floats8{}), mine = load(surface_power, Floats8{});
+    const Ints8 weather = echo > mine;
+    const Floats8 power = weather ? echo : mine;
+    const Floats8 range = weather ? load(echo_range, Floats8{}) : load(rays.range_m, Floats8{});
+    store(rays.kind, weather ? Ints8{} + static_cast<int32_t>(RayReturn::Kind::kWeather)
+                             : load(surface, Ints8{}) *
+                                   static_cast<int32_t>(RayReturn::Kind::kSurface));
+    store(rays.out_range_m, range);
+    // Velodyne's calibrated reflectivity: 100 P r^2 in 8 bits, reported / 255 (a float
+    // division gives every level's float as the clear-air model's double one does).
+    const Floats8 x = 100.0f * power * range * range;
+    const Floats8 level = lidar_detail::ToFloat(
+        lidar_detail::Truncate((x < 255.0f ? x : Floats8{} + 255.0f) + 0.5f));
+    store(rays.intensity, level / 255.0f);
+    // A drawn range has no noise.
+    store(rays.noise_scale, weather ? Floats8{} : load(rays.noise_scale, Floats8{}));
+  }
+}
+
+[[gnu::target("avx2")]] void EvaluateWeatherAvx2Build(const ReturnModel& model,
+                                                     const WeatherKey& key, WeatherRays& rays) {
+  EvaluateWeatherLanes(model, key, rays);
+}
+bool HasAvx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+}  // namespace
+
+void ReturnModel::EvaluateWeatherPortable(const WeatherKey& key, WeatherRays& rays) const {
+  EvaluateWeatherLanes(*this, key, rays);
+}
+
+bool ReturnModel::EvaluateWeatherAvx2(const WeatherKey& key, WeatherRays& rays) const {
+  if (!HasAvx2()) return false;
+  EvaluateWeatherAvx2Build(*this, key, rays);
+  return true;
+}
+
+void ReturnModel::EvaluateWeather(const WeatherKey& key, WeatherRays& rays) const {
+  if (!EvaluateWeatherAvx2(key, rays)) EvaluateWeatherPortable(key, rays);
 }
 
 }  // namespace jointsim::sim

@@ -13,7 +13,9 @@
 //  - rain drops (Marshall-Palmer sizes, Fresnel-reflecting spheres as in LISA, Kilic et al.
 //    2021): the drops large enough to be detected inside the beam form a Poisson process along
 //    the ray.
-// Every draw comes from a counter-based generator keyed by (seed, tick, ray).
+// Every draw comes from a counter-based generator keyed by (seed, tick, ray). With weather on,
+// a packet's rays are evaluated together in single precision (EvaluateWeather), so that the
+// model's loops vectorise: its draws are 32-bit counter hashes, its log and exp float_math.h's.
 
 #include <algorithm>
 #include <array>
@@ -64,17 +66,54 @@ struct RayReturn {
   float noise_scale = 1.0f;  ///< multiplies the range noise (grows with the attenuation)
 };
 
+/// The rays of one packet for the weather model, as arrays so that its loops vectorise. The
+/// caller fills every lane's inputs (an unused lane with active = 0).
+struct WeatherRays {
+  static constexpr int kLanes = 16;
+  // Inputs.
+  int32_t active[kLanes];      ///< 0: no ray, or one that can return nothing; its kind is kLost
+  int32_t hit[kLanes];         ///< 1: the ray met a surface at range_m
+  uint32_t ray[kLanes];        ///< the ray's number in the revolution: the draws' counter
+  float range_m[kLanes];       ///< the surface's range (hits only)
+  float cos_incidence[kLanes];
+  float reflectivity[kLanes];  ///< the surface's (used with materials on)
+  // Outputs.
+  int32_t kind[kLanes];  ///< RayReturn::Kind
+  float out_range_m[kLanes];
+  float intensity[kLanes];
+  float noise_scale[kLanes];
+};
+
+/// The weather draws' key for one revolution, from its (seed, tick) generator.
+struct WeatherKey {
+  uint32_t k0 = 0, k1 = 0;
+};
+WeatherKey WeatherKeyOf(const core::CounterRng& rng);
+/// The most rays a revolution may have with weather on: the draws' 32-bit counter is ray x 8 +
+/// slot.
+constexpr int64_t kMaxWeatherRays = int64_t{1} << 29;
+
 /// The model for one lidar config; built once, shared read-only by every column's thread.
 class ReturnModel {
  public:
   ReturnModel(const WeatherConfig& weather, const MaterialsConfig& materials, double min_range_m,
               double max_range_m, double legacy_attenuation_per_m);
 
-  /// The ray's return. `hit` false: the ray met nothing (weather may still echo). The surface
-  /// reflectivity is used only with materials on; `rng` is the (seed, tick) weather generator.
-  /// Inline: most rays of a clear revolution need only the surface's few operations.
-  RayReturn Evaluate(bool hit, float range_m, float cos_incidence, float reflectivity,
-                     const core::CounterRng& rng, uint64_t ray) const;
+  /// The ray's return in clear air (weather_active() false), in double precision: the surface's
+  /// echo, or none (`hit` false, or below the detection threshold with materials on). The
+  /// surface reflectivity is used only with materials on. Inline: a clear revolution's rays
+  /// need only these few operations.
+  RayReturn Evaluate(bool hit, float range_m, float cos_incidence, float reflectivity) const;
+
+  /// Every lane's return with weather on: the surface's echo after the extinction, the fog's
+  /// backscatter and the first detectable rain drop, the strongest shown (README, "Sensor
+  /// realism"). Runs the AVX2 build of the code where the CPU has it, else the SSE2 one; both
+  /// give the same bits (IEEE operations, no fused multiply-adds, integer hashes).
+  void EvaluateWeather(const WeatherKey& key, WeatherRays& rays) const;
+  /// The SSE2 build, and the AVX2 one (false, doing nothing, without AVX2): for the test that
+  /// they agree.
+  void EvaluateWeatherPortable(const WeatherKey& key, WeatherRays& rays) const;
+  bool EvaluateWeatherAvx2(const WeatherKey& key, WeatherRays& rays) const;
 
   bool weather_active() const { return alpha_per_m_ > 0.0; }
   bool false_returns_active() const { return fog_probability_ > 0.0 || !drop_count_.empty(); }
@@ -83,21 +122,22 @@ class ReturnModel {
   double fog_probability() const { return fog_probability_; }
   /// Expected number of detectable drops in the beam between min_range and range_m.
   double ExpectedDrops(double range_m) const;
+  /// The range of the first drop for `expected` drops in front of it, expected in
+  /// [0, WeatherLanes::drop_count_max): the inverse of ExpectedDrops, from a table in equal
+  /// steps of the count (linear between them).
+  float DropRange(float expected) const;
+
+  /// The parameters of EvaluateWeather's loops, in single precision.
+  struct WeatherLanes {
+    float minus_two_alpha_per_m, p_min, reference_reflectivity, max_range_m;
+    bool materials;
+    float fog_probability, fog_mean_power, fog_overlap_range_m;
+    float drop_count_max;  ///< expected detectable drops along a whole ray; 0: no rain echoes
+    float drop_slope_per_mm, beam_exit_m, beam_divergence_rad, drop_d_min_per_m2;
+  };
+  const WeatherLanes& weather_lanes() const { return lanes_; }
 
  private:
-  static constexpr double kMaxNoiseScale = 10.0;  ///< the range noise's growth at most
-  struct Echo {
-    double power = 0.0;  ///< normalised received power, 0: none
-    double range_m = 0.0;
-  };
-  /// The fog's echo in front of limit_m, or none; also none when its power is at most
-  /// floor_power (it could not win).
-  Echo FogEcho(double limit_m, double floor_power, const core::CounterRng& rng, uint64_t ray) const;
-  Echo DropEcho(double limit_m, const core::CounterRng& rng, uint64_t ray) const;
-  /// The false returns' part of Evaluate: the strongest weather echo replaces `out` when it
-  /// beats the surface's power.
-  void AddWeatherEcho(bool hit, float range_m, double surface_power, const core::CounterRng& rng,
-                      uint64_t ray, RayReturn& out) const;
   float Intensity(double power, double range_m) const;
 
   WeatherConfig weather_;
@@ -108,8 +148,10 @@ class ReturnModel {
   double fog_mean_power_ = 0.0, fog_probability_ = 0.0;
   double drop_slope_per_mm_ = 0.0;
   double drop_step_m_ = 0.05;
-  std::vector<double> drop_count_;     ///< cumulative expected drops at min_range + k * step
-  double drop_probability_end_ = 0.0;  ///< 1 - exp(-drop_count_.back()): rays past the table
+  std::vector<double> drop_count_;  ///< cumulative expected drops at min_range + k * step
+  std::vector<float> drop_range_by_count_;  ///< DropRange's table: kDropInverseSteps + 1 ranges
+  static constexpr int kDropInverseSteps = 4096;
+  WeatherLanes lanes_{};
   std::array<float, 256> intensity_levels_{};  ///< v / 255 for the 8-bit value v
 };
 
@@ -127,32 +169,18 @@ inline float ReturnModel::Intensity(double power, double range_m) const {
 }
 
 inline RayReturn ReturnModel::Evaluate(bool hit, float range_m, float cos_incidence,
-                                       float reflectivity, const core::CounterRng& rng,
-                                       uint64_t ray) const {
-  const double r = range_m;
-  const double transmission =
-      !hit ? 0.0 : (alpha_per_m_ > 0.0 ? TwoWayTransmission(alpha_per_m_, r) : 1.0);
+                                       float reflectivity) const {
   RayReturn out;
-  double surface_power = 0.0;
-  if (hit) {
-    const double rho = materials_.enabled ? reflectivity : materials_.reference_reflectivity;
-    surface_power = rho * cos_incidence * transmission / (r * r);
-    const bool detected = (!materials_.enabled && !weather_active()) || surface_power >= p_min_;
-    if (detected) {
-      out.kind = RayReturn::Kind::kSurface;
-      out.range_m = range_m;
-      out.intensity =
-          materials_.enabled
-              ? Intensity(surface_power, r)
-              : static_cast<float>(cos_incidence * std::exp(-legacy_attenuation_per_m_ * r) *
-                                   transmission);
-      out.noise_scale =
-          weather_active()
-              ? static_cast<float>(std::min(kMaxNoiseScale, 1.0 / std::sqrt(transmission)))
-              : 1.0f;
-    }
-  }
-  if (false_returns_active()) AddWeatherEcho(hit, range_m, surface_power, rng, ray, out);
+  if (!hit) return out;
+  const double r = range_m;
+  const double rho = materials_.enabled ? reflectivity : materials_.reference_reflectivity;
+  const double surface_power = rho * cos_incidence / (r * r);
+  if (materials_.enabled && surface_power < p_min_) return out;
+  out.kind = RayReturn::Kind::kSurface;
+  out.range_m = range_m;
+  out.intensity = materials_.enabled
+                      ? Intensity(surface_power, r)
+                      : static_cast<float>(cos_incidence * std::exp(-legacy_attenuation_per_m_ * r));
   return out;
 }
 
