@@ -104,8 +104,8 @@ inline void SinCosTurns(float t, float* sin_out, float* cos_out) {
 
 /// e^x for x <= 0, x clamped at -87 (e^-87 = 1.6e-38, the smallest normal float's order):
 /// x log2(e) = n + f with n the nearest integer, |f| <= 1/2, then 2^f by its Taylor series in f ln 2
-/// to the 7th power (relative error < 2e-7 for |x| < 16, growing to 6e-6 at -87 with the rounding
-/// of x log2 e) and 2^n in the exponent bits.
+/// to the 7th power and 2^n in the exponent bits: relative error below 2.5e-7 + 1.2e-7 |x| (the
+/// rounding of x log2 e to a float grows with |x|; 1e-5 at -87).
 template <class F>
 inline F ExpNonPositive(F x) {
   using Uint = typename LaneTypes<F>::Uint;

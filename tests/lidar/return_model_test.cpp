@@ -7,9 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
+#include "sim/lidar/float_math.h"
 #include "sim/lidar/lidar.h"
 #include "tests/lidar/lidar_scenes.h"
 
@@ -230,6 +233,142 @@ TEST(ReturnModel, RangeNoiseGrowsWithTheAttenuation) {
   // The sample variance of n normals is within 5 sigma = 5 sqrt(2 / n) of its expectation.
   EXPECT_NEAR(sum_sq / sum_expected, 1.0, 5.0 * std::sqrt(2.0 / n));
   EXPECT_GT(sum_expected / n, 1.2 * 0.02 * 0.02);  // the noise grew by >10 % in sigma
+}
+
+// --- The weather model's definition, one ray at a time in plain scalar code -----------------
+
+// The draws: ray r's slot k is the counter 8 r + k, hashed by Wellons' lowbias32 mixer twice,
+// with a half of the (seed, tick) key before each; a uniform from its top 24 bits.
+uint32_t Lowbias32(uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+float Draw(const WeatherKey& key, uint32_t ray, uint32_t slot, bool open) {
+  const uint32_t h = Lowbias32(Lowbias32((8u * ray + slot) ^ key.k0) ^ key.k1);
+  return static_cast<float>(static_cast<int32_t>(h >> 8) + (open ? 1 : 0)) * 0x1.0p-24f;
+}
+
+struct OneReturn {
+  int32_t kind;
+  float range, intensity, noise_scale;
+};
+
+// README, "Sensor realism": the surface's echo after the extinction, the fog's and the first
+// drop's, the strongest shown.
+OneReturn WeatherReturn(const ReturnModel& model, const WeatherKey& key, bool active, bool hit,
+                        uint32_t ray, float range_m, float cos_incidence, float reflectivity) {
+  using lidar_detail::ExpNonPositive;
+  using lidar_detail::LogPositive;
+  const ReturnModel::WeatherLanes& m = model.weather_lanes();
+  hit = active && hit;
+  const float r = hit ? range_m : 1.0f;
+  const float limit = hit ? r : m.max_range_m;
+  const float transmission = hit ? ExpNonPositive(m.minus_two_alpha_per_m * r) : 0.0f;
+  const float rho = m.materials ? reflectivity : m.reference_reflectivity;
+  const float power = rho * cos_incidence * transmission / (r * r);
+  const bool detected = hit && power >= m.p_min;
+  const float surface_power = detected ? power : 0.0f;
+  const float scale = 1.0f / std::sqrt(transmission > 0.0f ? transmission : 1e-30f);
+  float echo_power = 0.0f;
+  float echo_range =
+      m.fog_overlap_range_m -
+      static_cast<float>(10.0 / 22.0) *
+          LogPositive(Draw(key, ray, 2, true) * Draw(key, ray, 3, true));
+  if (active && Draw(key, ray, 0, false) < m.fog_probability && echo_range < limit)
+    echo_power = m.p_min - m.fog_mean_power * LogPositive(Draw(key, ray, 1, true));
+  const float expected = -LogPositive(Draw(key, ray, 4, true));
+  if (m.drop_count_max > 0.0f && active && expected < m.drop_count_max) {
+    const float range = model.DropRange(expected);
+    if (range < limit) {
+      const float d_min = (m.beam_exit_m + m.beam_divergence_rad * range) * range *
+                          m.drop_d_min_per_m2;
+      const float d = d_min - LogPositive(Draw(key, ray, 5, true)) / m.drop_slope_per_mm;
+      const float ratio = d / d_min;
+      const float drop_power = std::min(0.02f / (range * range), m.p_min * ratio * ratio);
+      if (drop_power > echo_power) {
+        echo_power = drop_power;
+        echo_range = range;
+      }
+    }
+  }
+  const bool weather = echo_power > surface_power;
+  const float shown = weather ? echo_power : surface_power;
+  const float range = weather ? echo_range : range_m;
+  const float x = 100.0f * shown * range * range;
+  const auto level = static_cast<float>(static_cast<int>((x < 255.0f ? x : 255.0f) + 0.5f));
+  return {weather ? 2 : (detected ? 1 : 0), range, level / 255.0f, weather ? 0.0f : std::min(scale, 10.0f)};
+}
+
+TEST(ReturnModel, WeatherLanesEqualTheOneRayDefinitionBitForBit) {
+  const core::CounterRng inputs(5, core::RandomPurpose::kLidarNoise, 7);
+  int weather = 0, surface = 0, lost = 0, avx2_batches = 0;
+  for (const bool materials : {true, false}) {
+    LidarConfig config;
+    config.materials.enabled = materials;
+    config.weather.fog_visibility_m = 60.0;
+    config.weather.rain_mm_per_h = 40.0;
+    const ReturnModel model(config.weather, config.materials, config.min_range_m,
+                            config.max_range_m, config.attenuation_per_m);
+    for (uint64_t b = 0; b < 4000; ++b) {
+      const WeatherKey key = WeatherKeyOf(core::CounterRng(b, core::RandomPurpose::kLidarWeather));
+      WeatherRays rays;
+      for (int i = 0; i < WeatherRays::kLanes; ++i) {
+        const uint64_t c = 8 * (b * WeatherRays::kLanes + static_cast<uint64_t>(i));
+        rays.active[i] = inputs.Uniform(c) < 0.9 ? 1 : 0;
+        rays.hit[i] = inputs.Uniform(c + 1) < 0.8 ? 1 : 0;
+        rays.ray[i] = static_cast<uint32_t>(inputs.Below(c + 2, 1u << 26));
+        rays.range_m[i] = static_cast<float>(inputs.Uniform(c + 3, 0.9, 100.0));
+        rays.cos_incidence[i] = static_cast<float>(inputs.Uniform(c + 4));
+        rays.reflectivity[i] = static_cast<float>(inputs.Uniform(c + 5, 0.02, 2.0));
+      }
+      WeatherRays portable = rays, avx2 = rays;
+      model.EvaluateWeatherPortable(key, portable);
+      const bool has_avx2 = model.EvaluateWeatherAvx2(key, avx2);
+      avx2_batches += has_avx2 ? 1 : 0;
+      for (int i = 0; i < WeatherRays::kLanes; ++i) {
+        const OneReturn want =
+            WeatherReturn(model, key, rays.active[i] != 0, rays.hit[i] != 0, rays.ray[i],
+                          rays.range_m[i], rays.cos_incidence[i], rays.reflectivity[i]);
+        const OneReturn got{portable.kind[i], portable.out_range_m[i], portable.intensity[i],
+                            portable.noise_scale[i]};
+        ASSERT_EQ(got.kind, want.kind) << "batch " << b << " lane " << i;
+        ASSERT_EQ(std::memcmp(&got, &want, sizeof got), 0) << "batch " << b << " lane " << i;
+        if (has_avx2) {
+          const OneReturn wide{avx2.kind[i], avx2.out_range_m[i], avx2.intensity[i],
+                               avx2.noise_scale[i]};
+          ASSERT_EQ(std::memcmp(&wide, &want, sizeof wide), 0) << "batch " << b << " lane " << i;
+        }
+        weather += want.kind == 2;
+        surface += want.kind == 1;
+        lost += want.kind == 0;
+      }
+    }
+  }
+  // Every outcome is exercised many times (fog echoes, drops, surfaces, lost rays).
+  EXPECT_GT(weather, 10000);
+  EXPECT_GT(surface, 5000);
+  EXPECT_GT(lost, 10000);
+  std::printf("AVX2 build compared in %d of 8000 batches\n", avx2_batches);
+}
+
+TEST(ReturnModel, DropRangeInvertsTheExpectedCount) {
+  LidarConfig config;
+  config.weather.rain_mm_per_h = 25.0;
+  const ReturnModel model(config.weather, config.materials, config.min_range_m, config.max_range_m,
+                          config.attenuation_per_m);
+  const float total = model.weather_lanes().drop_count_max;
+  ASSERT_GT(total, 0.0f);
+  EXPECT_NEAR(total, model.ExpectedDrops(config.max_range_m), 1e-6 * total);
+  for (int k = 0; k < 1000; ++k) {
+    const float n = total * static_cast<float>(k) / 1000.0f;
+    const double range = model.DropRange(n);
+    EXPECT_NEAR(model.ExpectedDrops(range), n, 2e-4 * total) << n;
+    EXPECT_GE(range, config.min_range_m - 1e-6);  // min_range in float
+  }
 }
 
 TEST(ReturnModel, WeatherCloudIsDeterministicAcrossThreadsAndSeeded) {
