@@ -253,7 +253,7 @@ Lidar::ColumnCount Lidar::TraceColumn(const LidarScene& scene, const Frame& fram
 // The cosine of the angle between a hit's ray and the surface normal, in the world frame
 // (Embree reports the normal in the instance's object space; a moving instance is turned by its
 // yaw at the ray's time).
-static float CosIncidence(const LidarScene& scene, const LidarScene::InstanceLabel& label,
+[[gnu::always_inline]] static inline float CosIncidence(const LidarScene& scene, const LidarScene::InstanceLabel& label,
                           const RTCRayHit16& packet, int i) {
   float cos_yaw = label.cos_yaw, sin_yaw = label.sin_yaw;
   if (scene.motion_blur() && label.yaw_change_rad != 0.0f) {  // the instance's yaw at the hit

@@ -201,11 +201,11 @@ double ReturnModel::ExpectedDrops(double range_m) const {
 }
 
 float ReturnModel::DropRange(float expected) const {
-  const float x = expected / lanes_.drop_count_max * static_cast<float>(kDropInverseSteps);
-  const int j = std::min(static_cast<int>(x), kDropInverseSteps - 1);
+  const float x = DropIndex(expected);
+  const int j = DropEntry(x);
   const float f = x - static_cast<float>(j);
-  const float a = drop_range_by_count_[static_cast<size_t>(j)];
-  return a + f * (drop_range_by_count_[static_cast<size_t>(j) + 1] - a);
+  const float a = DropTableEntry(j);
+  return a + f * (DropTableEntry(j + 1) - a);
 }
 
 WeatherKey WeatherKeyOf(const core::CounterRng& rng) {
@@ -278,32 +278,48 @@ namespace {
     rays.noise_scale[i] = scale < 10.0f ? scale : 10.0f;
   }
   if (m.drop_count_max > 0.0f) {
-    int candidates[n];
-    int count = 0;
+    // The drops of the lanes whose draw puts one along the ray: DropRange's table look-up lane
+    // by lane (a gather; the other lanes read entry 0), the rest in vectors as above.
+    alignas(64) float table_lo[n], table_hi[n], table_f[n];
+    alignas(64) int32_t candidate[n];
     for (int i = 0; i < n; ++i) {
-      candidates[count] = i;
-      count += rays.active[i] != 0 && drop_expected[i] < m.drop_count_max ? 1 : 0;
+      const bool drop = (rays.active[i] != 0) & (drop_expected[i] < m.drop_count_max);
+      candidate[i] = drop ? -1 : 0;
+      const float x = drop ? model.DropIndex(drop_expected[i]) : 0.0f;
+      const int j = model.DropEntry(x);
+      table_f[i] = x - static_cast<float>(j);
+      table_lo[i] = model.DropTableEntry(j);
+      table_hi[i] = model.DropTableEntry(j + 1);
     }
-    for (int c = 0; c < count; ++c) {
-      const int i = candidates[c];
-      const float range = model.DropRange(drop_expected[i]);
-      if (range >= limit[i]) continue;  // behind the surface
+    for (int i0 = 0; i0 < n; i0 += 8) {
+      const auto load = [i0](const auto* array, auto lanes) {
+        std::memcpy(&lanes, array + i0, sizeof lanes);
+        return lanes;
+      };
+      const auto store = [i0](auto* array, auto lanes) {
+        std::memcpy(array + i0, &lanes, sizeof lanes);
+      };
+      const Floats8 lo = load(table_lo, Floats8{});
+      const Floats8 range = lo + load(table_f, Floats8{}) * (load(table_hi, Floats8{}) - lo);
       // Its size beyond D_min(R) = w R 1000 sqrt(P_min / rho_w) is exponential with the
       // Marshall-Palmer slope (memoryless); P = P_min (D / D_min)^2, at most rho_w / R^2 (a
       // drop that fills the beam).
-      const float d_min_mm = (m.beam_exit_m + m.beam_divergence_rad * range) * range *
-                             m.drop_d_min_per_m2;
-      const float d_mm =
+      const Floats8 d_min_mm =
+          (m.beam_exit_m + m.beam_divergence_rad * range) * range * m.drop_d_min_per_m2;
+      const Uints8 base = load(rays.ray, Uints8{}) * kSlots;
+      const Floats8 d_mm =
           d_min_mm -
-          LogPositive(OpenUniform24(Hash32(key, rays.ray[i] * kSlots + kDropSize))) /
-              m.drop_slope_per_mm;
-      const float ratio = d_mm / d_min_mm;
-      const float full = static_cast<float>(kDropReflectivity) / (range * range);
-      const float power = std::min(full, m.p_min * ratio * ratio);
-      if (power > echo_power[i]) {  // the stronger of the fog's and the drop's
-        echo_power[i] = power;
-        echo_range[i] = range;
-      }
+          LogPositive(OpenUniform24(Hash32(key, base + kDropSize))) / m.drop_slope_per_mm;
+      const Floats8 ratio = d_mm / d_min_mm;
+      const Floats8 full = static_cast<float>(kDropReflectivity) / (range * range);
+      const Floats8 drop_power = m.p_min * ratio * ratio;
+      const Floats8 power = drop_power < full ? drop_power : full;  // std::min(full, P)
+      const Floats8 echo = load(echo_power, Floats8{});
+      // In front of the surface, and the stronger of the fog's and the drop's.
+      const Ints8 shows =
+          load(candidate, Ints8{}) & (range < load(limit, Floats8{})) & (power > echo);
+      store(echo_power, shows ? power : echo);
+      store(echo_range, shows ? range : load(echo_range, Floats8{}));
     }
   }
   // The strongest echo shows (the HDL-64E's strongest-return mode, as in Hahner et al.).

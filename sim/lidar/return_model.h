@@ -126,6 +126,15 @@ class ReturnModel {
   /// [0, WeatherLanes::drop_count_max): the inverse of ExpectedDrops, from a table in equal
   /// steps of the count (linear between them).
   float DropRange(float expected) const;
+  /// DropRange in steps: the table position of `expected`, its entry (the one below, at most
+  /// the second last), and an entry's range.
+  float DropIndex(float expected) const {
+    return expected / lanes_.drop_count_max * static_cast<float>(kDropInverseSteps);
+  }
+  static int DropEntry(float index) {
+    return std::min(static_cast<int>(index), kDropInverseSteps - 1);
+  }
+  float DropTableEntry(int entry) const { return drop_range_by_count_[static_cast<size_t>(entry)]; }
 
   /// The parameters of EvaluateWeather's loops, in single precision.
   struct WeatherLanes {
