@@ -103,9 +103,9 @@ inline void SinCosTurns(float t, float* sin_out, float* cos_out) {
 }
 
 /// e^x for x <= 0, x clamped at -87 (e^-87 = 1.6e-38, the smallest normal float's order):
-/// x log2(e) = n + f with n the nearest integer, |f| <= 1/2, then 2^f by its Taylor series in f ln 2
-/// to the 7th power and 2^n in the exponent bits: relative error below 2.5e-7 + 1.2e-7 |x| (the
-/// rounding of x log2 e to a float grows with |x|; 1e-5 at -87).
+/// x log2(e) = n + f with n the nearest integer, |f| <= 1/2, then 2^f by its Taylor series in
+/// f ln 2 to the 7th power and 2^n in the exponent bits: relative error below
+/// 2.5e-7 + 1.2e-7 |x| (the rounding of x log2 e to a float grows with |x|; 1e-5 at -87).
 template <class F>
 inline F ExpNonPositive(F x) {
   using Uint = typename LaneTypes<F>::Uint;
@@ -117,9 +117,9 @@ inline F ExpNonPositive(F x) {
   const F f = (t - ToFloat(n)) * 0.693147181f;  // in [-ln2 / 2, ln2 / 2]
   const F p =
       1.0f +
-      f * (1.0f +
-           f * (0.5f + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 +
-                                                              f * (1.0f / 720 + f * (1.0f / 5040)))))));
+      f * (1.0f + f * (0.5f + f * (1.0f / 6 +
+                                   f * (1.0f / 24 +
+                                        f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
   const Uint scale_bits = ToUnsigned(n + 127) << 23;
   return p * BitCast<F>(scale_bits);
 }

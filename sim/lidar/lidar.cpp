@@ -145,16 +145,15 @@ LidarScanStats Lidar::Scan(const LidarScene& scene, const EgoSweep& sweep, int64
                            uint64_t seed, std::vector<LidarPoint>* out) {
   // A motion-blurred scene without distortion is seen at the revolution's end (time 1), where
   // its instances stand at the tick's time; a static scene ignores the time.
-  const Frame frame{
-      sweep,
-      scene.motion_blur() ? 1.0f : 0.0f,
-      static_cast<float>(std::cos(config_.mount_yaw_rad)),
-      static_cast<float>(std::sin(config_.mount_yaw_rad)),
-      TickRng(seed, tick, NoiseStream::kRange),
-      TickRng(seed, tick, NoiseStream::kDropout),
-      TickRng(seed, tick, NoiseStream::kIntensityDrop),
-      WeatherKeyOf(core::CounterRng(seed, core::RandomPurpose::kLidarWeather,
-                                    static_cast<uint64_t>(tick)))};
+  const Frame frame{sweep,
+                    scene.motion_blur() ? 1.0f : 0.0f,
+                    static_cast<float>(std::cos(config_.mount_yaw_rad)),
+                    static_cast<float>(std::sin(config_.mount_yaw_rad)),
+                    TickRng(seed, tick, NoiseStream::kRange),
+                    TickRng(seed, tick, NoiseStream::kDropout),
+                    TickRng(seed, tick, NoiseStream::kIntensityDrop),
+                    WeatherKeyOf(core::CounterRng(seed, core::RandomPurpose::kLidarWeather,
+                                                  static_cast<uint64_t>(tick)))};
   const int columns = config_.columns;
   const auto slot_size = static_cast<size_t>(channels_);
   // Every column writes its returns into its own slot of `out`, then the slots are compacted in
@@ -215,8 +214,8 @@ Lidar::ColumnCount Lidar::TraceColumn(const LidarScene& scene, const Frame& fram
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[kPacket];
-  Hits hits{first_ray, azimuth, static_cast<float>(cos_az), static_cast<float>(sin_az), pose.t_s,
-            {}};
+  Hits hits{first_ray, azimuth, static_cast<float>(cos_az), static_cast<float>(sin_az),
+            pose.t_s,  {}};
   ColumnCount count;
   if (stddev > 0.0f)
     lidar_detail::FillStandardNormals(frame.range_rng, first_ray, channels_, hits.normal);
@@ -253,8 +252,9 @@ Lidar::ColumnCount Lidar::TraceColumn(const LidarScene& scene, const Frame& fram
 // The cosine of the angle between a hit's ray and the surface normal, in the world frame
 // (Embree reports the normal in the instance's object space; a moving instance is turned by its
 // yaw at the ray's time).
-[[gnu::always_inline]] static inline float CosIncidence(const LidarScene& scene, const LidarScene::InstanceLabel& label,
-                          const RTCRayHit16& packet, int i) {
+[[gnu::always_inline]] static inline float CosIncidence(const LidarScene& scene,
+                                                        const LidarScene::InstanceLabel& label,
+                                                        const RTCRayHit16& packet, int i) {
   float cos_yaw = label.cos_yaw, sin_yaw = label.sin_yaw;
   if (scene.motion_blur() && label.yaw_change_rad != 0.0f) {  // the instance's yaw at the hit
     const float yaw = label.yaw_start_rad + packet.ray.time[i] * label.yaw_change_rad;
@@ -338,9 +338,9 @@ void Lidar::RecordWeatherHits(const LidarScene& scene, const Frame& frame, const
     const auto kind = static_cast<RayReturn::Kind>(rays.kind[i]);
     if (kind == RayReturn::Kind::kLost) continue;
     const bool weather = kind == RayReturn::Kind::kWeather;
-    KeepReturn(frame, hits, ring0 + i, rays.out_range_m[i], rays.intensity[i],
-               rays.noise_scale[i], weather ? -1 : actor_id[i],
-               weather ? SemanticClass::kWeather : semantic[i], slot, count);
+    KeepReturn(frame, hits, ring0 + i, rays.out_range_m[i], rays.intensity[i], rays.noise_scale[i],
+               weather ? -1 : actor_id[i], weather ? SemanticClass::kWeather : semantic[i], slot,
+               count);
   }
 }
 

@@ -110,8 +110,7 @@ class Lidar {
   void KeepReturn(const Frame& frame, const Hits& hits, int ring, float t, float intensity,
                   float noise_scale, int32_t actor_id, SemanticClass semantic, LidarPoint* slot,
                   ColumnCount* count) const;
-  void WritePoint(const Frame& frame, const Hits& hits, int ring, float range,
-                  LidarPoint& p) const;
+  void WritePoint(const Frame& frame, const Hits& hits, int ring, float range, LidarPoint& p) const;
 
   LidarConfig config_;
   BeamPattern pattern_;

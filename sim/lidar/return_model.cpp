@@ -262,10 +262,9 @@ namespace {
     const Floats8 fog_power =
         m.p_min - m.fog_mean_power * LogPositive(OpenUniform24(Hash32(key, base + kFogPower)));
     const Floats8 fog_range =
-        m.fog_overlap_range_m -
-        static_cast<float>(kFogRangeScaleM) *
-            LogPositive(OpenUniform24(Hash32(key, base + kFogRangeA)) *
-                        OpenUniform24(Hash32(key, base + kFogRangeB)));
+        m.fog_overlap_range_m - static_cast<float>(kFogRangeScaleM) *
+                                    LogPositive(OpenUniform24(Hash32(key, base + kFogRangeA)) *
+                                                OpenUniform24(Hash32(key, base + kFogRangeB)));
     store(echo_power, (active & fog & (fog_range < lane_limit)) ? fog_power : zero);
     store(echo_range, fog_range);
     // The drops: the first detectable one lies where the expected count N(R) reaches -ln(v);
@@ -307,9 +306,8 @@ namespace {
       const Floats8 d_min_mm =
           (m.beam_exit_m + m.beam_divergence_rad * range) * range * m.drop_d_min_per_m2;
       const Uints8 base = load(rays.ray, Uints8{}) * kSlots;
-      const Floats8 d_mm =
-          d_min_mm -
-          LogPositive(OpenUniform24(Hash32(key, base + kDropSize))) / m.drop_slope_per_mm;
+      const Floats8 d_mm = d_min_mm - LogPositive(OpenUniform24(Hash32(key, base + kDropSize))) /
+                                          m.drop_slope_per_mm;
       const Floats8 ratio = d_mm / d_min_mm;
       const Floats8 full = static_cast<float>(kDropReflectivity) / (range * range);
       const Floats8 drop_power = m.p_min * ratio * ratio;
@@ -335,15 +333,15 @@ namespace {
     const Ints8 weather = echo > mine;
     const Floats8 power = weather ? echo : mine;
     const Floats8 range = weather ? load(echo_range, Floats8{}) : load(rays.range_m, Floats8{});
-    store(rays.kind, weather ? Ints8{} + static_cast<int32_t>(RayReturn::Kind::kWeather)
-                             : load(surface, Ints8{}) *
-                                   static_cast<int32_t>(RayReturn::Kind::kSurface));
+    store(rays.kind,
+          weather ? Ints8{} + static_cast<int32_t>(RayReturn::Kind::kWeather)
+                  : load(surface, Ints8{}) * static_cast<int32_t>(RayReturn::Kind::kSurface));
     store(rays.out_range_m, range);
     // Velodyne's calibrated reflectivity: 100 P r^2 in 8 bits, reported / 255 (a float
     // division gives every level's float as the clear-air model's double one does).
     const Floats8 x = 100.0f * power * range * range;
-    const Floats8 level = lidar_detail::ToFloat(
-        lidar_detail::Truncate((x < 255.0f ? x : Floats8{} + 255.0f) + 0.5f));
+    const Floats8 level =
+        lidar_detail::ToFloat(lidar_detail::Truncate((x < 255.0f ? x : Floats8{} + 255.0f) + 0.5f));
     store(rays.intensity, level / 255.0f);
     // A drawn range has no noise.
     store(rays.noise_scale, weather ? Floats8{} : load(rays.noise_scale, Floats8{}));
@@ -351,7 +349,7 @@ namespace {
 }
 
 [[gnu::target("avx2")]] void EvaluateWeatherAvx2Build(const ReturnModel& model,
-                                                     const WeatherKey& key, WeatherRays& rays) {
+                                                      const WeatherKey& key, WeatherRays& rays) {
   EvaluateWeatherLanes(model, key, rays);
 }
 bool HasAvx2() {

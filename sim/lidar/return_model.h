@@ -71,10 +71,10 @@ struct RayReturn {
 struct WeatherRays {
   static constexpr int kLanes = 16;
   // Inputs.
-  int32_t active[kLanes];      ///< 0: no ray, or one that can return nothing; its kind is kLost
-  int32_t hit[kLanes];         ///< 1: the ray met a surface at range_m
-  uint32_t ray[kLanes];        ///< the ray's number in the revolution: the draws' counter
-  float range_m[kLanes];       ///< the surface's range (hits only)
+  int32_t active[kLanes];  ///< 0: no ray, or one that can return nothing; its kind is kLost
+  int32_t hit[kLanes];     ///< 1: the ray met a surface at range_m
+  uint32_t ray[kLanes];    ///< the ray's number in the revolution: the draws' counter
+  float range_m[kLanes];   ///< the surface's range (hits only)
   float cos_incidence[kLanes];
   float reflectivity[kLanes];  ///< the surface's (used with materials on)
   // Outputs.
@@ -157,7 +157,7 @@ class ReturnModel {
   double fog_mean_power_ = 0.0, fog_probability_ = 0.0;
   double drop_slope_per_mm_ = 0.0;
   double drop_step_m_ = 0.05;
-  std::vector<double> drop_count_;  ///< cumulative expected drops at min_range + k * step
+  std::vector<double> drop_count_;          ///< cumulative expected drops at min_range + k * step
   std::vector<float> drop_range_by_count_;  ///< DropRange's table: kDropInverseSteps + 1 ranges
   static constexpr int kDropInverseSteps = 4096;
   WeatherLanes lanes_{};
@@ -187,9 +187,10 @@ inline RayReturn ReturnModel::Evaluate(bool hit, float range_m, float cos_incide
   if (materials_.enabled && surface_power < p_min_) return out;
   out.kind = RayReturn::Kind::kSurface;
   out.range_m = range_m;
-  out.intensity = materials_.enabled
-                      ? Intensity(surface_power, r)
-                      : static_cast<float>(cos_incidence * std::exp(-legacy_attenuation_per_m_ * r));
+  out.intensity =
+      materials_.enabled
+          ? Intensity(surface_power, r)
+          : static_cast<float>(cos_incidence * std::exp(-legacy_attenuation_per_m_ * r));
   return out;
 }
 

@@ -275,17 +275,16 @@ OneReturn WeatherReturn(const ReturnModel& model, const WeatherKey& key, bool ac
   const float scale = 1.0f / std::sqrt(transmission > 0.0f ? transmission : 1e-30f);
   float echo_power = 0.0f;
   float echo_range =
-      m.fog_overlap_range_m -
-      static_cast<float>(10.0 / 22.0) *
-          LogPositive(Draw(key, ray, 2, true) * Draw(key, ray, 3, true));
+      m.fog_overlap_range_m - static_cast<float>(10.0 / 22.0) *
+                                  LogPositive(Draw(key, ray, 2, true) * Draw(key, ray, 3, true));
   if (active && Draw(key, ray, 0, false) < m.fog_probability && echo_range < limit)
     echo_power = m.p_min - m.fog_mean_power * LogPositive(Draw(key, ray, 1, true));
   const float expected = -LogPositive(Draw(key, ray, 4, true));
   if (m.drop_count_max > 0.0f && active && expected < m.drop_count_max) {
     const float range = model.DropRange(expected);
     if (range < limit) {
-      const float d_min = (m.beam_exit_m + m.beam_divergence_rad * range) * range *
-                          m.drop_d_min_per_m2;
+      const float d_min =
+          (m.beam_exit_m + m.beam_divergence_rad * range) * range * m.drop_d_min_per_m2;
       const float d = d_min - LogPositive(Draw(key, ray, 5, true)) / m.drop_slope_per_mm;
       const float ratio = d / d_min;
       const float drop_power = std::min(0.02f / (range * range), m.p_min * ratio * ratio);
@@ -300,7 +299,8 @@ OneReturn WeatherReturn(const ReturnModel& model, const WeatherKey& key, bool ac
   const float range = weather ? echo_range : range_m;
   const float x = 100.0f * shown * range * range;
   const auto level = static_cast<float>(static_cast<int>((x < 255.0f ? x : 255.0f) + 0.5f));
-  return {weather ? 2 : (detected ? 1 : 0), range, level / 255.0f, weather ? 0.0f : std::min(scale, 10.0f)};
+  return {weather ? 2 : (detected ? 1 : 0), range, level / 255.0f,
+          weather ? 0.0f : std::min(scale, 10.0f)};
 }
 
 TEST(ReturnModel, WeatherLanesEqualTheOneRayDefinitionBitForBit) {
