@@ -218,6 +218,18 @@ WeatherKey WeatherKeyOf(const core::CounterRng& rng) {
 // says one is detectable somewhere along the ray (scalar: a table look-up); the strongest echo
 // of every lane (vectorised). Inlined into both instruction sets' builds.
 namespace {
+// Lanes [i0, i0 + 8) of one of a packet's arrays as a vector, and back.
+template <class Lanes, class T>
+[[gnu::always_inline]] inline Lanes LoadLanes(const T* array, int i0) {
+  Lanes lanes;
+  std::memcpy(&lanes, array + i0, sizeof lanes);
+  return lanes;
+}
+template <class T, class Lanes>
+[[gnu::always_inline]] inline void StoreLanes(T* array, int i0, const Lanes& lanes) {
+  std::memcpy(array + i0, &lanes, sizeof lanes);
+}
+
 [[gnu::always_inline]] inline void EvaluateWeatherLanes(const ReturnModel& model,
                                                         const WeatherKey& key, WeatherRays& rays) {
   const ReturnModel::WeatherLanes m = model.weather_lanes();  // a copy: no aliasing with rays
@@ -232,30 +244,23 @@ namespace {
   using lidar_detail::Uints8;
   alignas(64) float transmission[n];
   for (int i0 = 0; i0 < n; i0 += 8) {
-    const auto load = [i0](const auto* array, auto lanes) {
-      std::memcpy(&lanes, array + i0, sizeof lanes);
-      return lanes;
-    };
-    const auto store = [i0](auto* array, auto lanes) {
-      std::memcpy(array + i0, &lanes, sizeof lanes);
-    };
     const Floats8 zero{};
-    const Uints8 base = load(rays.ray, Uints8{}) * kSlots;
-    const Ints8 active_flag = load(rays.active, Ints8{});
+    const Uints8 base = LoadLanes<Uints8>(rays.ray, i0) * kSlots;
+    const Ints8 active_flag = LoadLanes<Ints8>(rays.active, i0);
     const Ints8 active = active_flag != 0;
-    const Ints8 hit = (active_flag & load(rays.hit, Ints8{})) != 0;
-    const Floats8 r = hit ? load(rays.range_m, Floats8{}) : zero + 1.0f;
+    const Ints8 hit = (active_flag & LoadLanes<Ints8>(rays.hit, i0)) != 0;
+    const Floats8 r = hit ? LoadLanes<Floats8>(rays.range_m, i0) : zero + 1.0f;
     const Floats8 lane_limit = hit ? r : zero + m.max_range_m;
-    store(limit, lane_limit);
+    StoreLanes(limit, i0, lane_limit);
     // The surface: P = rho cos(theta) exp(-2 alpha r) / r^2, detected from P_min on.
     const Floats8 through = hit ? ExpNonPositive(m.minus_two_alpha_per_m * r) : zero;
-    store(transmission, through);
+    StoreLanes(transmission, i0, through);
     const Floats8 rho =
-        m.materials ? load(rays.reflectivity, Floats8{}) : zero + m.reference_reflectivity;
-    const Floats8 power = rho * load(rays.cos_incidence, Floats8{}) * through / (r * r);
+        m.materials ? LoadLanes<Floats8>(rays.reflectivity, i0) : zero + m.reference_reflectivity;
+    const Floats8 power = rho * LoadLanes<Floats8>(rays.cos_incidence, i0) * through / (r * r);
     const Ints8 detected = hit & (power >= m.p_min);
-    store(surface, detected & 1);
-    store(surface_power, detected ? power : zero);
+    StoreLanes(surface, i0, detected & 1);
+    StoreLanes(surface_power, i0, detected ? power : zero);
     // The fog: an echo with probability exp(-P_min / P_fog), of power P_min + Exp(P_fog)
     // (speckle), at R_o + Gamma(2) x 10 / 22 m, shown only in front of the surface.
     const Ints8 fog = Uniform24(Hash32(key, base + kFogDetect)) < m.fog_probability;
@@ -265,11 +270,11 @@ namespace {
         m.fog_overlap_range_m - static_cast<float>(kFogRangeScaleM) *
                                     LogPositive(OpenUniform24(Hash32(key, base + kFogRangeA)) *
                                                 OpenUniform24(Hash32(key, base + kFogRangeB)));
-    store(echo_power, (active & fog & (fog_range < lane_limit)) ? fog_power : zero);
-    store(echo_range, fog_range);
+    StoreLanes(echo_power, i0, (active & fog & (fog_range < lane_limit)) ? fog_power : zero);
+    StoreLanes(echo_range, i0, fog_range);
     // The drops: the first detectable one lies where the expected count N(R) reaches -ln(v);
     // there is one along the ray when that is below N at the ray's end.
-    store(drop_expected, -LogPositive(OpenUniform24(Hash32(key, base + kDrop))));
+    StoreLanes(drop_expected, i0, -LogPositive(OpenUniform24(Hash32(key, base + kDrop))));
   }
   // Range noise sigma_0 / sqrt(T), at most 10 sigma_0 (a plain loop: it vectorises).
   for (int i = 0; i < n; ++i) {
@@ -291,60 +296,51 @@ namespace {
       table_hi[i] = model.DropTableEntry(j + 1);
     }
     for (int i0 = 0; i0 < n; i0 += 8) {
-      const auto load = [i0](const auto* array, auto lanes) {
-        std::memcpy(&lanes, array + i0, sizeof lanes);
-        return lanes;
-      };
-      const auto store = [i0](auto* array, auto lanes) {
-        std::memcpy(array + i0, &lanes, sizeof lanes);
-      };
-      const Floats8 lo = load(table_lo, Floats8{});
-      const Floats8 range = lo + load(table_f, Floats8{}) * (load(table_hi, Floats8{}) - lo);
+      const Floats8 lo = LoadLanes<Floats8>(table_lo, i0);
+      const Floats8 range =
+          lo + LoadLanes<Floats8>(table_f, i0) * (LoadLanes<Floats8>(table_hi, i0) - lo);
       // Its size beyond D_min(R) = w R 1000 sqrt(P_min / rho_w) is exponential with the
       // Marshall-Palmer slope (memoryless); P = P_min (D / D_min)^2, at most rho_w / R^2 (a
       // drop that fills the beam).
       const Floats8 d_min_mm =
           (m.beam_exit_m + m.beam_divergence_rad * range) * range * m.drop_d_min_per_m2;
-      const Uints8 base = load(rays.ray, Uints8{}) * kSlots;
+      const Uints8 base = LoadLanes<Uints8>(rays.ray, i0) * kSlots;
       const Floats8 d_mm = d_min_mm - LogPositive(OpenUniform24(Hash32(key, base + kDropSize))) /
                                           m.drop_slope_per_mm;
       const Floats8 ratio = d_mm / d_min_mm;
       const Floats8 full = static_cast<float>(kDropReflectivity) / (range * range);
       const Floats8 drop_power = m.p_min * ratio * ratio;
       const Floats8 power = drop_power < full ? drop_power : full;  // std::min(full, P)
-      const Floats8 echo = load(echo_power, Floats8{});
+      const Floats8 echo = LoadLanes<Floats8>(echo_power, i0);
       // In front of the surface, and the stronger of the fog's and the drop's.
-      const Ints8 shows =
-          load(candidate, Ints8{}) & (range < load(limit, Floats8{})) & (power > echo);
-      store(echo_power, shows ? power : echo);
-      store(echo_range, shows ? range : load(echo_range, Floats8{}));
+      const Ints8 shows = LoadLanes<Ints8>(candidate, i0) &
+                          (range < LoadLanes<Floats8>(limit, i0)) & (power > echo);
+      StoreLanes(echo_power, i0, shows ? power : echo);
+      StoreLanes(echo_range, i0, shows ? range : LoadLanes<Floats8>(echo_range, i0));
     }
   }
   // The strongest echo shows (the HDL-64E's strongest-return mode, as in Hahner et al.).
   for (int i0 = 0; i0 < n; i0 += 8) {
-    const auto load = [i0](const auto* array, auto lanes) {
-      std::memcpy(&lanes, array + i0, sizeof lanes);
-      return lanes;
-    };
-    const auto store = [i0](auto* array, auto lanes) {
-      std::memcpy(array + i0, &lanes, sizeof lanes);
-    };
-    const Floats8 echo = load(echo_power, Floats8{}), mine = load(surface_power, Floats8{});
+    const Floats8 echo = LoadLanes<Floats8>(echo_power, i0),
+                  mine = LoadLanes<Floats8>(surface_power, i0);
     const Ints8 weather = echo > mine;
     const Floats8 power = weather ? echo : mine;
-    const Floats8 range = weather ? load(echo_range, Floats8{}) : load(rays.range_m, Floats8{});
-    store(rays.kind,
-          weather ? Ints8{} + static_cast<int32_t>(RayReturn::Kind::kWeather)
-                  : load(surface, Ints8{}) * static_cast<int32_t>(RayReturn::Kind::kSurface));
-    store(rays.out_range_m, range);
+    const Floats8 range =
+        weather ? LoadLanes<Floats8>(echo_range, i0) : LoadLanes<Floats8>(rays.range_m, i0);
+    StoreLanes(
+        rays.kind, i0,
+        weather ? Ints8{} + static_cast<int32_t>(RayReturn::Kind::kWeather)
+                : LoadLanes<Ints8>(surface, i0) * static_cast<int32_t>(RayReturn::Kind::kSurface));
+    StoreLanes(rays.out_range_m, i0, range);
     // Velodyne's calibrated reflectivity: 100 P r^2 in 8 bits, reported / 255 (a float
     // division gives every level's float as the clear-air model's double one does).
     const Floats8 x = 100.0f * power * range * range;
     const Floats8 level =
         lidar_detail::ToFloat(lidar_detail::Truncate((x < 255.0f ? x : Floats8{} + 255.0f) + 0.5f));
-    store(rays.intensity, level / 255.0f);
+    StoreLanes(rays.intensity, i0, level / 255.0f);
     // A drawn range has no noise.
-    store(rays.noise_scale, weather ? Floats8{} : load(rays.noise_scale, Floats8{}));
+    StoreLanes(rays.noise_scale, i0,
+               weather ? Floats8{} : LoadLanes<Floats8>(rays.noise_scale, i0));
   }
 }
 
