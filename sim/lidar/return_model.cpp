@@ -129,10 +129,8 @@ double MarshallPalmerSlopePerMm(double rain_mm_per_h) {
 
 ReturnModel::ReturnModel(const WeatherConfig& weather, const MaterialsConfig& materials,
                          double min_range_m, double max_range_m, double legacy_attenuation_per_m)
-    : weather_(weather),
-      materials_(materials),
+    : materials_(materials),
       min_range_m_(min_range_m),
-      max_range_m_(max_range_m),
       legacy_attenuation_per_m_(legacy_attenuation_per_m),
       alpha_per_m_(WeatherExtinctionPerM(weather)),
       p_min_(DetectionThreshold(materials)) {
@@ -213,10 +211,10 @@ WeatherKey WeatherKeyOf(const core::CounterRng& rng) {
   return {static_cast<uint32_t>(bits), static_cast<uint32_t>(bits >> 32)};
 }
 
-// The weather model over one packet, in three loops: every lane's surface echo, fog echo and
-// drop draw (straight-line code the compiler vectorises); the drops of the few lanes whose draw
-// says one is detectable somewhere along the ray (scalar: a table look-up); the strongest echo
-// of every lane (vectorised). Inlined into both instruction sets' builds.
+// The weather model over one packet, eight lanes at a time in GCC's vector types (selects on
+// lane masks, no branch): every lane's surface echo, fog echo and drop draw; the lanes' range
+// noise scales; the drops of the lanes whose draw puts one along the ray (the table read lane
+// by lane); the strongest echo of every lane. Inlined into both instruction sets' builds.
 namespace {
 // Lanes [i0, i0 + 8) of one of a packet's arrays as a vector, and back.
 template <class Lanes, class T>
@@ -232,17 +230,16 @@ template <class T, class Lanes>
 
 [[gnu::always_inline]] inline void EvaluateWeatherLanes(const ReturnModel& model,
                                                         const WeatherKey& key, WeatherRays& rays) {
-  const ReturnModel::WeatherLanes m = model.weather_lanes();  // a copy: no aliasing with rays
   using lidar_detail::ExpNonPositive;
-  using lidar_detail::LogPositive;
-  constexpr int n = WeatherRays::kLanes;
-  alignas(64) float surface_power[n], echo_power[n], echo_range[n], drop_expected[n], limit[n];
-  alignas(64) int32_t surface[n];
-  // Eight lanes at a time in GCC's vector types: selects on lane masks, no branch.
   using lidar_detail::Floats8;
   using lidar_detail::Ints8;
+  using lidar_detail::LogPositive;
   using lidar_detail::Uints8;
+  const ReturnModel::WeatherLanes m = model.weather_lanes();  // a copy: no aliasing with rays
+  constexpr int n = WeatherRays::kLanes;
+  alignas(64) float surface_power[n], echo_power[n], echo_range[n], drop_expected[n], limit[n];
   alignas(64) float transmission[n];
+  alignas(64) int32_t surface[n];
   for (int i0 = 0; i0 < n; i0 += 8) {
     const Floats8 zero{};
     const Uints8 base = LoadLanes<Uints8>(rays.ray, i0) * kSlots;

@@ -149,9 +149,8 @@ class ReturnModel {
  private:
   float Intensity(double power, double range_m) const;
 
-  WeatherConfig weather_;
   MaterialsConfig materials_;
-  double min_range_m_, max_range_m_, legacy_attenuation_per_m_;
+  double min_range_m_, legacy_attenuation_per_m_;
   double alpha_per_m_ = 0.0;
   double p_min_ = 0.0;
   double fog_mean_power_ = 0.0, fog_probability_ = 0.0;
