@@ -290,14 +290,16 @@ void Lidar::RecordHits(const LidarScene& scene, const Frame& frame, const Hits& 
     const SemanticClass semantic =
         label.actor_id < 0 ? scene.static_semantic(packet.hit.geomID[i]) : label.semantic;
     const float cos_incidence = CosIncidence(scene, label, packet, i);
-    // CARLA's intensity, or the materials model's (return_model.h).
-    float intensity = cos_incidence * std::exp(-attenuation * t);
+    // The materials model's intensity (return_model.h), or CARLA's.
+    float intensity;
     if (materials) {
       const float reflectivity =
           scene.Reflectivity(label, packet.hit.geomID[i], packet.hit.primID[i]);
       const RayReturn r = return_model_.Evaluate(true, t, cos_incidence, reflectivity);
       if (r.kind == RayReturn::Kind::kLost) continue;
       intensity = r.intensity;
+    } else {
+      intensity = cos_incidence * std::exp(-attenuation * t);
     }
     KeepReturn(frame, hits, ring, t, intensity, 1.0f, label.actor_id, semantic, slot, count);
   }
