@@ -127,7 +127,7 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
   if (config_.deskew) deskewed_.resize(n);
   const size_t pieces = (n + kPieceSize - 1) / kPieceSize;
   if (pieces_.size() < pieces) pieces_.resize(pieces);
-  roi_.clear();
+  size_t roi_points = 0;
   VoxelBegin(n, voxel_ws_);
   std::atomic<int64_t> deskew_ns{0};
   size_t next = 0;
@@ -165,11 +165,11 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
               }) &
           tbb::make_filter<size_t, void>(tbb::filter_mode::serial_in_order, [&](size_t k) {
             const Piece& piece = pieces_[k];
-            roi_.insert(roi_.end(), piece.points.begin(), piece.points.end());
+            roi_points += piece.points.size();
             VoxelAdd(piece.points, piece.keys.data(), piece.homes.data(), voxel_ws_);
           }));
   VoxelFinish(voxel_ws_, voxels_);
-  frame.counts.roi_points = static_cast<int>(roi_.size());
+  frame.counts.roi_points = static_cast<int>(roi_points);
   frame.counts.voxel_points = static_cast<int>(voxels_.size());
   frame.times.ms[kStageDeskew] = 1e-6 * static_cast<double>(deskew_ns.load());
   frame.times.ms[kStageRoiVoxel] =

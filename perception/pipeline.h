@@ -145,7 +145,7 @@ class Pipeline {
   core::PointCloud filtered_;
   std::vector<int32_t> weather_removed_;
   WeatherFilterWorkspace weather_ws_;
-  Points3f roi_, voxels_, non_ground_;
+  Points3f voxels_, non_ground_;
   std::vector<Points3f> point_parts_;
   struct Piece {  ///< a piece of the fused de-skew, region of interest and voxel keys
     Points3f points;

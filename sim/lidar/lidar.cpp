@@ -295,7 +295,7 @@ void Lidar::RecordHits(const LidarScene& scene, const Frame& frame, const Hits& 
     if (materials) {
       const float reflectivity =
           scene.Reflectivity(label, packet.hit.geomID[i], packet.hit.primID[i]);
-      const RayReturn r = return_model_.Evaluate(true, t, cos_incidence, reflectivity);
+      const RayReturn r = return_model_.Evaluate(t, cos_incidence, reflectivity);
       if (r.kind == RayReturn::Kind::kLost) continue;
       intensity = r.intensity;
     } else {

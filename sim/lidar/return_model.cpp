@@ -23,6 +23,7 @@ constexpr double kDropReflectivity = 0.02;
 // (mean 0.91 m); for b >> a that is Gamma(2) scaled by 10 / 22, which one log draws.
 constexpr double kFogRangeScaleM = 10.0 / 22.0;
 constexpr double kDropTableEndM = 50.0;
+constexpr float kMaxNoiseScale = 10.0f;  ///< the range noise's growth with the attenuation, at most
 
 // Counters of one ray in the weather stream: ray x 8 + slot.
 constexpr uint32_t kFogDetect = 0, kFogPower = 1, kFogRangeA = 2, kFogRangeB = 3, kDrop = 4,
@@ -129,14 +130,13 @@ double MarshallPalmerSlopePerMm(double rain_mm_per_h) {
 
 ReturnModel::ReturnModel(const WeatherConfig& weather, const MaterialsConfig& materials,
                          double min_range_m, double max_range_m, double legacy_attenuation_per_m)
-    : materials_(materials),
-      min_range_m_(min_range_m),
-      legacy_attenuation_per_m_(legacy_attenuation_per_m),
+    : min_range_m_(min_range_m),
       alpha_per_m_(WeatherExtinctionPerM(weather)),
       p_min_(DetectionThreshold(materials)) {
   for (size_t v = 0; v < intensity_levels_.size(); ++v)
     intensity_levels_[v] = static_cast<float>(static_cast<double>(v) / 255.0);
   lanes_.minus_two_alpha_per_m = static_cast<float>(-2.0 * alpha_per_m_);
+  lanes_.minus_legacy_attenuation_per_m = static_cast<float>(-legacy_attenuation_per_m);
   lanes_.p_min = static_cast<float>(p_min_);
   lanes_.reference_reflectivity = static_cast<float>(materials.reference_reflectivity);
   lanes_.max_range_m = static_cast<float>(max_range_m);
@@ -276,7 +276,7 @@ template <class T, class Lanes>
   // Range noise sigma_0 / sqrt(T), at most 10 sigma_0 (a plain loop: it vectorises).
   for (int i = 0; i < n; ++i) {
     const float scale = 1.0f / __builtin_sqrtf(transmission[i] > 0.0f ? transmission[i] : 1e-30f);
-    rays.noise_scale[i] = scale < 10.0f ? scale : 10.0f;
+    rays.noise_scale[i] = scale < kMaxNoiseScale ? scale : kMaxNoiseScale;
   }
   if (m.drop_count_max > 0.0f) {
     // The drops of the lanes whose draw puts one along the ray: DropRange's table look-up lane
@@ -334,7 +334,15 @@ template <class T, class Lanes>
     const Floats8 x = 100.0f * power * range * range;
     const Floats8 level =
         lidar_detail::ToFloat(lidar_detail::Truncate((x < 255.0f ? x : Floats8{} + 255.0f) + 0.5f));
-    StoreLanes(rays.intensity, i0, level / 255.0f);
+    Floats8 intensity = level / 255.0f;
+    if (!m.materials) {  // a surface keeps CARLA's intensity, attenuated by the weather
+      const Floats8 surface_range = LoadLanes<Floats8>(rays.range_m, i0);
+      const Floats8 legacy = LoadLanes<Floats8>(rays.cos_incidence, i0) *
+                             ExpNonPositive(m.minus_legacy_attenuation_per_m * surface_range) *
+                             LoadLanes<Floats8>(transmission, i0);
+      intensity = weather ? intensity : legacy;
+    }
+    StoreLanes(rays.intensity, i0, intensity);
     // A drawn range has no noise.
     StoreLanes(rays.noise_scale, i0,
                weather ? Floats8{} : LoadLanes<Floats8>(rays.noise_scale, i0));

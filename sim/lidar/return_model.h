@@ -99,11 +99,10 @@ class ReturnModel {
   ReturnModel(const WeatherConfig& weather, const MaterialsConfig& materials, double min_range_m,
               double max_range_m, double legacy_attenuation_per_m);
 
-  /// The ray's return in clear air (weather_active() false), in double precision: the surface's
-  /// echo, or none (`hit` false, or below the detection threshold with materials on). The
-  /// surface reflectivity is used only with materials on. Inline: a clear revolution's rays
-  /// need only these few operations.
-  RayReturn Evaluate(bool hit, float range_m, float cos_incidence, float reflectivity) const;
+  /// A hit's return in clear air with materials on (the caller's case: weather_active() false,
+  /// materials enabled), in double precision: the surface's echo, or none below the detection
+  /// threshold. Inline: a clear revolution's rays need only these few operations.
+  RayReturn Evaluate(float range_m, float cos_incidence, float reflectivity) const;
 
   /// Every lane's return with weather on: the surface's echo after the extinction, the fog's
   /// backscatter and the first detectable rain drop, the strongest shown (README, "Sensor
@@ -139,7 +138,8 @@ class ReturnModel {
   /// The parameters of EvaluateWeather's loops, in single precision.
   struct WeatherLanes {
     float minus_two_alpha_per_m, p_min, reference_reflectivity, max_range_m;
-    bool materials;
+    bool materials;                        ///< false: surfaces keep CARLA's intensity
+    float minus_legacy_attenuation_per_m;  ///< CARLA's, for materials off
     float fog_probability, fog_mean_power, fog_overlap_range_m;
     float drop_count_max;  ///< expected detectable drops along a whole ray; 0: no rain echoes
     float drop_slope_per_mm, beam_exit_m, beam_divergence_rad, drop_d_min_per_m2;
@@ -149,8 +149,7 @@ class ReturnModel {
  private:
   float Intensity(double power, double range_m) const;
 
-  MaterialsConfig materials_;
-  double min_range_m_, legacy_attenuation_per_m_;
+  double min_range_m_;
   double alpha_per_m_ = 0.0;
   double p_min_ = 0.0;
   double fog_mean_power_ = 0.0, fog_probability_ = 0.0;
@@ -176,20 +175,15 @@ inline float ReturnModel::Intensity(double power, double range_m) const {
   return intensity_levels_[static_cast<size_t>(whole + up)];
 }
 
-inline RayReturn ReturnModel::Evaluate(bool hit, float range_m, float cos_incidence,
+inline RayReturn ReturnModel::Evaluate(float range_m, float cos_incidence,
                                        float reflectivity) const {
   RayReturn out;
-  if (!hit) return out;
   const double r = range_m;
-  const double rho = materials_.enabled ? reflectivity : materials_.reference_reflectivity;
-  const double surface_power = rho * cos_incidence / (r * r);
-  if (materials_.enabled && surface_power < p_min_) return out;
+  const double surface_power = static_cast<double>(reflectivity) * cos_incidence / (r * r);
+  if (surface_power < p_min_) return out;
   out.kind = RayReturn::Kind::kSurface;
   out.range_m = range_m;
-  out.intensity =
-      materials_.enabled
-          ? Intensity(surface_power, r)
-          : static_cast<float>(cos_incidence * std::exp(-legacy_attenuation_per_m_ * r));
+  out.intensity = Intensity(surface_power, r);
   return out;
 }
 

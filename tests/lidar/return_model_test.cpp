@@ -299,7 +299,13 @@ OneReturn WeatherReturn(const ReturnModel& model, const WeatherKey& key, bool ac
   const float range = weather ? echo_range : range_m;
   const float x = 100.0f * shown * range * range;
   const auto level = static_cast<float>(static_cast<int>((x < 255.0f ? x : 255.0f) + 0.5f));
-  return {weather ? 2 : (detected ? 1 : 0), range, level / 255.0f,
+  // Materials off: a surface keeps CARLA's intensity cos(theta) e^(-a r), attenuated.
+  const float intensity = weather || m.materials
+                              ? level / 255.0f
+                              : cos_incidence *
+                                    ExpNonPositive(m.minus_legacy_attenuation_per_m * range_m) *
+                                    transmission;
+  return {weather ? 2 : (detected ? 1 : 0), range, intensity,
           weather ? 0.0f : std::min(scale, 10.0f)};
 }
 
