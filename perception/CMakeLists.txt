@@ -15,6 +15,7 @@ add_library(jointsim_perception
   motion_models.cpp
   imm.cpp
   hungarian.cpp
+  registration.cpp
   tracker.cpp
   pipeline.cpp
 )

@@ -19,7 +19,7 @@ constexpr double kGridCells = 128;  ///< cells along the longer side of the movi
 }  // namespace
 
 void DeskewPoints(std::span<const core::CloudPoint> in, double ego_speed_mps,
-                  double ego_yaw_rate_radps, core::CloudPoint* out) {
+                  double ego_yaw_rate_radps, core::CloudPoint* out, double lever_arm_m) {
   // A column's points share one age and arrive together: the transform is recomputed only when
   // the age changes (once per column, ~1000 times a revolution instead of once per point). The
   // piece starts from the identity: the transform is a function of the age alone, so every
@@ -32,7 +32,8 @@ void DeskewPoints(std::span<const core::CloudPoint> in, double ego_speed_mps,
       age_s = p.age_s;
       // T_fired_end: the ego frame at the stamp seen from the frame the point was fired in.
       const core::Pose2 T_end_fired =
-          EgoIncrement(ego_speed_mps, ego_yaw_rate_radps, static_cast<double>(age_s)).inverse();
+          EgoIncrement(ego_speed_mps, ego_yaw_rate_radps, static_cast<double>(age_s), lever_arm_m)
+              .inverse();
       c = std::cos(T_end_fired.yaw_rad);
       s = std::sin(T_end_fired.yaw_rad);
       tx = T_end_fired.x_m;
@@ -45,11 +46,11 @@ void DeskewPoints(std::span<const core::CloudPoint> in, double ego_speed_mps,
 }
 
 void DeskewCloud(const core::PointCloud& in, double ego_speed_mps, double ego_yaw_rate_radps,
-                 core::PointCloud& out) {
+                 core::PointCloud& out, double lever_arm_m) {
   out.resize(in.size());
   ForEachChunk(in.size(), kChunk, [&](size_t, size_t begin, size_t end) {
     DeskewPoints(std::span<const core::CloudPoint>(in).subspan(begin, end - begin), ego_speed_mps,
-                 ego_yaw_rate_radps, out.data() + begin);
+                 ego_yaw_rate_radps, out.data() + begin, lever_arm_m);
   });
 }
 

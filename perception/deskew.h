@@ -28,13 +28,13 @@ namespace jointsim::perception {
 /// (CloudPoint::age_s) later, the ego driving at `ego_speed_mps` and `ego_yaw_rate_radps`
 /// meanwhile; z, intensity and age unchanged. `out` is overwritten (capacity reused)
 /// and must not be `in`. A cloud whose ages are all 0 (a lidar without motion distortion)
-/// comes out unchanged.
+/// comes out unchanged. `lever_arm_m`: as EgoIncrement's.
 void DeskewCloud(const core::PointCloud& in, double ego_speed_mps, double ego_yaw_rate_radps,
-                 core::PointCloud& out);
+                 core::PointCloud& out, double lever_arm_m = 0.0);
 /// The same for a piece of a cloud (one thread): out[i] for in[i]; the same bits as DeskewCloud
 /// gives those points.
 void DeskewPoints(std::span<const core::CloudPoint> in, double ego_speed_mps,
-                  double ego_yaw_rate_radps, core::CloudPoint* out);
+                  double ego_yaw_rate_radps, core::CloudPoint* out, double lever_arm_m = 0.0);
 
 struct ObjectDeskewConfig {
   bool enabled = true;  ///< with de-skew on: the points of moving tracks are moved too

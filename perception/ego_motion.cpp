@@ -4,7 +4,7 @@
 
 namespace jointsim::perception {
 
-core::Pose2 EgoIncrement(double speed_mps, double yaw_rate_radps, double dt_s) {
+core::Pose2 EgoIncrement(double speed_mps, double yaw_rate_radps, double dt_s, double lever_arm_m) {
   const double d = speed_mps * dt_s;            // eq. 2: d_ego = v_ego dt
   const double dtheta = yaw_rate_radps * dt_s;  // heading change over the frame
   core::Pose2 T_prev_curr;
@@ -16,6 +16,10 @@ core::Pose2 EgoIncrement(double speed_mps, double yaw_rate_radps, double dt_s) {
   } else {  // the arc's limit, with the first-order term of the lateral drift
     T_prev_curr.x_m = d;
     T_prev_curr.y_m = 0.5 * d * dtheta;
+  }
+  if (lever_arm_m != 0.0) {  // R(dtheta) (lever, 0) - (lever, 0)
+    T_prev_curr.x_m -= lever_arm_m * (1.0 - std::cos(dtheta));
+    T_prev_curr.y_m += lever_arm_m * std::sin(dtheta);
   }
   return T_prev_curr;
 }

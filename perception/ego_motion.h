@@ -13,7 +13,13 @@ namespace jointsim::perception {
 
 /// The current ego frame expressed in the previous one, after driving dt at speed v and yaw
 /// rate w: (v/w sin(w dt), v/w (1 - cos(w dt)), w dt), or the straight line when w -> 0.
-core::Pose2 EgoIncrement(double speed_mps, double yaw_rate_radps, double dt_s);
+/// `lever_arm_m`: the ego frame's origin lies this far ahead of the point that moves along the
+/// heading (a kinematic vehicle's rear axle; the speed is that point's), so turning it also
+/// slides sideways at w x lever: the rear axle's arc, and the lever turned by w dt on it. A
+/// sedan referenced at its centre (lever 1.35 m) turning at 0.5 rad/s slides 3.4 cm a 20 Hz
+/// frame, which read as 0.7 m/s of a parked car's speed without it.
+core::Pose2 EgoIncrement(double speed_mps, double yaw_rate_radps, double dt_s,
+                         double lever_arm_m = 0.0);
 
 /// Moves a motion state and covariance from the previous ego frame into the current one, given
 /// T_curr_prev = EgoIncrement(...).inverse(). Speed, yaw rate and acceleration are over the

@@ -93,6 +93,15 @@ void ImmUpdatePose(const PoseMeasurement& z, ImmFilter& filter) {
   filter.combined = MergeGaussians(filter.models, filter.probability);
 }
 
+void ImmUpdateSpeed(double speed_mps, double std_mps, ImmFilter& filter) {
+  ModeVector log_likelihood;
+  for (int j = 0; j < kMotionModelCount; ++j) {
+    log_likelihood(j) = KalmanUpdateSpeed(speed_mps, std_mps, filter.models[j]);
+  }
+  filter.probability = UpdateModeProbabilities(filter.probability, log_likelihood);
+  filter.combined = MergeGaussians(filter.models, filter.probability);
+}
+
 void ImmFlipHeading(ImmFilter& filter) {
   for (GaussianState& model : filter.models) FlipHeading(model);
   FlipHeading(filter.combined);

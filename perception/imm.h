@@ -23,10 +23,13 @@ using ModeMatrix = Eigen::Matrix3d;
 /// of a row's switching probabilities must be at most 1). 0.01 each keeps a model for 50 frames
 /// (2.5 s) on average: a turn or a braking manoeuvre lasts a few seconds, and a parked car's
 /// speed stays below 0.1 m/s only when little of the CA and CTRV models' wandering speed is
-/// mixed into it (0.02 each: 0.09 m/s).
+/// mixed into it (0.02 each: 0.09 m/s). CV to CA is 0.02: a car pulling away from rest is in
+/// CA sooner (the CI scenario's seed 9: Dyn. R=20 E_v 0.173 -> 0.146 m/s with the outline's
+/// speed), and a parked car seen by its boxes alone stays below 0.1 m/s (Imm.ParkedCarStaysParked:
+/// 0.080; 0.105 at 0.03).
 struct ModeTransitionConfig {
   double cv_to_ctrv = 0.01;
-  double cv_to_ca = 0.01;
+  double cv_to_ca = 0.02;
   double ctrv_to_cv = 0.01;
   double ctrv_to_ca = 0.01;
   double ca_to_cv = 0.01;
@@ -74,6 +77,9 @@ void ImmPredict(const ImmConfig& config, double dt_s, ImmFilter& filter);
 
 /// Steps 3 (update), 4 and 5 with a pose measurement.
 void ImmUpdatePose(const PoseMeasurement& z, ImmFilter& filter);
+
+/// Steps 3 (update), 4 and 5 with a measured speed along the heading (KalmanUpdateSpeed).
+void ImmUpdateSpeed(double speed_mps, double std_mps, ImmFilter& filter);
 
 /// FlipHeading of every model (and of the combination).
 void ImmFlipHeading(ImmFilter& filter);

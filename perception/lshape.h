@@ -70,6 +70,7 @@ struct BoxFit {
   double heading_deg = 0.0;  ///< the searched angle theta of Zhang et al., in [0, 90)
   bool occluded = false;     ///< seen over a nearer vehicle (set by the classifier): only its
                              ///< upper part shows, so seen_corner is no corner of the vehicle
+  int cluster = -1;          ///< the cluster it was fitted to (set by the pipeline)
 };
 
 /// Buffers kept by the caller between clusters and frames.

@@ -199,6 +199,21 @@ Innovation KalmanUpdatePose(const PoseMeasurement& z, GaussianState& state) {
   return in;
 }
 
+double KalmanUpdateSpeed(double speed_mps, double std_mps, GaussianState& state) {
+  const double r = std_mps * std_mps;
+  const double S = SpeedInnovationVariance(state, std_mps);
+  const double residual = speed_mps - state.x(kSpeed);
+  const MotionState K = state.P.col(kSpeed) / S;
+  state.x += K * residual;
+  state.x(kYaw) = core::WrapAngle(state.x(kYaw));
+  // Joseph form with H = e_v: (I - K H) P (I - K H)^T + K r K^T.
+  MotionCovariance I_KH = MotionCovariance::Identity();
+  I_KH.col(kSpeed) -= K;
+  const MotionCovariance P = I_KH * state.P * I_KH.transpose() + r * K * K.transpose();
+  state.P = 0.5 * (P + P.transpose());
+  return -0.5 * (residual * residual / S + std::log(S) + std::log(2.0 * core::kPi));
+}
+
 void FlipHeading(GaussianState& state) {
   state.x(kYaw) = core::WrapAngle(state.x(kYaw) + core::kPi);
   state.x(kSpeed) = -state.x(kSpeed);

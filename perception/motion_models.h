@@ -85,6 +85,16 @@ Innovation PoseInnovation(const GaussianState& state, const PoseMeasurement& z);
 /// used, whose LogLikelihood is the model's likelihood for the IMM.
 Innovation KalmanUpdatePose(const PoseMeasurement& z, GaussianState& state);
 
+/// Kalman update with a measured speed along the state's heading (H selects v; the speed's
+/// innovation variance S = P_vv + std^2); returns log N(residual; 0, S), the model's
+/// likelihood for the IMM.
+double KalmanUpdateSpeed(double speed_mps, double std_mps, GaussianState& state);
+
+/// The speed's innovation variance P_vv + std^2.
+inline double SpeedInnovationVariance(const GaussianState& state, double std_mps) {
+  return state.P(kSpeed, kSpeed) + std_mps * std_mps;
+}
+
 /// Turns the heading around (yaw + pi, speed and acceleration negated): the same motion.
 void FlipHeading(GaussianState& state);
 

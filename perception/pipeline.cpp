@@ -77,10 +77,12 @@ void Pipeline::FitBoxes(PerceptionTimes& times) {
   });
   const double prefilter_ms = MsSince(t);
   ForEachChunk(clusters, 1, [&](size_t c, size_t, size_t) {
-    if (candidate_[c])
+    if (candidate_[c]) {
       cluster_fits_[c] =
           FitLShape(non_ground_, points_of(c), clusters_.ClusterSize(static_cast<int>(c)),
                     config_.lshape, lshape_ws_[c]);
+      cluster_fits_[c].cluster = static_cast<int>(c);
+    }
   });
   fits_.clear();
   for (size_t c = 0; c < clusters; ++c)
@@ -147,7 +149,8 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
                 if (config_.deskew) {
                   const Clock::time_point start = Clock::now();
                   const std::span<core::CloudPoint> out(deskewed_.data() + begin, count);
-                  DeskewPoints(points, ego_speed_mps, ego_yaw_rate_radps, out.data());
+                  DeskewPoints(points, ego_speed_mps, ego_yaw_rate_radps, out.data(),
+                               config_.tracker.ego_lever_arm_m);
                   if (track_deskew) track_deskew->Apply(out);
                   points = out;
                   deskew_ns +=
@@ -200,8 +203,24 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
   frame.counts.detections = static_cast<int>(detections_.size());
   frame.times.ms[kStageClassifier] += MsSince(t);
 
-  // 6. Tracking.
-  frame.obstacles = tracker_.Update(detections_, ego_speed_mps, ego_yaw_rate_radps, dt_s);
+  // 6. Tracking, with each detection's outline for the speed measurement (in parallel over the
+  //    detections).
+  const bool registration = config_.tracker.registration.enabled;
+  outlines_.resize(registration ? detections_.size() : 0);
+  if (outline_ws_.size() < outlines_.size()) outline_ws_.resize(outlines_.size());
+  ForEachChunk(outlines_.size(), 1, [&](size_t d, size_t, size_t) {
+    const int c = detections_[d].cluster;
+    if (c < 0) {
+      outlines_[d].clear();
+      return;
+    }
+    ExtractOutline(non_ground_,
+                   clusters_.indices.data() + clusters_.offsets[static_cast<size_t>(c)],
+                   clusters_.ClusterSize(c), plane_, config_.tracker.registration, outline_ws_[d],
+                   outlines_[d]);
+  });
+  frame.obstacles =
+      tracker_.Update(detections_, ego_speed_mps, ego_yaw_rate_radps, dt_s, outlines_);
   frame.counts.tracks = static_cast<int>(tracker_.tracks().size());
   frame.counts.confirmed_tracks = static_cast<int>(frame.obstacles.size());
   frame.times.ms[kStageTracking] = MsSince(t);

@@ -24,6 +24,7 @@
 #include "perception/lshape.h"
 #include "perception/map_filter.h"
 #include "perception/preprocess.h"
+#include "perception/registration.h"
 #include "perception/tracker.h"
 #include "perception/weather_filter.h"
 
@@ -162,6 +163,8 @@ class Pipeline {
   std::vector<LShapeWorkspace> lshape_ws_;  ///< one per cluster (clusters fit in parallel)
   std::vector<char> candidate_;             ///< per cluster: passed the box-free rules
   std::vector<BoxFit> cluster_fits_;        ///< per cluster (candidates only)
+  std::vector<Outline> outlines_;           ///< per detection: its cluster's (registration.h)
+  std::vector<RegistrationWorkspace> outline_ws_;  ///< one per detection (extracted in parallel)
   std::vector<BoxFit> fits_, detections_;
 };
 

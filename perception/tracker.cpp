@@ -1,5 +1,6 @@
 #include "perception/tracker.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -144,7 +145,36 @@ double Tracker::FlipSpeed(const Track& track) const {
                                                                   : config_.flip_speed_mps;
 }
 
-void Tracker::UpdateTrack(Track& track, const BoxFit& seen, double dt_s) const {
+void Tracker::KeepOutline(Track& track, const BoxFit& detection, const Outline* outline) {
+  track.outline.clear();
+  if (outline == nullptr || detection.occluded) return;
+  track.outline = outline->points;
+  track.outline_centre = track.x().head<2>();
+}
+
+void Tracker::UpdateSpeed(Track& track, const Outline& outline, double dt_s) {
+  const RegistrationConfig& rc = config_.registration;
+  const MotionState& x = track.x();
+  // The last outline turned by the yaw change the filter predicts, about the track's centre
+  // then; the translation from there is predicted along the heading.
+  const Eigen::Rotation2Dd turn(x(kYawRate) * dt_s);
+  turned_.resize(track.outline.size());
+  for (size_t i = 0; i < track.outline.size(); ++i)
+    turned_[i] = track.outline_centre + turn * (track.outline[i] - track.outline_centre);
+  const Eigen::Vector2d heading(std::cos(x(kYaw)), std::sin(x(kYaw)));
+  const Registration registration =
+      RegisterOutlines(turned_, outline, x(kSpeed) * dt_s * heading, rc, registration_ws_);
+  if (!registration.ok) return;
+  const double information = registration.Information(heading);
+  if (information < rc.min_information) return;
+  const double speed = registration.translation.dot(heading) / dt_s;
+  const double std_mps = rc.point_std_m / (dt_s * std::sqrt(information));
+  const double innovation_std = std::sqrt(SpeedInnovationVariance(track.filter.combined, std_mps));
+  if (std::abs(speed - x(kSpeed)) > rc.gate_sigma * innovation_std) return;
+  ImmUpdateSpeed(speed, std_mps, track.filter);
+}
+
+void Tracker::UpdateTrack(Track& track, const BoxFit& seen, const Outline* outline, double dt_s) {
   BoxFit scratch;
   const BoxFit& detection = Unturned(track, seen, scratch);
   bool axes_agree = false;
@@ -160,6 +190,11 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& seen, double dt_s) const {
   if (track.yaw_disagreements >= config_.yaw_reseed_updates) ReseedHeading(track, detection);
   const Eigen::Vector2d centre = MeasuredCentre(track, detection, &axes_agree);
   ImmUpdatePose(Measurement(track, centre, detection, axes_agree), track.filter);
+  if (config_.registration.enabled && outline != nullptr && !detection.occluded &&
+      !track.outline.empty()) {
+    UpdateSpeed(track, *outline, dt_s);
+  }
+  KeepOutline(track, detection, outline);
   FollowMotion(track, centre, dt_s);
   // Moving tracks: the heading follows the velocity (never drive backwards at speed).
   const double speed_std = std::sqrt(track.filter.combined.P(kSpeed, kSpeed));
@@ -186,7 +221,7 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& seen, double dt_s) const {
   if (track.hits >= config_.confirm_hits) track.state = TrackState::kConfirmed;
 }
 
-void Tracker::Reclaim(Track& track, const BoxFit& detection) const {
+void Tracker::Reclaim(Track& track, const BoxFit& detection, const Outline* outline) const {
   const MotionState before = track.x();
   // The place and heading restart at the box (its yaw aligned with the track's); the speed is
   // kept as the prior mean (with the birth covariance): a vehicle hidden for a few frames keeps
@@ -199,9 +234,10 @@ void Tracker::Reclaim(Track& track, const BoxFit& detection) const {
   track.misses = 0;
   track.updated = true;
   track.state = TrackState::kConfirmed;
+  KeepOutline(track, detection, outline);
 }
 
-void Tracker::Birth(const BoxFit& detection) {
+void Tracker::Birth(const BoxFit& detection, const Outline* outline) {
   // The nearest unseen confirmed track within the exclusion radius takes the detection; any
   // other track there forbids a birth.
   Track* unseen = nullptr;
@@ -217,7 +253,7 @@ void Tracker::Birth(const BoxFit& detection) {
     }
   }
   if (unseen != nullptr) {
-    Reclaim(*unseen, detection);
+    Reclaim(*unseen, detection, outline);
     return;
   }
   if (excluded) return;
@@ -236,6 +272,7 @@ void Tracker::Birth(const BoxFit& detection) {
   track.updated = true;
   track.state =
       track.hits >= config_.confirm_hits ? TrackState::kConfirmed : TrackState::kTentative;
+  KeepOutline(track, detection, outline);
   tracks_.push_back(track);
 }
 
@@ -246,7 +283,7 @@ core::Pose2 Tracker::CurrentFromPrevious(double ego_speed_mps, double ego_yaw_ra
   const double v = has_previous_ego_ ? 0.5 * (previous_speed_mps_ + ego_speed_mps) : ego_speed_mps;
   const double w = has_previous_ego_ ? 0.5 * (previous_yaw_rate_radps_ + ego_yaw_rate_radps)
                                      : ego_yaw_rate_radps;
-  return EgoIncrement(v, w, dt_s).inverse();
+  return EgoIncrement(v, w, dt_s, config_.ego_lever_arm_m).inverse();
 }
 
 std::vector<TrackMotion> Tracker::PredictMoving(double ego_speed_mps, double ego_yaw_rate_radps,
@@ -271,13 +308,19 @@ std::vector<TrackMotion> Tracker::PredictMoving(double ego_speed_mps, double ego
 }
 
 core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double ego_speed_mps,
-                                double ego_yaw_rate_radps, double dt_s) {
+                                double ego_yaw_rate_radps, double dt_s,
+                                std::span<const Outline> outlines) {
+  const auto outline_of = [&](int j) {
+    return outlines.empty() ? nullptr : &outlines[static_cast<size_t>(j)];
+  };
   // 1. Predict in the previous ego frame, then move into the current one.
   const core::Pose2 T_curr_prev = CurrentFromPrevious(ego_speed_mps, ego_yaw_rate_radps, dt_s);
   for (Track& track : tracks_) {
     ImmPredict(config_.imm, dt_s, track.filter);
     TransformFilter(T_curr_prev, track.filter);
     track.motion_anchor = T_curr_prev * track.motion_anchor;
+    for (Eigen::Vector2d& p : track.outline) p = T_curr_prev * p;
+    track.outline_centre = T_curr_prev * track.outline_centre;
     track.updated = false;
     ++track.age;
   }
@@ -308,10 +351,11 @@ core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double eg
     const int j = track_to_detection_[static_cast<size_t>(i)];
     Track& track = tracks_[static_cast<size_t>(i)];
     if (j >= 0) {
-      UpdateTrack(track, detections[static_cast<size_t>(j)], dt_s);
+      UpdateTrack(track, detections[static_cast<size_t>(j)], outline_of(j), dt_s);
       detection_used_[static_cast<size_t>(j)] = 1;
     } else {
       ++track.misses;
+      track.outline.clear();  // the next registration needs the last tick's outline
       if (track.confirmed()) track.state = TrackState::kCoasting;
     }
   }
@@ -319,7 +363,8 @@ core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double eg
     return t.misses > (t.confirmed() ? config_.max_misses_confirmed : config_.max_misses_tentative);
   });
   for (int j = 0; j < cols; ++j) {
-    if (!detection_used_[static_cast<size_t>(j)]) Birth(detections[static_cast<size_t>(j)]);
+    if (!detection_used_[static_cast<size_t>(j)])
+      Birth(detections[static_cast<size_t>(j)], outline_of(j));
   }
 
   // 4. Confirmed tracks (and coasting ones, for a while) to the planner: box from the track,

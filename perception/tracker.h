@@ -7,6 +7,7 @@
 // ego frame; each tick first moves them into the current ego frame with the ego's speed and yaw
 // rate (eqs. 1-4, as the SE(2) transform of ego_motion.h).
 
+#include <span>
 #include <vector>
 
 #include "core/obstacle.h"
@@ -14,10 +15,15 @@
 #include "perception/hungarian.h"
 #include "perception/imm.h"
 #include "perception/lshape.h"
+#include "perception/registration.h"
 
 namespace jointsim::perception {
 
 struct TrackerConfig {
+  /// The ego's odometry: its frame's origin lies this far ahead of the point whose speed it
+  /// reports (EgoIncrement's lever; set by the simulator from the ego's model, like the lidar's
+  /// mount; the pipeline's de-skew uses it too).
+  double ego_lever_arm_m = 0.0;
   ImmConfig imm;
   double gate_chi2 = 9.21;  ///< gate on the squared Mahalanobis distance of the centre
                             ///< innovation (2 dof): 9.21 keeps 99 % of true associations
@@ -81,6 +87,9 @@ struct TrackerConfig {
   double max_width_m = 2.8;        ///< (a truck with its mirrors)
   double size_gain_grow = 0.3;     ///< a larger extent is adopted quickly (partial views
   double size_gain_shrink = 0.02;  ///< only ever show less), a smaller one very slowly
+  /// A speed measured from the outlines of a track's clusters in consecutive frames
+  /// (registration.h), when Update is given the detections' outlines.
+  RegistrationConfig registration;
 };
 
 enum class TrackState {
@@ -103,6 +112,11 @@ struct Track {
   int motion_anchor_age = -1;     ///< ... the age it was measured at (-1: none) ...
   int motion_anchor_updates = 0;  ///< ... and the updates since
   int age = 0;                    ///< ticks since birth
+  /// The outline of the cluster of the last update (registration.h), moved into the current ego
+  /// frame with the track, and the track's centre then; empty when the track was not updated
+  /// in the last tick, or its detection was seen over another vehicle.
+  std::vector<Eigen::Vector2d> outline;
+  Eigen::Vector2d outline_centre = Eigen::Vector2d::Zero();
   TrackState state = TrackState::kTentative;
   bool updated = false;  ///< had a detection this tick
 
@@ -122,9 +136,11 @@ class Tracker {
   explicit Tracker(const TrackerConfig& config = {}) : config_(config) {}
 
   /// One tick: ego-motion compensation over dt, prediction, association, update, births and
-  /// deletions. Returns the confirmed tracks as obstacles in the current ego frame.
+  /// deletions. Returns the confirmed tracks as obstacles in the current ego frame. `outlines`:
+  /// one per detection (ExtractOutline of its cluster), or none (no speed measurement).
   core::Obstacles Update(const std::vector<BoxFit>& detections, double ego_speed_mps,
-                         double ego_yaw_rate_radps, double dt_s);
+                         double ego_yaw_rate_radps, double dt_s,
+                         std::span<const Outline> outlines = {});
 
   /// The confirmed tracks faster than moving_speed_mps, predicted over dt into the current ego
   /// frame as the next Update will move them (the IMM prediction, the same ego arc), without
@@ -154,7 +170,12 @@ class Tracker {
   /// The association's cost: the centre innovation's negative log-likelihood (squared
   /// Mahalanobis distance + log det S), or kForbidden outside the chi-square gate or gate_m.
   double AssociationCost(const Track& track, const BoxFit& seen) const;
-  void UpdateTrack(Track& track, const BoxFit& seen, double dt_s) const;
+  void UpdateTrack(Track& track, const BoxFit& seen, const Outline* outline, double dt_s);
+  /// The speed the outline's shift since the last tick measures, as a filter update (when the
+  /// registration succeeds, measures the heading's direction and passes the gate).
+  void UpdateSpeed(Track& track, const Outline& outline, double dt_s);
+  /// The track keeps the outline for the next tick (none: it forgets the last one).
+  static void KeepOutline(Track& track, const BoxFit& detection, const Outline* outline);
   /// The track's heading restarts from the box's (the direction nearer its motion), its speed
   /// from the motion along it, its size from the box.
   void ReseedHeading(Track& track, const BoxFit& detection) const;
@@ -171,9 +192,9 @@ class Tracker {
   /// unseen for reclaim_misses (Reclaim), else is dropped next to any track (a split cluster,
   /// or a jump the gate refused) or centred in the box of a confirmed track updated this tick
   /// (exclude_fragments), else starts a track.
-  void Birth(const BoxFit& detection);
+  void Birth(const BoxFit& detection, const Outline* outline);
   /// The track restarts at the detection with its id, keeping its speed as the prior mean.
-  void Reclaim(Track& track, const BoxFit& detection) const;
+  void Reclaim(Track& track, const BoxFit& detection, const Outline* outline) const;
   /// The previous ego frame seen from the current one after driving dt (trapezoidal speed and
   /// yaw rate over the frame, as Update uses).
   core::Pose2 CurrentFromPrevious(double ego_speed_mps, double ego_yaw_rate_radps,
@@ -189,6 +210,8 @@ class Tracker {
   std::vector<int> track_to_detection_;
   std::vector<char> detection_used_;
   HungarianWorkspace hungarian_;
+  RegistrationWorkspace registration_ws_;
+  std::vector<Eigen::Vector2d> turned_;  ///< UpdateSpeed's previous outline, turned
 };
 
 }  // namespace jointsim::perception

@@ -192,14 +192,17 @@ void World::Sense() {
   const auto start = Clock::now();
   if (sensing_) {
     // The paper's tachometer and IMU: the bicycle model's state for the planner-driven ego,
-    // the body's speed and heading change for the IDM-driven one.
+    // the body's speed and heading change for the IDM-driven one. The planner ego's body centre
+    // slips sideways in a turn (its velocity is beta off the heading); the tachometer reads the
+    // rear axle's speed, v cos(beta), and perception adds the slip from the yaw rate and the
+    // centre's lever ahead of the axle (PipelineConfigOf, EgoIncrement).
     const double yaw_rate_radps =
         planner_ego_ ? planner_ego_->state().yaw_rate_radps
         : tick_ == 0
             ? 0.0
             : YawRateFromHeadings(sensed_ego_yaw_rad_, T_world_ego.yaw_rad, scenario_.dt_s);
     const double speed_mps =
-        planner_ego_ ? planner_ego_->state().speed_mps : vehicles_.front().speed_mps;
+        planner_ego_ ? RearAxleSpeed(planner_ego_->state()) : vehicles_.front().speed_mps;
     const LidarSensing::Perceived perceived =
         sensing_->Perceive(speed_mps, yaw_rate_radps, scenario_.dt_s, T_world_ego);
     record_.perceived = perceived.delayed_obstacles;

@@ -271,11 +271,42 @@ const Schema& ImmSchema() {
   return schema;
 }
 
+const Schema& RegistrationSchema() {
+  using R = RegistrationConfig;
+  static const Schema schema = MakeSchema<R>(
+      "perception::RegistrationConfig",
+      {Bool("enabled", &R::enabled,
+            "a track's speed measured from its cluster's outline in consecutive frames"),
+       Number("bottom_m", &R::bottom_m, NonNegative(),
+              "the outline: points this far above the ground at least, m"),
+       Number("top_m", &R::top_m, Positive(), "and this far at most, m"),
+       Number("normal_radius_m", &R::normal_radius_m, Positive(),
+              "neighbours for an outline point's normal, m"),
+       Number("min_linearity", &R::min_linearity, In(0, 1),
+              "an outline point's neighbours lie on a line at least this well, 1"),
+       Number("max_pair_m", &R::max_pair_m, Positive(), "registration pairs at most this far, m"),
+       Number("max_residual_m", &R::max_residual_m, Positive(),
+              "and at most this far from the line, m"),
+       Integer("iterations", &R::iterations, In(1, 100), "registration iterations at most"),
+       Number("prior_weight", &R::prior_weight, NonNegative(),
+              "weight of the predicted displacement, in pairs"),
+       Integer("min_pairs", &R::min_pairs, In(1, 100000), "fewer pairs: no measurement"),
+       Number("point_std_m", &R::point_std_m, Positive(),
+              "registration error along a fully measured direction, m"),
+       Number("min_information", &R::min_information, In(0, 1),
+              "share of the pairs measuring the heading's direction, at least"),
+       Number("gate_sigma", &R::gate_sigma, Positive(),
+              "a measured speed further than this many innovation stds is not used")});
+  return schema;
+}
+
 const Schema& TrackerSchema() {
   using T = TrackerConfig;
   static const Schema schema = MakeSchema<T>(
       "perception::TrackerConfig",
-      {Section("imm", &T::imm, ImmSchema(), "IMM filter: CV, CTRV and CA models (EKF each)"),
+      {Internal("ego_lever_arm_m", &T::ego_lever_arm_m,
+                "half the ego model's wheelbase (planner driver), else 0"),
+       Section("imm", &T::imm, ImmSchema(), "IMM filter: CV, CTRV and CA models (EKF each)"),
        Number("gate_chi2", &T::gate_chi2, Positive(),
               "gate on the squared Mahalanobis distance of the centre innovation (2 dof), 1"),
        Number("gate_m", &T::gate_m, Positive(), "and never a centre further than this, m"),
@@ -335,7 +366,9 @@ const Schema& TrackerSchema() {
        Number("size_gain_grow", &T::size_gain_grow, In(0, 1),
               "gain toward a larger measured extent, 1"),
        Number("size_gain_shrink", &T::size_gain_shrink, In(0, 1),
-              "gain toward a smaller measured extent, 1")});
+              "gain toward a smaller measured extent, 1"),
+       Section("registration", &T::registration, RegistrationSchema(),
+               "a track's speed from its outline's shift between frames")});
   return schema;
 }
 

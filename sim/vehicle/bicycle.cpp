@@ -34,7 +34,7 @@ BicycleState StepBicycle(const BicycleState& state, const VehicleModel& model,
   // v cos(beta) tan(delta) / L; integrated at the step's mean speed and mid-step heading.
   const double v = 0.5 * (state.speed_mps + next.speed_mps);
   const double delta = 0.5 * (state.steer_rad + next.steer_rad);
-  const double beta = std::atan(0.5 * std::tan(delta));
+  const double beta = SlipAngle(delta);
   next.yaw_rate_radps = v * std::cos(beta) * std::tan(delta) / model.wheelbase_m;
   const double yaw_mid = state.T_world_vehicle.yaw_rad + 0.5 * next.yaw_rate_radps * dt_s;
   next.T_world_vehicle.x_m = state.T_world_vehicle.x_m + v * std::cos(yaw_mid + beta) * dt_s;

@@ -3,6 +3,8 @@
 // angle and steering-rate limits, first-order actuator lag on the acceleration, rolling
 // resistance and aerodynamic drag. Driven by the controller's normalised command.
 
+#include <cmath>
+
 #include "control/vehicle_controller.h"
 #include "core/pose2.h"
 #include "sim/vehicle/vehicle_model.h"
@@ -22,6 +24,15 @@ struct BicycleState {
   double accel_mps2 = 0.0;      ///< longitudinal, after the actuator lag
   double yaw_rate_radps = 0.0;
 };
+
+/// The body centre's slip angle beta at road-wheel angle delta: its velocity is beta off the
+/// heading (rear axle to centre = wheelbase / 2).
+inline double SlipAngle(double steer_rad) { return std::atan(0.5 * std::tan(steer_rad)); }
+
+/// The rear axle's speed, v cos(beta): what a tachometer on the rear wheels reads.
+inline double RearAxleSpeed(const BicycleState& state) {
+  return state.speed_mps * std::cos(SlipAngle(state.steer_rad));
+}
 
 /// Advances the state by dt under a command.
 BicycleState StepBicycle(const BicycleState& state, const VehicleModel& model,

@@ -31,6 +31,23 @@ TEST(EgoMotion, IncrementIsTheConstantTurnArc) {
   }
 }
 
+TEST(EgoMotion, ALeverAheadOfTheRearAxleSlidesSidewaysInATurn) {
+  // The ego frame 1.35 m ahead of the rear axle, whose speed is v: the frame's motion is the
+  // axle's arc seen from the frame, T_lever^-1 T_axle T_lever; turning at 0.5 rad/s for 50 ms
+  // the frame slides 3.4 cm sideways, which an arc from the frame itself misses.
+  const double v = 4.5, w = -0.5, dt = 0.05, lever = 1.35;
+  const core::Pose2 T_axle_frame{lever, 0.0, 0.0};
+  const core::Pose2 expected = T_axle_frame.inverse() * EgoIncrement(v, w, dt) * T_axle_frame;
+  const core::Pose2 T = EgoIncrement(v, w, dt, lever);
+  EXPECT_NEAR(T.x_m, expected.x_m, 1e-12);
+  EXPECT_NEAR(T.y_m, expected.y_m, 1e-12);
+  EXPECT_NEAR(T.yaw_rad, expected.yaw_rad, 1e-12);
+  EXPECT_NEAR(T.y_m - EgoIncrement(v, w, dt).y_m, w * dt * lever, 2e-4);
+  // No turn, no slide; no lever, the same bits as before.
+  EXPECT_EQ(EgoIncrement(v, 0.0, dt, lever).y_m, 0.0);
+  EXPECT_EQ(EgoIncrement(v, w, dt, 0.0).y_m, EgoIncrement(v, w, dt).y_m);
+}
+
 TEST(EgoMotion, StaticPointStaysPutInTheWorld) {
   // A parked car's state seen from the previous ego pose, moved into the current ego frame,
   // equals the state computed directly from the current pose.

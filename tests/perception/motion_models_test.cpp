@@ -127,6 +127,26 @@ TEST(MotionModels, KalmanUpdateByHand) {
   EXPECT_NEAR(PoseInnovation(state, z).residual(2), 0.2, 1e-12);
 }
 
+TEST(MotionModels, SpeedUpdateByHand) {
+  // P_vv = 4 with a speed-acceleration covariance 1, a measured speed 3 m/s off with std 1:
+  // S = 5, K = P e_v / S, so the speed moves 4/5 of the way and the acceleration 1/5 of the
+  // residual; P_vv becomes 4 - 16/5 = 0.8; log-likelihood -0.5 (9/5 + ln 5 + ln 2 pi).
+  GaussianState state;
+  state.P(kSpeed, kSpeed) = 4.0;
+  state.P(kSpeed, kAccel) = state.P(kAccel, kSpeed) = 1.0;
+  state.x(kSpeed) = 2.0;
+  EXPECT_NEAR(SpeedInnovationVariance(state, 1.0), 5.0, 1e-12);
+  const double log_likelihood = KalmanUpdateSpeed(5.0, 1.0, state);
+  EXPECT_NEAR(log_likelihood, -0.5 * (9.0 / 5.0 + std::log(5.0) + std::log(2.0 * core::kPi)),
+              1e-12);
+  EXPECT_NEAR(state.x(kSpeed), 2.0 + 0.8 * 3.0, 1e-12);
+  EXPECT_NEAR(state.x(kAccel), 0.2 * 3.0, 1e-12);
+  EXPECT_NEAR(state.x(kX), 0.0, 1e-12);  // uncorrelated: untouched
+  EXPECT_NEAR(state.P(kSpeed, kSpeed), 0.8, 1e-12);
+  EXPECT_NEAR(state.P(kAccel, kAccel), 1.0 - 1.0 / 5.0, 1e-12);
+  EXPECT_NEAR(state.P(kX, kX), 1.0, 1e-12);
+}
+
 TEST(MotionModels, CaEkfTracksABrakingVehicle) {
   // A car at 12 m/s brakes at 4 m/s^2 from t = 1 s to a stop at t = 4 s, seen at 20 Hz with 5 cm
   // centre noise and the tracker's measurement std (0.2 m). From 1 s after the braking starts

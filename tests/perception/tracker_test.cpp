@@ -82,6 +82,60 @@ TEST(Tracker, ParkedCarSeenFromAMovingTurningEgoHasNoSpeed) {
   }
 }
 
+// The rear face a lidar behind the car sees (1.8 m, every 8 cm, 1 cm noise), as the outline
+// of registration.h: the points and the face's normal.
+Outline RearOutline(const core::OrientedBox& box, const core::CounterRng& rng, uint64_t& k) {
+  Outline outline;
+  const Eigen::Vector2d rear = box.centre - 0.5 * box.length_m * box.axis();
+  for (double u = -0.9; u <= 0.9; u += 0.08) {
+    outline.points.push_back(rear + u * box.normal() + 0.01 * rng.Normal(k++) * box.axis());
+    outline.normals.push_back(box.axis());
+  }
+  return outline;
+}
+
+TEST(Tracker, TheOutlinesSpeedFollowsACarPullingAway) {
+  // A car 12 m ahead of a standing ego waits 1 s, then pulls away at 2 m/s^2; its box centre
+  // comes with 0.15 m of noise (the L-shape's jitter), its rear face's points with 1 cm. With
+  // the outlines the tracker measures the speed from the face's shift (0.05 m at 1 m/s a
+  // frame) and follows the pull-away; from the boxes alone it lags.
+  double error[2] = {0.0, 0.0};
+  double parked[2] = {0.0, 0.0};
+  for (const bool outlines : {false, true}) {
+    const core::CounterRng rng(4, core::RandomPurpose::kPerception, 3);
+    uint64_t k = 0;
+    Tracker tracker;
+    double x = 12.0, v = 0.0;
+    int samples = 0;
+    for (int step = 0; step <= 80; ++step) {
+      const double t = step * kDt;
+      if (t > 1.0) {
+        x += v * kDt + 0.5 * 2.0 * kDt * kDt;
+        v += 2.0 * kDt;
+      }
+      const core::OrientedBox truth{{x, 0.0}, 0.0, 4.6, 1.9};
+      BoxFit detection = See(core::Pose2{}, truth.centre, 0.0, rng, k, 0.15);
+      std::vector<Outline> seen;
+      if (outlines) seen.push_back(RearOutline(truth, rng, k));
+      const core::Obstacles out = tracker.Update({detection}, 0.0, 0.0, kDt, seen);
+      if (out.empty()) continue;
+      if (t > 0.5 && t <= 1.0) parked[outlines] = std::max(parked[outlines], out[0].speed_mps());
+      if (t > 1.0) {
+        error[outlines] += std::abs(out[0].speed_mps() - v);
+        ++samples;
+      }
+    }
+    error[outlines] /= samples;
+  }
+  std::printf(
+      "pulling away at 2 m/s^2 for 3 s: mean speed error %.3f m/s from boxes, %.3f with "
+      "outlines; parked before, worst %.3f / %.3f m/s\n",
+      error[0], error[1], parked[0], parked[1]);
+  EXPECT_LT(error[1], 0.15);
+  EXPECT_LT(error[1], 0.5 * error[0]);
+  EXPECT_LT(parked[1], 0.1);
+}
+
 TEST(Tracker, WithoutEgoMotionTheParkedCarWouldMove) {
   // The control: the same drive, but the tracker is told the ego stands still.
   const core::CounterRng rng(21, core::RandomPurpose::kPerception, 3);

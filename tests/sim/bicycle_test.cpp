@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "perception/ego_motion.h"
 
 namespace jointsim::sim {
 namespace {
@@ -34,6 +38,37 @@ TEST(Bicycle, BrakesStopAndHoldTheCar) {
   EXPECT_LT(x, 10.0);  // the lag costs about 0.2 s at 10 m/s
   s = StepBicycle(s, sedan, brake, BicycleConfig{}, kDt);
   EXPECT_DOUBLE_EQ(s.T_world_vehicle.x_m, x);  // no reverse
+}
+
+TEST(Bicycle, RearAxleSpeedYawRateAndHalfTheWheelbaseGiveTheBodysMotion) {
+  // What perception's odometry is told of the planner ego (world.cpp, PipelineConfigOf): the
+  // rear axle's speed, the yaw rate and the centre's lever of half a wheelbase. In a steady
+  // turn the ego-motion model from them moves the body centre where the bicycle does, to a
+  // millimetre a step; without the lever it misses the slip by centimetres.
+  const VehicleModel& sedan = *FindVehicleModel("sedan");
+  BicycleState s;
+  s.speed_mps = 6.0;
+  const control::ActuatorCommand steer{0.25, 0.0, 0.3};
+  for (int i = 0; i < 100; ++i) s = StepBicycle(s, sedan, steer, BicycleConfig{}, kDt);
+  double worst = 0.0, worst_without = 0.0;
+  for (int i = 0; i < 20; ++i) {
+    const BicycleState next = StepBicycle(s, sedan, steer, BicycleConfig{}, kDt);
+    const core::Pose2 truth = s.T_world_vehicle.inverse() * next.T_world_vehicle;
+    const double v = 0.5 * (RearAxleSpeed(s) + RearAxleSpeed(next));
+    const double w = 0.5 * (s.yaw_rate_radps + next.yaw_rate_radps);
+    const core::Pose2 model = perception::EgoIncrement(v, w, kDt, 0.5 * sedan.wheelbase_m);
+    const core::Pose2 without = perception::EgoIncrement(v, w, kDt);
+    worst = std::max(worst, (truth.translation() - model.translation()).norm());
+    worst_without = std::max(worst_without, (truth.translation() - without.translation()).norm());
+    // The yaw rate's trapezoid against the step's own: within 0.1 mrad.
+    EXPECT_NEAR(core::WrapAngle(truth.yaw_rad - model.yaw_rad), 0.0, 1e-4);
+    s = next;
+  }
+  std::printf("bicycle odometry: worst %.2f mm a step with the lever, %.1f mm without\n",
+              1e3 * worst, 1e3 * worst_without);
+  EXPECT_GT(std::abs(s.yaw_rate_radps), 0.3);
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_GT(worst_without, 0.02);
 }
 
 TEST(Bicycle, ConstantSteerDrivesACircleOfTheKinematicRadius) {
