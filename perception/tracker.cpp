@@ -4,6 +4,8 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "core/pose2.h"
 #include "perception/ego_motion.h"
@@ -310,6 +312,11 @@ std::vector<TrackMotion> Tracker::PredictMoving(double ego_speed_mps, double ego
 core::Obstacles Tracker::Update(const std::vector<BoxFit>& detections, double ego_speed_mps,
                                 double ego_yaw_rate_radps, double dt_s,
                                 std::span<const Outline> outlines) {
+  if (!outlines.empty() && outlines.size() != detections.size()) {
+    throw std::invalid_argument("Tracker::Update: " + std::to_string(outlines.size()) +
+                                " outlines for " + std::to_string(detections.size()) +
+                                " detections");
+  }
   const auto outline_of = [&](int j) {
     return outlines.empty() ? nullptr : &outlines[static_cast<size_t>(j)];
   };

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "core/pose2.h"
 #include "core/random.h"
@@ -134,6 +135,14 @@ TEST(Tracker, TheOutlinesSpeedFollowsACarPullingAway) {
   EXPECT_LT(error[1], 0.15);
   EXPECT_LT(error[1], 0.5 * error[0]);
   EXPECT_LT(parked[1], 0.1);
+}
+
+TEST(Tracker, OutlinesComeOnePerDetection) {
+  Tracker tracker;
+  const BoxFit detection = Detect({{10.0, 0.0}, 0.0, 4.6, 1.9});
+  const std::vector<Outline> two(2);
+  EXPECT_THROW(tracker.Update({detection}, 0.0, 0.0, kDt, two), std::invalid_argument);
+  EXPECT_NO_THROW(tracker.Update({detection}, 0.0, 0.0, kDt, std::span(two).first(1)));
 }
 
 TEST(Tracker, WithoutEgoMotionTheParkedCarWouldMove) {
