@@ -17,7 +17,7 @@ class PointGrid {
  public:
   PointGrid(const std::vector<Eigen::Vector2d>& points, double cell_m,
             RegistrationWorkspace& workspace)
-      : points_(points), inv_cell_(1.0 / cell_m), ws_(workspace) {
+      : inv_cell_(1.0 / cell_m), ws_(workspace) {
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::max());
     Eigen::Vector2d hi = -lo;
     for (const Eigen::Vector2d& p : points) {
@@ -59,7 +59,6 @@ class PointGrid {
     return y * nx_ + x;
   }
 
-  const std::vector<Eigen::Vector2d>& points_;
   double inv_cell_;
   RegistrationWorkspace& ws_;
   Eigen::Vector2d origin_;
