@@ -210,7 +210,7 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
   if (outline_ws_.size() < outlines_.size()) outline_ws_.resize(outlines_.size());
   ForEachChunk(outlines_.size(), 1, [&](size_t d, size_t, size_t) {
     const int c = detections_[d].cluster;
-    if (c < 0) {
+    if (c < 0 || detections_[d].occluded) {  // the tracker takes no outline seen over a vehicle
       outlines_[d].clear();
       return;
     }

@@ -32,7 +32,8 @@ class PointGrid {
     for (const Eigen::Vector2d& p : points) ++start[static_cast<size_t>(CellOf(p)) + 1];
     for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
     ws_.cell_points.resize(points.size());
-    std::vector<int32_t> cursor(start.begin(), start.end() - 1);
+    std::vector<int32_t>& cursor = ws_.cell_cursor;
+    cursor.assign(start.begin(), start.end() - 1);
     for (size_t i = 0; i < points.size(); ++i)
       ws_.cell_points[static_cast<size_t>(cursor[static_cast<size_t>(CellOf(points[i]))]++)] =
           static_cast<int32_t>(i);

@@ -60,7 +60,7 @@ struct Outline {
 /// Buffers kept by the caller.
 struct RegistrationWorkspace {
   std::vector<Eigen::Vector2d> band;
-  std::vector<int32_t> cell_start, cell_points;  ///< a grid over the target's points
+  std::vector<int32_t> cell_start, cell_points, cell_cursor;  ///< a grid over the target's points
 };
 
 /// The outline of the cluster points[indices[0..count)] (ego frame), heights from `ground`.
