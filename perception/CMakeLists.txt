@@ -16,6 +16,7 @@ add_library(jointsim_perception
   imm.cpp
   hungarian.cpp
   registration.cpp
+  silhouette.cpp
   tracker.cpp
   pipeline.cpp
 )

@@ -71,6 +71,9 @@ struct BoxFit {
   bool occluded = false;     ///< seen over a nearer vehicle (set by the classifier): only its
                              ///< upper part shows, so seen_corner is no corner of the vehicle
   int cluster = -1;          ///< the cluster it was fitted to (set by the pipeline)
+  bool cut_right = false;    ///< a nearer object hides the vehicle beyond the seen part's
+  bool cut_left = false;     ///< clockwise / anticlockwise end (set by the pipeline,
+                             ///< silhouette.h): the box is short there
 };
 
 /// Buffers kept by the caller between clusters and frames.

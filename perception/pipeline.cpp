@@ -200,6 +200,17 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
   // 5b. Detections off the road, by the map.
   if (config_.map_filter.enabled && area_ && T_world_ego)
     frame.counts.map_filtered = FilterByMap(*area_, *T_world_ego, detections_);
+  // 5c. The ends of each detection's silhouette that something nearer hides.
+  if (config_.silhouette.enabled) {
+    azimuth_index_.Build(non_ground_, config_.lshape.sensor_xy_ego);
+    ForEachChunk(detections_.size(), 1, [&](size_t d, size_t, size_t) {
+      const SilhouetteCuts cuts =
+          FindCuts(detections_[d], non_ground_, clusters_.labels, azimuth_index_,
+                   config_.lshape.sensor_xy_ego, config_.classifier.sensor_z_m, config_.silhouette);
+      detections_[d].cut_right = cuts.right;
+      detections_[d].cut_left = cuts.left;
+    });
+  }
   frame.counts.detections = static_cast<int>(detections_.size());
   frame.times.ms[kStageClassifier] += MsSince(t);
 

@@ -25,6 +25,7 @@
 #include "perception/map_filter.h"
 #include "perception/preprocess.h"
 #include "perception/registration.h"
+#include "perception/silhouette.h"
 #include "perception/tracker.h"
 #include "perception/weather_filter.h"
 
@@ -44,7 +45,8 @@ struct PipelineConfig {
   ClusterMergeConfig cluster_merge;  ///< then stacked clusters joined (a car split at its windows)
   LShapeConfig lshape;
   ClassifierConfig classifier;
-  MapFilterConfig map_filter;  ///< then detections off the road dropped (with a map and a pose)
+  MapFilterConfig map_filter;   ///< then detections off the road dropped (with a map and a pose)
+  SilhouetteConfig silhouette;  ///< then the ends of each detection hidden by something nearer
   TrackerConfig tracker;
 };
 
@@ -165,6 +167,7 @@ class Pipeline {
   std::vector<BoxFit> cluster_fits_;        ///< per cluster (candidates only)
   std::vector<Outline> outlines_;           ///< per detection: its cluster's (registration.h)
   std::vector<RegistrationWorkspace> outline_ws_;  ///< one per detection (extracted in parallel)
+  AzimuthIndex azimuth_index_;  ///< the non-ground points by azimuth (silhouette.h)
   std::vector<BoxFit> fits_, detections_;
 };
 

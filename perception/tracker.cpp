@@ -9,6 +9,7 @@
 
 #include "core/pose2.h"
 #include "perception/ego_motion.h"
+#include "perception/silhouette.h"
 
 namespace jointsim::perception {
 
@@ -37,12 +38,39 @@ Eigen::Vector2d Tracker::MeasuredCentre(const Track& track, const BoxFit& detect
   const double yaw = AlignYaw(detection.box.yaw_rad, track.x()(kYaw));
   const bool agree = std::abs(yaw - track.x()(kYaw)) <= config_.max_yaw_innovation_rad;
   if (axes_agree != nullptr) *axes_agree = agree;
-  if (!agree || detection.occluded) return detection.box.centre;
+  if (detection.occluded) return detection.box.centre;
+  // One end hidden behind something nearer (silhouette.h): the box is completed from the end
+  // seen whole, in the track's axes when the box's are turned (a car's end reappearing from
+  // behind a van is a short box across it).
+  const bool cut = detection.cut_right != detection.cut_left;
+  // Turned axes: a standing vehicle's end seen across it; a moving one's box across its motion
+  // is more likely another vehicle's (crossing traffic), so its centre is left as fitted.
+  const bool moving = std::abs(track.x()(kSpeed)) > config_.moving_speed_mps;
+  if (!agree && (!cut || moving)) return detection.box.centre;
+  const core::OrientedBox box =
+      agree ? detection.box : BoundsAlong(detection.observed, track.x()(kYaw));
   // Partly seen vehicles: the seen corner is right, the far sides come from the track's size.
-  return AnchorBoxAtCorner(detection.box, detection.seen_corner,
-                           std::max(track.length_m, detection.box.length_m),
-                           std::max(track.width_m, detection.box.width_m), Eigen::Vector2d::Zero())
-      .centre;
+  const core::OrientedBox completed =
+      AnchorBoxAtCorner(box, detection.seen_corner, std::max(track.length_m, box.length_m),
+                        std::max(track.width_m, box.width_m), Eigen::Vector2d::Zero());
+  if (!cut) return completed.centre;
+  // Which end is whole is a guess (the occluder may end where the vehicle does): of the two
+  // completions, the one the prediction agrees with.
+  const Eigen::Vector2d from_whole =
+      CompleteFromWholeEnd(completed, detection.observed, detection.cut_left, config_.sensor_xy_ego)
+          .centre;
+  const Eigen::Vector2d predicted = track.x().head<2>();
+  return (from_whole - predicted).squaredNorm() < (completed.centre - predicted).squaredNorm()
+             ? from_whole
+             : completed.centre;
+}
+
+bool Tracker::ShowsWholeLength(const Track& track, const BoxFit& detection, bool axes_agree) const {
+  // A box the L-shape completed to its minimum length moves as the seen corner changes ends.
+  constexpr double kCompletedM = 0.05;
+  return axes_agree && !detection.occluded && !detection.cut_left && !detection.cut_right &&
+         detection.box.length_m <= detection.observed.length_m + kCompletedM &&
+         std::abs(detection.observed.length_m - track.length_m) <= config_.whole_length_tolerance_m;
 }
 
 void Tracker::Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad,
@@ -67,7 +95,10 @@ PoseMeasurement Tracker::Measurement(const Track& track, const Eigen::Vector2d& 
   // Box symmetry: the box's yaw is known modulo pi, so the representative nearest the track's.
   z.yaw_rad = AlignYaw(detection.box.yaw_rad, track.x()(kYaw));
   z.use_yaw = axes_agree;
-  z.position_std_m = config_.position_std_m;
+  // A box whose length shows whole measures its centre from both ends: no far side comes from
+  // the track's size.
+  z.position_std_m = ShowsWholeLength(track, detection, axes_agree) ? config_.whole_position_std_m
+                                                                    : config_.position_std_m;
   z.yaw_std_rad = detection.occluded ? config_.yaw_std_occluded_rad
                   : moving           ? config_.yaw_std_moving_rad
                                      : config_.yaw_std_static_rad;
@@ -182,8 +213,11 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& seen, const Outline* outli
   bool axes_agree = false;
   MeasuredCentre(track, detection, &axes_agree);
   // Only boxes with a face or side of some length tell the heading (small pieces do not).
-  const bool informative =
-      !detection.occluded && detection.observed.length_m >= config_.reseed_min_length_m;
+  // A box with a hidden end may be the vehicle's end seen across it.
+  const bool informative = !detection.occluded &&
+                           detection.observed.length_m >= (detection.cut_right || detection.cut_left
+                                                               ? config_.cut_reseed_min_length_m
+                                                               : config_.reseed_min_length_m);
   if (axes_agree) {
     track.yaw_disagreements = 0;
   } else if (informative) {

@@ -24,6 +24,7 @@ struct TrackerConfig {
   /// reports (EgoIncrement's lever; set by the simulator from the ego's model, like the lidar's
   /// mount; the pipeline's de-skew uses it too).
   double ego_lever_arm_m = 0.0;
+  Eigen::Vector2d sensor_xy_ego = Eigen::Vector2d::Zero();  ///< the lidar in BEV (its mount)
   ImmConfig imm;
   double gate_chi2 = 9.21;  ///< gate on the squared Mahalanobis distance of the centre
                             ///< innovation (2 dof): 9.21 keeps 99 % of true associations
@@ -43,7 +44,12 @@ struct TrackerConfig {
   int reclaim_misses = 3;  ///< a detection outside the gates of every track restarts the nearest
                            ///< track within birth_exclusion_m unseen this long (its prediction
                            ///< went astray behind an occluder: the id is the object's)
-  double position_std_m = 0.2;          ///< measured box centre (L-shape jitter)
+  double position_std_m = 0.2;  ///< measured box centre (L-shape jitter)
+  /// ... of a box whose length shows whole (no end hidden, silhouette.h; not completed to the
+  /// L-shape's minimum; within whole_length_tolerance_m of the track's length): measured from
+  /// both ends, no far side from the track's size.
+  double whole_position_std_m = 0.1;
+  double whole_length_tolerance_m = 0.3;
   double yaw_std_static_rad = 0.05;     ///< box yaw of a static track: the box decides heading
   double yaw_std_moving_rad = 0.1;      ///< box yaw of a moving track (the motion helps; the
                                         ///< L-shape heading is good to ~1 deg on the town)
@@ -56,11 +62,14 @@ struct TrackerConfig {
                                ///< heading was wrong (born from a bad box, or turned by a jump
                                ///< of the centre) and restarts from the box's
   double reseed_min_length_m = 1.5;  ///< boxes of clusters this long at least (a vehicle's end)
-  double moving_speed_mps = 1.0;     ///< faster tracks are "moving"
-  double flip_speed_mps = 0.1;       ///< a track whose speed is below minus this (and below minus
-                                ///< twice its std) turns around: vehicles drive forwards, and a
-                                ///< car pulling away from a box whose yaw (mod pi) pointed back
-                                ///< should show its heading before it reaches walking pace
+  /// ... or this long when an end is hidden (silhouette.h): a car's end seen across it, its
+  /// side behind a van.
+  double cut_reseed_min_length_m = 3.0;
+  double moving_speed_mps = 1.0;  ///< faster tracks are "moving"
+  double flip_speed_mps = 0.1;    ///< a track whose speed is below minus this (and below minus
+                                  ///< twice its std) turns around: vehicles drive forwards, and a
+                                  ///< car pulling away from a box whose yaw (mod pi) pointed back
+                                  ///< should show its heading before it reaches walking pace
   int settled_heading_updates = 20;  ///< a track updated this many times while moving forwards
                                      ///< (faster than moving_speed_mps) has a settled heading ...
   double settled_flip_speed_mps = 1.0;  ///< ... and turns around only below minus this: a car
@@ -152,9 +161,14 @@ class Tracker {
   void Reset();
 
  private:
-  /// Where the detection puts the track's centre: the track's size anchored at the seen corner.
+  /// Where the detection puts the track's centre: the track's size anchored at the seen corner,
+  /// or at the end seen whole when the other is hidden (silhouette.h).
   Eigen::Vector2d MeasuredCentre(const Track& track, const BoxFit& detection,
                                  bool* axes_agree) const;
+  /// The detection's axes agree with the track's, no end of it is hidden, its box is as long as
+  /// seen (not completed), and as long as the track (within whole_length_tolerance_m): it shows
+  /// both ends of the vehicle.
+  bool ShowsWholeLength(const Track& track, const BoxFit& detection, bool axes_agree) const;
   /// The detection as the filter's measurement: centre, box yaw aligned with the track's (mod
   /// pi), used when the axes agree, with the noise of the track's situation.
   PoseMeasurement Measurement(const Track& track, const Eigen::Vector2d& centre,

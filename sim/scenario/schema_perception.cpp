@@ -306,6 +306,7 @@ const Schema& TrackerSchema() {
       "perception::TrackerConfig",
       {Internal("ego_lever_arm_m", &T::ego_lever_arm_m,
                 "half the ego model's wheelbase (planner driver), else 0"),
+       Internal("sensor_xy_ego", &T::sensor_xy_ego, "lidar.mount_x_m and lidar.mount_y_m"),
        Section("imm", &T::imm, ImmSchema(), "IMM filter: CV, CTRV and CA models (EKF each)"),
        Number("gate_chi2", &T::gate_chi2, Positive(),
               "gate on the squared Mahalanobis distance of the centre innovation (2 dof), 1"),
@@ -326,6 +327,10 @@ const Schema& TrackerSchema() {
                "a detection outside every gate restarts a confirmed track within "
                "birth_exclusion_m unseen this long (same id)"),
        Number("position_std_m", &T::position_std_m, Positive(), "measured box centre std, m"),
+       Number("whole_position_std_m", &T::whole_position_std_m, Positive(),
+              "... of a box whose length shows whole (no end hidden, as long as the track), m"),
+       Number("whole_length_tolerance_m", &T::whole_length_tolerance_m, NonNegative(),
+              "... within this of the track's length, m"),
        Number("yaw_std_static_rad", &T::yaw_std_static_rad, Positive(),
               "box yaw std of a static track, rad"),
        Number("yaw_std_moving_rad", &T::yaw_std_moving_rad, Positive(),
@@ -338,6 +343,8 @@ const Schema& TrackerSchema() {
                "... unless this many updates in a row say so: the heading restarts"),
        Number("reseed_min_length_m", &T::reseed_min_length_m, NonNegative(),
               "only boxes of clusters this long reseed the heading, m"),
+       Number("cut_reseed_min_length_m", &T::cut_reseed_min_length_m, NonNegative(),
+              "... or this long when an end is hidden behind something nearer, m"),
        Number("moving_speed_mps", &T::moving_speed_mps, NonNegative(),
               "faster tracks are moving, m/s"),
        Number("flip_speed_mps", &T::flip_speed_mps, NonNegative(),
@@ -369,6 +376,23 @@ const Schema& TrackerSchema() {
               "gain toward a smaller measured extent, 1"),
        Section("registration", &T::registration, RegistrationSchema(),
                "a track's speed from its outline's shift between frames")});
+  return schema;
+}
+
+const Schema& SilhouetteSchema() {
+  using S = SilhouetteConfig;
+  static const Schema schema = MakeSchema<S>(
+      "perception::SilhouetteConfig",
+      {Bool("enabled", &S::enabled,
+            "find the ends of each detection that a nearer object hides: its box is completed "
+            "from the other end"),
+       Number("window_rad", &S::window_rad, In(0, 0.2),
+              "an occluder lies within this azimuth beyond the end, rad"),
+       Number("nearer_m", &S::nearer_m, Positive(),
+              "... at least this much nearer than the end's corner, m"),
+       Number("body_height_m", &S::body_height_m, In(-10, 10),
+              "... and rises to the ray to this height over the ground at the corner, m"),
+       Number("tolerance_rad", &S::tolerance_rad, In(0, 0.5), "... less this, rad")});
   return schema;
 }
 
@@ -428,6 +452,8 @@ const Schema& PipelineSchema() {
        Section("classifier", &P::classifier, ClassifierSchema(), "rule-based classifier"),
        Section("map_filter", &P::map_filter, MapFilterSchema(),
                "detections off the road dropped by the map"),
+       Section("silhouette", &P::silhouette, SilhouetteSchema(),
+               "the ends of each detection hidden behind something nearer"),
        Section("tracker", &P::tracker, TrackerSchema(), "IMM tracking by detection")});
   return schema;
 }

@@ -23,6 +23,7 @@ perception::PipelineConfig PipelineConfigOf(const Scenario& scenario) {
   config.classifier.sensor_z_m = scenario.lidar.mount_z_m;
   // The weather filter's radius grows with range over the lidar's azimuth step (DROR).
   config.weather_filter.sensor_xy_ego = config.lshape.sensor_xy_ego;
+  config.tracker.sensor_xy_ego = config.lshape.sensor_xy_ego;
   config.weather_filter.azimuth_step_rad = 2.0 * 3.14159265358979323846 / scenario.lidar.columns;
   // The odometry's speed is the rear axle's (RearAxleSpeed, in World::Sense); the ego frame is the
   // body centre, half a wheelbase ahead of it in the planner ego's bicycle model. The IDM

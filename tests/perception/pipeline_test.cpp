@@ -101,11 +101,12 @@ TEST(Pipeline, TownStreetWithinTwentyMetres) {
   // 2.89 deg, E_v 0.422 m/s. With vehicles seen over another from a lowest return up to 1.8 m
   // (occluded_max_bottom_m, was 1.5) 16 more vehicles behind others are found: recall 0.866,
   // precision 0.962, and the means over the matches, which now include those thin bands of a
-  // vehicle's top, E_theta 3.30 deg and E_v 0.464 m/s (with 1.5: the values before). The bounds
-  // sit just above the measured values so that any further loss fails, and go back to 1.5 / 0.4
-  // once it is fixed.
-  EXPECT_LT(score.yaw_err_deg / score.matched, 3.35);
-  EXPECT_LT(score.speed_err / score.matched, 0.47);
+  // vehicle's top, E_theta 3.30 deg and E_v 0.464 m/s (with 1.5: the values before). With the
+  // silhouette's hidden ends (silhouette.h) and the whole boxes' centre std: recall 0.864,
+  // precision 0.975, E_theta 2.72 deg, E_v 0.415 m/s. The bounds sit just above the measured
+  // values so that any further loss fails, and go back to 1.5 / 0.4 once it is fixed.
+  EXPECT_LT(score.yaw_err_deg / score.matched, 2.85);
+  EXPECT_LT(score.speed_err / score.matched, 0.43);
   const PerceptionCounts& n = last_counts;
   EXPECT_GT(n.input_points, 30000);
   EXPECT_LT(n.input_points, 66000);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -496,8 +497,9 @@ double WorstHeadingThroughABackwardJump(const TrackerConfig& config) {
     if (step >= 40 && step < 60) speed -= (3.0 - 0.8) / 20.0;
     x += speed * kDt;
     const double bias = step < 65 ? 0.0 : -0.15 * std::min(3, step - 64);
-    const core::Obstacles out =
-        tracker.Update({See(core::Pose2{}, {x + bias, -3.5}, 0.0, rng, k, 0.03)}, 0.0, 0.0, kDt);
+    BoxFit seen = See(core::Pose2{}, {x + bias, -3.5}, 0.0, rng, k, 0.03);
+    seen.observed.length_m = 1.9;  // its front: the length does not show whole
+    const core::Obstacles out = tracker.Update({seen}, 0.0, 0.0, kDt);
     if (step >= 65 && out.size() == 1)
       worst = std::max(worst, std::abs(core::WrapAngle(out[0].box.yaw_rad)));
   }
@@ -656,6 +658,95 @@ TEST(Tracker, TrackBornFromAQuarterTurnedBoxRecovers) {
     EXPECT_NEAR(out[0].box.length_m, truth.length_m, 0.05);
     EXPECT_LT((out[0].box.centre - truth.centre).norm(), 0.05);
   }
+}
+
+// A parked car 20 m off (the 5-minute drive's): a van passing in front hides it from its left
+// end (seen from the sensor) to its right, then uncovers it from the left. Returns the worst
+// centre error (m), speed (m/s) and heading error (deg, period 2 pi) of its track while seen,
+// and how many ids it had. `flag_cuts`: the detections carry the silhouette's cut ends.
+struct HiddenCarRun {
+  double centre_m = 0.0, speed_mps = 0.0, heading_deg = 0.0;
+  int ids = 0;
+};
+HiddenCarRun RunCarHiddenByAPassingVan(bool flag_cuts) {
+  core::OrientedBox truth;
+  truth.centre = {15.9, -13.2};
+  truth.yaw_rad = 0.5 * core::kPi;
+  truth.length_m = 4.8;
+  truth.width_m = 2.0;
+  double lo = 1e9, hi = -1e9;  // the car's azimuth span
+  for (const Eigen::Vector2d& c : truth.Corners()) {
+    lo = std::min(lo, std::atan2(c.y(), c.x()));
+    hi = std::max(hi, std::atan2(c.y(), c.x()));
+  }
+  Tracker tracker;
+  HiddenCarRun run;
+  std::vector<int> ids;
+  // 20 frames whole, 15 being hidden, 10 unseen, 15 uncovered, 10 whole.
+  for (int step = 0; step < 70; ++step) {
+    double from = lo - 1.0, to = hi + 1.0;  // the azimuths seen
+    bool cut_left = false, cut_right = false;
+    if (step >= 20 && step < 35) {
+      to = hi - (hi - lo) * (step - 19) / 16.0;
+      cut_left = true;
+    } else if (step >= 35 && step < 45) {
+      to = from;
+    } else if (step >= 45 && step < 60) {
+      from = hi - (hi - lo) * (step - 44) / 16.0;
+      cut_right = true;
+    }
+    std::vector<BoxFit> detections;
+    const std::vector<Eigen::Vector2d> xy =
+        test::SampleVisibleEdges(truth, 0.10, 0.02, 500 + static_cast<uint64_t>(step));
+    Points3f points;
+    for (const Eigen::Vector2d& p : xy) {
+      const double a = std::atan2(p.y(), p.x());
+      if (a >= from && a <= to) points.emplace_back(p.cast<float>().x(), p.cast<float>().y(), 0.6f);
+    }
+    if (points.size() >= 10) {
+      std::vector<int32_t> idx(points.size());
+      for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int32_t>(i);
+      LShapeWorkspace ws;
+      BoxFit fit = FitLShape(points, idx.data(), static_cast<int>(idx.size()), LShapeConfig{}, ws);
+      fit.cut_left = flag_cuts && cut_left;
+      fit.cut_right = flag_cuts && cut_right;
+      detections.push_back(fit);
+    }
+    const core::Obstacles out = tracker.Update(detections, 0.0, 0.0, kDt);
+    if (step < 10 || detections.empty()) continue;
+    for (const core::Obstacle& o : out) {
+      if ((o.box.centre - truth.centre).norm() > 3.0) continue;
+      if (std::find(ids.begin(), ids.end(), o.id) == ids.end()) ids.push_back(o.id);
+      run.centre_m = std::max(run.centre_m, (o.box.centre - truth.centre).norm());
+      run.speed_mps = std::max(run.speed_mps, o.speed_mps());
+      run.heading_deg =
+          std::max(run.heading_deg,
+                   std::abs(core::WrapAngle(o.box.yaw_rad - truth.yaw_rad)) * 180 / core::kPi);
+    }
+  }
+  run.ids = static_cast<int>(ids.size());
+  return run;
+}
+
+TEST(Tracker, ACarHiddenFromOneEndStaysWhereItIs) {
+  // With the cut ends its box is completed from the end seen whole: the track stays within
+  // 0.25 m, at most 0.3 m/s, its heading within 5 deg, one id. Completed from the corner nearest
+  // the sensor as before, the box slides back as the van covers the car (the drive read 4.5 m/s
+  // backwards and turned round), and the reappearing front end, a short box across the car,
+  // turns it a quarter.
+  const HiddenCarRun cut = RunCarHiddenByAPassingVan(true);
+  const HiddenCarRun plain = RunCarHiddenByAPassingVan(false);
+  std::printf(
+      "hidden car, with cut ends: centre %.2f m, speed %.2f m/s, heading %.1f deg, %d ids\n",
+      cut.centre_m, cut.speed_mps, cut.heading_deg, cut.ids);
+  std::printf(
+      "              without:      centre %.2f m, speed %.2f m/s, heading %.1f deg, %d ids\n",
+      plain.centre_m, plain.speed_mps, plain.heading_deg, plain.ids);
+  EXPECT_LT(cut.centre_m, 0.25);
+  EXPECT_LT(cut.speed_mps, 0.3);
+  EXPECT_LT(cut.heading_deg, 5.0);
+  EXPECT_EQ(cut.ids, 1);
+  EXPECT_GT(plain.centre_m, 1.0);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ struct Three {
   std::string c;
 };
 static_assert(AggregateFieldCount<Three>() == 3);
-static_assert(AggregateFieldCount<perception::PipelineConfig>() == 12);
+static_assert(AggregateFieldCount<perception::PipelineConfig>() == 13);
 
 /// A leaf field of the scenario and the way from a Scenario to the struct holding it.
 struct Leaf {
