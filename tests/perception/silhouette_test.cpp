@@ -132,18 +132,12 @@ TEST(Silhouette, WhatDoesNotHideTheBodyCutsNothing) {
 }
 
 TEST(Silhouette, ABoxIsCompletedFromTheEndSeenWhole) {
-  // A car 4.8 m long whose right end (x = 12, seen from the origin at its left) shows 2.5 m of
-  // its side before a van hides the rest; the box completed from the seen corner nearest the
-  // sensor (the hidden end's) extends the wrong way, and is moved to start at the right end.
-  core::OrientedBox truth;
-  truth.centre = {14.4, 6.0};
-  truth.yaw_rad = 0.0;
-  truth.length_m = 4.8;
-  truth.width_m = 1.9;
-  core::OrientedBox seen = truth;
-  seen.length_m = 2.5;
-  seen.width_m = 0.1;
-  seen.centre = {12.0 + 1.25, 6.0 - 0.95 + 0.05};  // its near side, rear end at x = 12
+  // A car 4.8 m long, 6 m to the left, whose rear end (x = 12: its left end seen from the
+  // origin) shows 2.5 m of its side before a van hides the rest (the right end is cut); the box
+  // completed from the seen corner nearest the sensor (the hidden end's) extends the wrong way,
+  // and is moved to start at the rear.
+  const core::OrientedBox truth{{14.4, 6.0}, 0.0, 4.8, 1.9};
+  const core::OrientedBox seen{{12.0 + 1.25, 6.0 - 0.95 + 0.05}, 0.0, 2.5, 0.1};  // its near side
   core::OrientedBox wrong = truth;
   wrong.centre.x() = 14.5 - 2.4;  // grown from the near end at x = 14.5 backwards
   // Seen from the origin the rear end (x = 12) is the anticlockwise one: the right end is cut.
@@ -161,14 +155,8 @@ TEST(Silhouette, TheHiddenPartLiesAcrossTheLineOfSight) {
   // (x = 14.9) and a 4.0 m part of it, its front hidden behind a van (the left end cut). The box
   // completed from the nearest corner slid back 0.8 m; moved along the length it starts at the
   // seen rear end again.
-  core::OrientedBox truth;
-  truth.centre = {15.9, -13.2};
-  truth.yaw_rad = 0.5 * core::kPi;
-  truth.length_m = 4.8;
-  truth.width_m = 2.0;
-  core::OrientedBox seen = truth;
-  seen.length_m = 4.0;
-  seen.centre.y() = -15.6 + 2.0;
+  const core::OrientedBox truth{{15.9, -13.2}, 0.5 * core::kPi, 4.8, 2.0};
+  const core::OrientedBox seen{{15.9, -15.6 + 2.0}, 0.5 * core::kPi, 4.0, 2.0};
   core::OrientedBox slid = truth;
   slid.centre.y() -= 0.8;
   const core::OrientedBox box = CompleteFromWholeEnd(slid, seen, /*left_cut=*/true, {0, 0});
@@ -177,15 +165,8 @@ TEST(Silhouette, TheHiddenPartLiesAcrossTheLineOfSight) {
   // A far car whose length runs along the line of sight, the left half of its width hidden
   // behind a car ahead in its lane: it falls short by more along its length (sparse returns),
   // but that is along the line of sight, which no occluder hides; moved across, not along.
-  core::OrientedBox far;
-  far.centre = {46.6, 3.5};
-  far.yaw_rad = core::kPi;
-  far.length_m = 4.8;
-  far.width_m = 1.9;
-  core::OrientedBox part = far;  // 2.1 m of its right side, 0.6 m deep
-  part.length_m = 2.1;
-  part.width_m = 0.6;
-  part.centre = {44.25, 3.5 - 0.95 + 0.3};
+  const core::OrientedBox far{{46.6, 3.5}, core::kPi, 4.8, 1.9};
+  const core::OrientedBox part{{44.25, 3.5 - 0.95 + 0.3}, core::kPi, 2.1, 0.6};  // its right side
   core::OrientedBox from_corner = far;
   from_corner.centre.y() -= 0.5;
   const core::OrientedBox moved =
