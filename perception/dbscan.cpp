@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "perception/bucket_sort.h"
 #include "perception/parallel.h"
 
 namespace jointsim::perception {
@@ -226,19 +227,8 @@ float Distance2(const DbscanWorkspace& ws, int32_t a, int32_t b) {
 }  // namespace
 
 void GroupByLabel(int count, std::vector<int32_t>& cursor, Clusters& clusters) {
-  const auto clusters_count = static_cast<size_t>(count);
-  clusters.offsets.assign(clusters_count + 1, 0);
-  for (const int32_t label : clusters.labels)
-    if (label != kNoise) ++clusters.offsets[static_cast<size_t>(label) + 1];
-  for (size_t c = 0; c < clusters_count; ++c) clusters.offsets[c + 1] += clusters.offsets[c];
-  clusters.indices.resize(static_cast<size_t>(clusters.offsets.back()));
-  cursor.assign(clusters.offsets.begin(), clusters.offsets.end() - 1);
-  for (size_t i = 0; i < clusters.labels.size(); ++i) {
-    const int32_t label = clusters.labels[i];
-    if (label != kNoise)
-      clusters.indices[static_cast<size_t>(cursor[static_cast<size_t>(label)]++)] =
-          static_cast<int32_t>(i);
-  }
+  BucketByKey(clusters.labels, static_cast<size_t>(count), clusters.offsets, clusters.indices,
+              cursor);
 }
 
 void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace& ws,

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "perception/bucket_sort.h"
+
 namespace jointsim::perception {
 
 namespace {
@@ -27,16 +29,10 @@ class PointGrid {
     origin_ = lo - Eigen::Vector2d::Constant(cell_m);
     nx_ = static_cast<int>((hi.x() - origin_.x()) * inv_cell_) + 2;
     ny_ = static_cast<int>((hi.y() - origin_.y()) * inv_cell_) + 2;
-    std::vector<int32_t>& start = ws_.cell_start;
-    start.assign(static_cast<size_t>(nx_ * ny_) + 1, 0);
-    for (const Eigen::Vector2d& p : points) ++start[static_cast<size_t>(CellOf(p)) + 1];
-    for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-    ws_.cell_points.resize(points.size());
-    std::vector<int32_t>& cursor = ws_.cell_cursor;
-    cursor.assign(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < points.size(); ++i)
-      ws_.cell_points[static_cast<size_t>(cursor[static_cast<size_t>(CellOf(points[i]))]++)] =
-          static_cast<int32_t>(i);
+    ws_.cell_of.resize(points.size());
+    for (size_t i = 0; i < points.size(); ++i) ws_.cell_of[i] = CellOf(points[i]);
+    BucketByKey(ws_.cell_of, static_cast<size_t>(nx_ * ny_), ws_.cell_start, ws_.cell_points,
+                ws_.cell_cursor);
   }
 
   /// Calls visit(index) for every point in the 3 x 3 cells about p, in cell then input order.

@@ -60,7 +60,8 @@ struct Outline {
 /// Buffers kept by the caller.
 struct RegistrationWorkspace {
   std::vector<Eigen::Vector2d> band;
-  std::vector<int32_t> cell_start, cell_points, cell_cursor;  ///< a grid over the target's points
+  /// A grid over the target's points: each point's cell, and the points by cell (BucketByKey).
+  std::vector<int32_t> cell_of, cell_start, cell_points, cell_cursor;
 };
 
 /// The outline of the cluster points[indices[0..count)] (ego frame), heights from `ground`.

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/pose2.h"
+#include "perception/bucket_sort.h"
 
 namespace jointsim::perception {
 
@@ -31,23 +32,10 @@ int AzimuthIndex::BinOfAngle(double angle_rad) {
 
 void AzimuthIndex::Build(std::span<const Eigen::Vector3f> points,
                          const Eigen::Vector2d& sensor_xy) {
-  offsets_.assign(kBins + 1, 0);
   bin_of_.resize(points.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    const int b = BinOf(points[i].x() - sensor_xy.x(), points[i].y() - sensor_xy.y());
-    bin_of_[i] = b;
-    ++offsets_[static_cast<size_t>(b) + 1];
-  }
-  for (int b = 0; b < kBins; ++b)
-    offsets_[static_cast<size_t>(b) + 1] += offsets_[static_cast<size_t>(b)];
-  order_.resize(points.size());
-  // Each bin's cursor starts at its offset; offsets_ is shifted back afterwards.
   for (size_t i = 0; i < points.size(); ++i)
-    order_[static_cast<size_t>(offsets_[static_cast<size_t>(bin_of_[i])]++)] =
-        static_cast<int32_t>(i);
-  for (int b = kBins; b > 0; --b)
-    offsets_[static_cast<size_t>(b)] = offsets_[static_cast<size_t>(b) - 1];
-  offsets_[0] = 0;
+    bin_of_[i] = BinOf(points[i].x() - sensor_xy.x(), points[i].y() - sensor_xy.y());
+  BucketByKey(bin_of_, kBins, offsets_, order_, cursor_);
 }
 
 namespace {

@@ -63,7 +63,8 @@ class AzimuthIndex {
  private:
   std::vector<int32_t> offsets_;  ///< bin b holds order_[offsets_[b] .. offsets_[b + 1])
   std::vector<int32_t> order_;    ///< point indices by bin, in input order within a bin
-  std::vector<int32_t> bin_of_;   ///< scratch: each point's bin
+  std::vector<int32_t> bin_of_;   ///< scratch: each point's bin ...
+  std::vector<int32_t> cursor_;   ///< ... and the sort's cursors
 };
 
 struct SilhouetteCuts {
