@@ -103,6 +103,10 @@ size_t TrackDeskew::Cell(double coordinate, double origin_m, double cells) const
 void TrackDeskew::Apply(std::span<core::CloudPoint> points) const {
   if (tracks_.empty()) return;
   const auto row = static_cast<size_t>(nx_);
+  // A column's points share their age, and a car's points come together: the turn's cosine and
+  // sine are kept for the last track and age (the same bits as computing them again).
+  size_t turned_track = tracks_.size();
+  double turned_age = 0.0, cos_turn = 1.0, sin_turn = 0.0;
   for (core::CloudPoint& p : points) {
     const uint16_t cell =
         grid_[Cell(p.y_m, origin_.y(), ny_) * row + Cell(p.x_m, origin_.x(), nx_)];
@@ -117,9 +121,15 @@ void TrackDeskew::Apply(std::span<core::CloudPoint> points) const {
       // distance to the centre, so the bounding circle is tested before any trigonometry.
       const Eigen::Vector2d then = xy - (t.box.centre - t.velocity_mps * age);
       if (then.squaredNorm() > reach_m_[k] * reach_m_[k]) continue;
-      const double turn = t.yaw_rate_radps * age;
-      const Eigen::Vector2d d(std::cos(turn) * then.x() - std::sin(turn) * then.y(),
-                              std::sin(turn) * then.x() + std::cos(turn) * then.y());
+      if (k != turned_track || age != turned_age) {
+        const double turn = t.yaw_rate_radps * age;
+        cos_turn = std::cos(turn);
+        sin_turn = std::sin(turn);
+        turned_track = k;
+        turned_age = age;
+      }
+      const Eigen::Vector2d d(cos_turn * then.x() - sin_turn * then.y(),
+                              sin_turn * then.x() + cos_turn * then.y());
       if (std::abs(d.dot(t.box.axis())) > 0.5 * t.box.length_m + config_.margin_m ||
           std::abs(d.dot(t.box.normal())) > 0.5 * t.box.width_m + config_.margin_m) {
         continue;

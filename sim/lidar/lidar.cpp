@@ -20,6 +20,7 @@ namespace {
 
 constexpr int kPacket = 16;
 constexpr int kColumnsPerTask = 8;
+constexpr int kColumnsPerCopy = 64;  ///< columns per task of the copy into the cloud
 constexpr int kMaxChannels = 512;
 
 // Sub-streams of the (seed, tick) generator; each is indexed by the ray number.
@@ -29,6 +30,13 @@ core::CounterRng TickRng(uint64_t seed, int64_t tick, NoiseStream stream) {
   return core::CounterRng(seed, core::RandomPurpose::kLidarNoise,
                           static_cast<uint64_t>(tick) * 4 + static_cast<uint64_t>(stream));
 }
+
+// The yaw of the last moving instance hit, at a column's ray time: the column's rays share the
+// time, so its cosine and sine are computed once per instance (the same bits).
+struct TurnedInstance {
+  const LidarScene::InstanceLabel* label = nullptr;
+  float time = 0.0f, cos_yaw = 1.0f, sin_yaw = 0.0f;
+};
 
 }  // namespace
 
@@ -53,6 +61,7 @@ struct Lidar::Hits {
   float cos_az, sin_az;            ///< of azimuth_rad
   float t_s;                       ///< firing time since the revolution's start
   float normal[kMaxChannels + 1];  ///< standard normal range-noise draws by ring
+  TurnedInstance turned;
 };
 
 // Where the lidar is when one column is fired.
@@ -142,7 +151,8 @@ Lidar::ColumnPose Lidar::ColumnPoseOf(const Frame& frame, int column) const {
 }
 
 LidarScanStats Lidar::Scan(const LidarScene& scene, const EgoSweep& sweep, int64_t tick,
-                           uint64_t seed, std::vector<LidarPoint>* out) {
+                           uint64_t seed, std::vector<LidarPoint>* out,
+                           core::PointCloud* perception_out) {
   // A motion-blurred scene without distortion is seen at the revolution's end (time 1), where
   // its instances stand at the tick's time; a static scene ignores the time.
   const Frame frame{sweep,
@@ -156,10 +166,11 @@ LidarScanStats Lidar::Scan(const LidarScene& scene, const EgoSweep& sweep, int64
                                                   static_cast<uint64_t>(tick)))};
   const int columns = config_.columns;
   const auto slot_size = static_cast<size_t>(channels_);
-  // Every column writes its returns into its own slot of `out`, then the slots are compacted in
-  // column order: the output does not depend on who traced what.
-  out->resize(static_cast<size_t>(columns) * slot_size);
-  LidarPoint* slots = out->data();
+  // Every column writes its returns into its own slot, then the slots are copied in column
+  // order into the cloud (and the perception input): the output does not depend on who traced
+  // what. Both passes run on the lidar's threads.
+  slots_.resize(static_cast<size_t>(columns) * slot_size);
+  LidarPoint* slots = slots_.data();
   auto trace = [&](const tbb::blocked_range<int>& range) {
     const lidar_detail::ScopedFlushToZero ftz;
     for (int c = range.begin(); c != range.end(); ++c) {
@@ -167,27 +178,49 @@ LidarScanStats Lidar::Scan(const LidarScene& scene, const EgoSweep& sweep, int64
           TraceColumn(scene, frame, c, slots + static_cast<size_t>(c) * slot_size);
     }
   };
+  LidarScanStats stats;
+  stats.rays = static_cast<int64_t>(columns) * channels_;
+  column_offsets_.resize(static_cast<size_t>(columns));
+  const auto count = [&] {
+    size_t kept = 0;
+    for (int c = 0; c < columns; ++c) {
+      const ColumnCount& n = column_counts_[static_cast<size_t>(c)];
+      column_offsets_[static_cast<size_t>(c)] = kept;
+      kept += static_cast<size_t>(n.kept);
+      stats.hits += n.hits;
+      stats.weather += n.weather;
+    }
+    out->resize(kept);
+    if (perception_out) perception_out->resize(kept);
+    return kept;
+  };
+  const auto end_s = static_cast<float>(sweep.duration_s);
+  auto copy = [&](const tbb::blocked_range<int>& range) {
+    for (int c = range.begin(); c != range.end(); ++c) {
+      const LidarPoint* slot = slots + static_cast<size_t>(c) * slot_size;
+      const auto kept = static_cast<size_t>(column_counts_[static_cast<size_t>(c)].kept);
+      const size_t at = column_offsets_[static_cast<size_t>(c)];
+      std::copy(slot, slot + kept, out->data() + at);
+      if (perception_out) {
+        core::CloudPoint* ego = perception_out->data() + at;
+        for (size_t k = 0; k < kept; ++k) ego[k] = PerceptionPoint(slot[k], end_s);
+      }
+    }
+  };
+  size_t kept = 0;
   if (threads_ == 1) {
     trace(tbb::blocked_range<int>(0, columns));
+    kept = count();
+    copy(tbb::blocked_range<int>(0, columns));
   } else {
     arena_->arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<int>(0, columns, kColumnsPerTask), trace,
                         tbb::simple_partitioner());
+      kept = count();
+      tbb::parallel_for(tbb::blocked_range<int>(0, columns, kColumnsPerCopy), copy,
+                        tbb::simple_partitioner());
     });
   }
-  LidarScanStats stats;
-  stats.rays = static_cast<int64_t>(columns) * channels_;
-  size_t kept = 0;  // in place: a column's records only ever move towards the front
-  for (int c = 0; c < columns; ++c) {
-    const ColumnCount count = column_counts_[static_cast<size_t>(c)];
-    const LidarPoint* first = slots + static_cast<size_t>(c) * slot_size;
-    if (slots + kept != first)
-      std::memmove(slots + kept, first, static_cast<size_t>(count.kept) * sizeof(LidarPoint));
-    kept += static_cast<size_t>(count.kept);
-    stats.hits += count.hits;
-    stats.weather += count.weather;
-  }
-  out->resize(kept);
   stats.points = static_cast<int64_t>(kept);
   stats.dropped = stats.hits - (stats.points - stats.weather);
   return stats;
@@ -214,8 +247,8 @@ Lidar::ColumnCount Lidar::TraceColumn(const LidarScene& scene, const Frame& fram
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[kPacket];
-  Hits hits{first_ray, azimuth, static_cast<float>(cos_az), static_cast<float>(sin_az),
-            pose.t_s,  {}};
+  Hits hits{first_ray, azimuth, static_cast<float>(cos_az), static_cast<float>(sin_az), pose.t_s,
+            {},        {}};
   ColumnCount count;
   if (stddev > 0.0f)
     lidar_detail::FillStandardNormals(frame.range_rng, first_ray, channels_, hits.normal);
@@ -254,12 +287,17 @@ Lidar::ColumnCount Lidar::TraceColumn(const LidarScene& scene, const Frame& fram
 // yaw at the ray's time).
 [[gnu::always_inline]] static inline float CosIncidence(const LidarScene& scene,
                                                         const LidarScene::InstanceLabel& label,
-                                                        const RTCRayHit16& packet, int i) {
+                                                        const RTCRayHit16& packet, int i,
+                                                        TurnedInstance& turned) {
   float cos_yaw = label.cos_yaw, sin_yaw = label.sin_yaw;
   if (scene.motion_blur() && label.yaw_change_rad != 0.0f) {  // the instance's yaw at the hit
-    const float yaw = label.yaw_start_rad + packet.ray.time[i] * label.yaw_change_rad;
-    cos_yaw = std::cos(yaw);
-    sin_yaw = std::sin(yaw);
+    const float time = packet.ray.time[i];
+    if (turned.label != &label || turned.time != time) {
+      const float yaw = label.yaw_start_rad + time * label.yaw_change_rad;
+      turned = {&label, time, std::cos(yaw), std::sin(yaw)};
+    }
+    cos_yaw = turned.cos_yaw;
+    sin_yaw = turned.sin_yaw;
   }
   const float ng_x = packet.hit.Ng_x[i], ng_y = packet.hit.Ng_y[i], ng_z = packet.hit.Ng_z[i];
   const float nx = cos_yaw * ng_x - sin_yaw * ng_y;
@@ -271,7 +309,7 @@ Lidar::ColumnCount Lidar::TraceColumn(const LidarScene& scene, const Frame& fram
 }
 
 // One record per kept return of a traced packet, appended to the column's slot.
-void Lidar::RecordHits(const LidarScene& scene, const Frame& frame, const Hits& hits, int ring0,
+void Lidar::RecordHits(const LidarScene& scene, const Frame& frame, Hits& hits, int ring0,
                        const RTCRayHit16& packet, const int* valid, LidarPoint* slot,
                        ColumnCount* count) const {
   if (return_model_.weather_active()) {
@@ -289,7 +327,7 @@ void Lidar::RecordHits(const LidarScene& scene, const Frame& frame, const Hits& 
     const LidarScene::InstanceLabel& label = scene.label(packet.hit.instID[0][i]);
     const SemanticClass semantic =
         label.actor_id < 0 ? scene.static_semantic(packet.hit.geomID[i]) : label.semantic;
-    const float cos_incidence = CosIncidence(scene, label, packet, i);
+    const float cos_incidence = CosIncidence(scene, label, packet, i, hits.turned);
     // The materials model's intensity (return_model.h), or CARLA's.
     float intensity;
     if (materials) {
@@ -307,9 +345,9 @@ void Lidar::RecordHits(const LidarScene& scene, const Frame& frame, const Hits& 
 
 // RecordHits with weather on: the packet's rays go through the return model together
 // (ReturnModel::EvaluateWeather), then one record per kept return.
-void Lidar::RecordWeatherHits(const LidarScene& scene, const Frame& frame, const Hits& hits,
-                              int ring0, const RTCRayHit16& packet, const int* valid,
-                              LidarPoint* slot, ColumnCount* count) const {
+void Lidar::RecordWeatherHits(const LidarScene& scene, const Frame& frame, Hits& hits, int ring0,
+                              const RTCRayHit16& packet, const int* valid, LidarPoint* slot,
+                              ColumnCount* count) const {
   const bool echoes_without_hit = return_model_.false_returns_active();
   WeatherRays rays;
   int32_t actor_id[kPacket];
@@ -331,7 +369,7 @@ void Lidar::RecordWeatherHits(const LidarScene& scene, const Frame& frame, const
       actor_id[i] = label.actor_id;
       semantic[i] =
           label.actor_id < 0 ? scene.static_semantic(packet.hit.geomID[i]) : label.semantic;
-      rays.cos_incidence[i] = CosIncidence(scene, label, packet, i);
+      rays.cos_incidence[i] = CosIncidence(scene, label, packet, i, hits.turned);
       rays.reflectivity[i] = scene.Reflectivity(label, packet.hit.geomID[i], packet.hit.primID[i]);
     }
   }

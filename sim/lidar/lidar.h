@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/point_cloud.h"
 #include "core/pose2.h"
 #include "sim/lidar/beam_pattern.h"
 #include "sim/lidar/lidar_config.h"
@@ -61,6 +62,13 @@ struct LidarScanStats {
   int64_t weather = 0;  ///< of the points: false returns (fog backscatter, rain drops)
 };
 
+/// The perception input of a labelled point: its ego-frame position and intensity, and its age
+/// at the revolution's end (revolution_s minus its firing time; revolution_s is 0 for the
+/// idealised snapshot). The labels are ground truth for evaluation and are not copied.
+inline core::CloudPoint PerceptionPoint(const LidarPoint& p, float revolution_s) {
+  return {p.x_ego, p.y_ego, p.z_ego, p.intensity, revolution_s - p.t_s};
+}
+
 class Lidar {
  public:
   /// Throws std::invalid_argument for a bad config (see MakeBeamPattern) or threads < 1.
@@ -70,11 +78,12 @@ class Lidar {
   Lidar& operator=(const Lidar&) = delete;
 
   /// One revolution at `tick` while the ego moves as `sweep` says (vehicles as the scene's
-  /// instances do). `out` is overwritten, points in column (= firing) order then ring order; it
-  /// serves as the per-column scratch (columns x channels records), so pass the same vector
-  /// every tick and nothing is allocated after the first.
+  /// instances do). `out` is overwritten, points in column (= firing) order then ring order;
+  /// `perception_out`, when given, becomes PerceptionPoint of each of them (the perception
+  /// pipeline's input, written in the same parallel pass). Pass the same vectors every tick and
+  /// nothing is allocated after the first.
   LidarScanStats Scan(const LidarScene& scene, const EgoSweep& sweep, int64_t tick, uint64_t seed,
-                      std::vector<LidarPoint>* out);
+                      std::vector<LidarPoint>* out, core::PointCloud* perception_out = nullptr);
   /// One revolution from an ego standing at T_world_ego.
   LidarScanStats Scan(const LidarScene& scene, const core::Pose2& T_world_ego, int64_t tick,
                       uint64_t seed, std::vector<LidarPoint>* out) {
@@ -101,10 +110,10 @@ class Lidar {
   ColumnPose ColumnPoseOf(const Frame& frame, int column) const;
   ColumnCount TraceColumn(const LidarScene& scene, const Frame& frame, int column,
                           LidarPoint* slot) const;
-  void RecordHits(const LidarScene& scene, const Frame& frame, const Hits& hits, int ring0,
+  void RecordHits(const LidarScene& scene, const Frame& frame, Hits& hits, int ring0,
                   const RTCRayHit16& packet, const int* valid, LidarPoint* slot,
                   ColumnCount* count) const;
-  void RecordWeatherHits(const LidarScene& scene, const Frame& frame, const Hits& hits, int ring0,
+  void RecordWeatherHits(const LidarScene& scene, const Frame& frame, Hits& hits, int ring0,
                          const RTCRayHit16& packet, const int* valid, LidarPoint* slot,
                          ColumnCount* count) const;
   void KeepReturn(const Frame& frame, const Hits& hits, int ring, float t, float intensity,
@@ -120,6 +129,8 @@ class Lidar {
   std::vector<float> cos_elevation_, sin_elevation_;  ///< per ring
   std::vector<double> cos_azimuth_, sin_azimuth_;     ///< per column, lidar frame
   std::vector<ColumnCount> column_counts_;
+  std::vector<size_t> column_offsets_;  ///< per column: its first point in the cloud
+  std::vector<LidarPoint> slots_;       ///< per column, channels records: the traced returns
   std::unique_ptr<Arena> arena_;
 };
 

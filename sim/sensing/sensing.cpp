@@ -53,10 +53,7 @@ void ToPerceptionCloud(const std::vector<LidarPoint>& cloud, double revolution_s
                        core::PointCloud& out) {
   out.resize(cloud.size());
   const auto end_s = static_cast<float>(revolution_s);
-  for (size_t i = 0; i < cloud.size(); ++i) {
-    const LidarPoint& p = cloud[i];
-    out[i] = {p.x_ego, p.y_ego, p.z_ego, p.intensity, end_s - p.t_s};
-  }
+  for (size_t i = 0; i < cloud.size(); ++i) out[i] = PerceptionPoint(cloud[i], end_s);
 }
 
 VehicleState StateBefore(const VehicleState& now, double dt_s) {
@@ -138,14 +135,13 @@ void LidarSensing::UpdateScene(const std::vector<VehicleState>& before,
 const LidarScanStats& LidarSensing::Scan(const core::Pose2& T_world_ego_before,
                                          const core::Pose2& T_world_ego, int64_t tick) {
   const EgoSweep sweep{T_world_ego_before, T_world_ego, revolution_s_};
-  stats_ = lidar_.Scan(scene_, sweep, tick, seed_, &cloud_);
+  stats_ = lidar_.Scan(scene_, sweep, tick, seed_, &cloud_, &cloud_ego_);
   cloud_tick_ = tick;
   return stats_;
 }
 
 LidarSensing::Perceived LidarSensing::Perceive(double ego_speed_mps, double ego_yaw_rate_radps,
                                                double dt_s, const core::Pose2& T_world_ego) {
-  ToPerceptionCloud(cloud_, revolution_s_, cloud_ego_);
   const size_t slots = outputs_.size();
   frame_ = pipeline_.Process(cloud_ego_, ego_speed_mps, ego_yaw_rate_radps, dt_s, &T_world_ego);
   outputs_[static_cast<size_t>(frames_) % slots] = frame_.obstacles;
