@@ -10,8 +10,8 @@ namespace jointsim::perception {
 
 namespace {
 
-constexpr size_t kPointChunk = 2048;    ///< points per parallel task (never the thread count)
-constexpr size_t kOccupiedChunk = 256;  ///< non-empty cells per parallel task
+constexpr size_t kPointChunk = 1024;    ///< points per parallel task (never the thread count)
+constexpr size_t kOccupiedChunk = 128;  ///< non-empty cells per parallel task
 
 // Grid DBSCAN (Gunawan 2013, "A faster algorithm for DBSCAN", in 3-D): cells of side
 // eps / sqrt(3) (eps / sqrt(2) in bird's-eye view), so any two points of a cell are neighbours.
@@ -283,26 +283,25 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
       }
     }
   }
-  const auto join_cells = [&](size_t o, size_t o2) {
-    const int32_t begin = ws.occupied_start[o];
-    const int32_t end = ws.occupied_start[o + 1];
-    const bool same = o2 == o;
-    if (grid.dense_cells_are_cliques) {
-      if (same || Find(ws.parent, ws.first_core[o]) == Find(ws.parent, ws.first_core[o2])) {
-        return;
-      }
-      for (int32_t k = begin; k < end; ++k) {
-        if (!ws.is_core[static_cast<size_t>(k)]) continue;
-        for (int32_t j = ws.first_core[o2]; j < ws.occupied_start[o2 + 1]; ++j) {
-          if (ws.is_core[static_cast<size_t>(j)] && Distance2(ws, k, j) <= eps2) {
-            Union(ws.parent, k, j);
-            return;
-          }
+  // In a clique grid, a cell's core points are one set whose root (its least member: the unions
+  // are by the smaller root) is kept while the cell's neighbours are joined to it; it changes
+  // only with this loop's own unions.
+  const auto join_cliques = [&](size_t o, size_t o2, int32_t& root) {
+    if (root == Find(ws.parent, ws.first_core[o2])) return;
+    for (int32_t k = ws.first_core[o]; k < ws.occupied_start[o + 1]; ++k) {
+      if (!ws.is_core[static_cast<size_t>(k)]) continue;
+      for (int32_t j = ws.first_core[o2]; j < ws.occupied_start[o2 + 1]; ++j) {
+        if (ws.is_core[static_cast<size_t>(j)] && Distance2(ws, k, j) <= eps2) {
+          Union(ws.parent, k, j);
+          root = Find(ws.parent, ws.first_core[o]);
+          return;
         }
       }
-      return;
     }
-    for (int32_t k = begin; k < end; ++k) {
+  };
+  const auto join_points = [&](size_t o, size_t o2) {
+    const bool same = o2 == o;
+    for (int32_t k = ws.occupied_start[o]; k < ws.occupied_start[o + 1]; ++k) {
       if (!ws.is_core[static_cast<size_t>(k)]) continue;
       for (int32_t j = same ? k + 1 : ws.occupied_start[o2]; j < ws.occupied_start[o2 + 1]; ++j) {
         if (ws.is_core[static_cast<size_t>(j)] && Distance2(ws, k, j) <= eps2) {
@@ -313,9 +312,16 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
   };
   for (size_t o = 0; o < occupied; ++o) {
     if (ws.first_core[o] < 0) continue;
+    int32_t root = Find(ws.parent, ws.first_core[o]);
     ForListedNeighbours(ws, o, [&](size_t o2) {
-      if (o2 >= o && ws.first_core[o2] >= 0) join_cells(o, o2);
-      return false;  // each pair of cells once (from the lower index)
+      // Each pair of cells once (from the lower index); a clique cell is joined to itself.
+      if (o2 < o || ws.first_core[o2] < 0) return false;
+      if (!grid.dense_cells_are_cliques) {
+        join_points(o, o2);
+      } else if (o2 != o) {
+        join_cliques(o, o2, root);
+      }
+      return false;
     });
   }
 

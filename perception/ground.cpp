@@ -17,7 +17,7 @@ double GroundPlane::TiltDeg() const {
 
 namespace {
 
-constexpr size_t kChunk = 8192;         ///< points per parallel chunk (never the thread count)
+constexpr size_t kChunk = 4096;         ///< points per parallel chunk (never the thread count)
 constexpr size_t kHypothesisChunk = 4;  ///< RANSAC hypotheses per parallel task
 
 // Least-squares plane through the candidates within distance_m of plane: the centroid and the

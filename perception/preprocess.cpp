@@ -11,7 +11,7 @@ namespace jointsim::perception {
 
 namespace {
 
-constexpr size_t kChunk = 8192;  ///< points per parallel chunk (fixed: never the thread count)
+constexpr size_t kChunk = 4096;  ///< points per parallel chunk (fixed: never the thread count)
 
 }  // namespace
 
