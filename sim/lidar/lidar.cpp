@@ -48,6 +48,7 @@ struct Lidar::Arena {
 // Everything a column needs that is fixed for one scan.
 struct Lidar::Frame {
   EgoSweep sweep;
+  SweepTwist twist;            ///< of sweep, for the columns' poses
   float still_time;            ///< the ray time of every column without motion distortion
   float cos_mount, sin_mount;  ///< lidar frame -> ego frame
   core::CounterRng range_rng, dropout_rng, intensity_rng;
@@ -72,30 +73,43 @@ struct Lidar::ColumnPose {
   float t_s;                ///< since the revolution's start
 };
 
-core::Pose2 SweepPose(const EgoSweep& sweep, double s) {
-  // T_a Exp(s Log(T_a^-1 T_b)): the SE(2) geodesic.
+namespace {
+
+// [dx dy]^T = V(theta) [vx vy]^T with V = [A -B; B A], A = sin(theta)/theta,
+// B = (1 - cos(theta))/theta (series below 1e-6 rad).
+void VMatrix(double theta, double* a, double* b) {
+  if (std::abs(theta) < 1e-6) {
+    *a = 1.0 - theta * theta / 6.0;
+    *b = 0.5 * theta;
+  } else {
+    *a = std::sin(theta) / theta;
+    *b = (1.0 - std::cos(theta)) / theta;
+  }
+}
+
+}  // namespace
+
+SweepTwist SweepTwistOf(const EgoSweep& sweep) {
+  // Log(T_a^-1 T_b): the twist that carries the start to the end in unit time.
   const core::Pose2& T_a = sweep.T_world_ego_start;
   const core::Pose2 delta = T_a.inverse() * sweep.T_world_ego_end;
-  // [dx dy]^T = V(theta) [vx vy]^T with V = [A -B; B A], A = sin(theta)/theta,
-  // B = (1 - cos(theta))/theta (series below 1e-6 rad).
-  auto v_matrix = [](double theta, double* a, double* b) {
-    if (std::abs(theta) < 1e-6) {
-      *a = 1.0 - theta * theta / 6.0;
-      *b = 0.5 * theta;
-    } else {
-      *a = std::sin(theta) / theta;
-      *b = (1.0 - std::cos(theta)) / theta;
-    }
-  };
   double a = 0.0, b = 0.0;
-  v_matrix(delta.yaw_rad, &a, &b);
+  VMatrix(delta.yaw_rad, &a, &b);
   const double det = a * a + b * b;
-  const double vx = (a * delta.x_m + b * delta.y_m) / det;
-  const double vy = (-b * delta.x_m + a * delta.y_m) / det;
-  const double theta = s * delta.yaw_rad;
-  v_matrix(theta, &a, &b);
-  return T_a * core::Pose2{s * (a * vx - b * vy), s * (b * vx + a * vy), theta};
+  return {T_a, (a * delta.x_m + b * delta.y_m) / det, (-b * delta.x_m + a * delta.y_m) / det,
+          delta.yaw_rad};
 }
+
+core::Pose2 SweepPose(const SweepTwist& twist, double s) {
+  // T_a Exp(s Log(T_a^-1 T_b)): the SE(2) geodesic.
+  const double theta = s * twist.yaw_rad;
+  double a = 0.0, b = 0.0;
+  VMatrix(theta, &a, &b);
+  return twist.T_start *
+         core::Pose2{s * (a * twist.vx - b * twist.vy), s * (b * twist.vx + a * twist.vy), theta};
+}
+
+core::Pose2 SweepPose(const EgoSweep& sweep, double s) { return SweepPose(SweepTwistOf(sweep), s); }
 
 Lidar::Lidar(const LidarConfig& config, int threads)
     : config_(config),
@@ -139,7 +153,7 @@ Lidar::ColumnPose Lidar::ColumnPoseOf(const Frame& frame, int column) const {
   // Without distortion: the whole revolution at its end, computed exactly as before the spin was
   // modelled (the clouds stay byte for byte the same).
   const core::Pose2 T_world_ego =
-      config_.motion_distortion ? SweepPose(frame.sweep, s) : frame.sweep.T_world_ego_end;
+      config_.motion_distortion ? SweepPose(frame.twist, s) : frame.sweep.T_world_ego_end;
   const core::Pose2 T_ego_lidar{config_.mount_x_m, config_.mount_y_m, config_.mount_yaw_rad};
   const core::Pose2 T_world_lidar = T_world_ego * T_ego_lidar;
   return {{static_cast<float>(T_world_lidar.x_m), static_cast<float>(T_world_lidar.y_m),
@@ -156,6 +170,7 @@ LidarScanStats Lidar::Scan(const LidarScene& scene, const EgoSweep& sweep, int64
   // A motion-blurred scene without distortion is seen at the revolution's end (time 1), where
   // its instances stand at the tick's time; a static scene ignores the time.
   const Frame frame{sweep,
+                    SweepTwistOf(sweep),
                     scene.motion_blur() ? 1.0f : 0.0f,
                     static_cast<float>(std::cos(config_.mount_yaw_rad)),
                     static_cast<float>(std::sin(config_.mount_yaw_rad)),

@@ -54,6 +54,16 @@ struct EgoSweep {
 /// geodesic) from start to end. A car over 50 ms is such an arc to within millimetres.
 core::Pose2 SweepPose(const EgoSweep& sweep, double s);
 
+/// A sweep's start and its twist (the start-to-end motion in its own frame, per unit of s), so
+/// that the poses of many fractions share one logarithm: SweepPose(SweepTwistOf(sweep), s) is
+/// SweepPose(sweep, s), bit for bit.
+struct SweepTwist {
+  core::Pose2 T_start;
+  double vx = 0.0, vy = 0.0, yaw_rad = 0.0;
+};
+SweepTwist SweepTwistOf(const EgoSweep& sweep);
+core::Pose2 SweepPose(const SweepTwist& twist, double s);
+
 struct LidarScanStats {
   int64_t rays = 0;     ///< traced: columns x channels
   int64_t hits = 0;     ///< rays that hit something within [min_range, max_range]
