@@ -124,9 +124,15 @@ Lidar::Lidar(const LidarConfig& config, int threads)
     throw std::invalid_argument("lidar.channels = " + std::to_string(channels_) + ": at most " +
                                 std::to_string(kMaxChannels));
   }
-  for (const double e : pattern_.elevations_rad) {
+  // Per lane of the column's packets: the rings padded to whole packets with copies of the last
+  // one (inactive lanes still get a real ray: see TraceColumn).
+  for (int lane = 0; lane < (channels_ + kPacket - 1) / kPacket * kPacket; ++lane) {
+    const int ring = std::min(lane, channels_ - 1);
+    const double e = pattern_.elevations_rad[static_cast<size_t>(ring)];
     cos_elevation_.push_back(static_cast<float>(std::cos(e)));
     sin_elevation_.push_back(static_cast<float>(std::sin(e)));
+    lane_ring_.push_back(static_cast<unsigned>(ring));
+    lane_valid_.push_back(lane < channels_ ? -1 : 0);
   }
   for (const double a : pattern_.azimuths_rad) {
     cos_azimuth_.push_back(std::cos(a));
@@ -268,24 +274,28 @@ Lidar::ColumnCount Lidar::TraceColumn(const LidarScene& scene, const Frame& fram
   if (stddev > 0.0f)
     lidar_detail::FillStandardNormals(frame.range_rng, first_ray, channels_, hits.normal);
   for (int ring0 = 0; ring0 < channels_; ring0 += kPacket) {
+    // Lanes past the last ring are inactive but filled with a real ray all the same: the AVX2
+    // kernels split the packet in two and check every lane of a half (an Embree assert fired on
+    // uninitialised lanes of a 1-channel pattern). The per-lane tables are padded for it, so
+    // this loop has no branch and vectorises.
+    const auto lane0 = static_cast<size_t>(ring0);
+    const float* ce = cos_elevation_.data() + lane0;
+    const float* se = sin_elevation_.data() + lane0;
+    const unsigned* ring = lane_ring_.data() + lane0;
+    const int* lane_valid = lane_valid_.data() + lane0;
     for (int i = 0; i < kPacket; ++i) {
-      // Lanes past the last ring are inactive but filled with a real ray all the same: the
-      // AVX2 kernels split the packet in two and check every lane of a half (an Embree assert
-      // fired on uninitialised lanes of a 1-channel pattern).
-      const int ring = std::min(ring0 + i, channels_ - 1);
-      valid[i] = ring0 + i < channels_ ? -1 : 0;
-      const float ce = cos_elevation_[static_cast<size_t>(ring)];
+      valid[i] = lane_valid[i];
       packet.ray.org_x[i] = pose.origin[0];
       packet.ray.org_y[i] = pose.origin[1];
       packet.ray.org_z[i] = pose.origin[2];
-      packet.ray.dir_x[i] = ce * cos_w;
-      packet.ray.dir_y[i] = ce * sin_w;
-      packet.ray.dir_z[i] = sin_elevation_[static_cast<size_t>(ring)];
+      packet.ray.dir_x[i] = ce[i] * cos_w;
+      packet.ray.dir_y[i] = ce[i] * sin_w;
+      packet.ray.dir_z[i] = se[i];
       packet.ray.tnear[i] = tnear;
       packet.ray.tfar[i] = tfar;
       packet.ray.time[i] = pose.ray_time;
       packet.ray.mask[i] = 0xFFFFFFFFu;
-      packet.ray.id[i] = static_cast<unsigned>(ring);
+      packet.ray.id[i] = ring[i];
       packet.ray.flags[i] = 0;
       packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
       packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
@@ -294,6 +304,47 @@ Lidar::ColumnCount Lidar::TraceColumn(const LidarScene& scene, const Frame& fram
     RecordHits(scene, frame, hits, ring0, packet, valid, slot, &count);
   }
   return count;
+}
+
+// A return that reached the sensor: CARLA's general drop-off, then its intensity drop-off (keep
+// with probability rising linearly from 1 - zero_intensity_drop at intensity 0 to 1 at the
+// limit); a kept one gets Gaussian noise along the ray and its record.
+void Lidar::KeepReturn(const Frame& frame, const Hits& hits, int ring, float t, float intensity,
+                       float noise_scale, int32_t actor_id, SemanticClass semantic,
+                       LidarPoint* slot, ColumnCount* count) const {
+  const uint64_t ray = hits.first_ray + static_cast<uint64_t>(ring);
+  if (config_.dropout_rate > 0.0 && frame.dropout_rng.Uniform(ray) < config_.dropout_rate) return;
+  const IntensityDropoffConfig& dropoff = config_.intensity_dropoff;
+  if (dropoff.enabled && intensity < dropoff.limit) {
+    const double keep = 1.0 - dropoff.zero_intensity_drop * (1.0 - intensity / dropoff.limit);
+    if (frame.intensity_rng.Uniform(ray) >= keep) return;
+  }
+  count->weather += semantic == SemanticClass::kWeather ? 1 : 0;
+  const auto stddev = static_cast<float>(config_.range_stddev_m);
+  const float range = stddev > 0.0f ? t + noise_scale * stddev * hits.normal[ring] : t;
+  LidarPoint& p = slot[count->kept++];
+  WritePoint(frame, hits, ring, range, p);
+  p.intensity = intensity;
+  p.actor_id = actor_id;
+  p.semantic = semantic;
+}
+
+// A return's record (its intensity and labels are the caller's): the point in the lidar frame of
+// its firing time and in the ego frame.
+void Lidar::WritePoint(const Frame& frame, const Hits& hits, int ring, float range,
+                       LidarPoint& p) const {
+  const float cos_az = hits.cos_az, sin_az = hits.sin_az;
+  const float ce = cos_elevation_[static_cast<size_t>(ring)];
+  p.x = range * ce * cos_az;
+  p.y = range * ce * sin_az;
+  p.z = range * sin_elevation_[static_cast<size_t>(ring)];
+  p.x_ego = frame.cos_mount * p.x - frame.sin_mount * p.y + static_cast<float>(config_.mount_x_m);
+  p.y_ego = frame.sin_mount * p.x + frame.cos_mount * p.y + static_cast<float>(config_.mount_y_m);
+  p.z_ego = p.z + static_cast<float>(config_.mount_z_m);
+  p.azimuth_rad = static_cast<float>(hits.azimuth_rad);
+  p.t_s = hits.t_s;
+  p.ring = static_cast<uint16_t>(ring);
+  p.reserved = 0;
 }
 
 // One record per kept return of a traced packet, appended to the column's slot.
@@ -397,47 +448,6 @@ void Lidar::RecordWeatherHits(const LidarScene& scene, const Frame& frame, Hits&
                weather ? -1 : actor_id[i], weather ? SemanticClass::kWeather : semantic[i], slot,
                count);
   }
-}
-
-// A return that reached the sensor: CARLA's general drop-off, then its intensity drop-off (keep
-// with probability rising linearly from 1 - zero_intensity_drop at intensity 0 to 1 at the
-// limit); a kept one gets Gaussian noise along the ray and its record.
-void Lidar::KeepReturn(const Frame& frame, const Hits& hits, int ring, float t, float intensity,
-                       float noise_scale, int32_t actor_id, SemanticClass semantic,
-                       LidarPoint* slot, ColumnCount* count) const {
-  const uint64_t ray = hits.first_ray + static_cast<uint64_t>(ring);
-  if (config_.dropout_rate > 0.0 && frame.dropout_rng.Uniform(ray) < config_.dropout_rate) return;
-  const IntensityDropoffConfig& dropoff = config_.intensity_dropoff;
-  if (dropoff.enabled && intensity < dropoff.limit) {
-    const double keep = 1.0 - dropoff.zero_intensity_drop * (1.0 - intensity / dropoff.limit);
-    if (frame.intensity_rng.Uniform(ray) >= keep) return;
-  }
-  count->weather += semantic == SemanticClass::kWeather ? 1 : 0;
-  const auto stddev = static_cast<float>(config_.range_stddev_m);
-  const float range = stddev > 0.0f ? t + noise_scale * stddev * hits.normal[ring] : t;
-  LidarPoint& p = slot[count->kept++];
-  WritePoint(frame, hits, ring, range, p);
-  p.intensity = intensity;
-  p.actor_id = actor_id;
-  p.semantic = semantic;
-}
-
-// A return's record (its intensity and labels are the caller's): the point in the lidar frame of
-// its firing time and in the ego frame.
-void Lidar::WritePoint(const Frame& frame, const Hits& hits, int ring, float range,
-                       LidarPoint& p) const {
-  const float cos_az = hits.cos_az, sin_az = hits.sin_az;
-  const float ce = cos_elevation_[static_cast<size_t>(ring)];
-  p.x = range * ce * cos_az;
-  p.y = range * ce * sin_az;
-  p.z = range * sin_elevation_[static_cast<size_t>(ring)];
-  p.x_ego = frame.cos_mount * p.x - frame.sin_mount * p.y + static_cast<float>(config_.mount_x_m);
-  p.y_ego = frame.sin_mount * p.x + frame.cos_mount * p.y + static_cast<float>(config_.mount_y_m);
-  p.z_ego = p.z + static_cast<float>(config_.mount_z_m);
-  p.azimuth_rad = static_cast<float>(hits.azimuth_rad);
-  p.t_s = hits.t_s;
-  p.ring = static_cast<uint16_t>(ring);
-  p.reserved = 0;
 }
 
 }  // namespace jointsim::sim

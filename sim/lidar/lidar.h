@@ -126,17 +126,22 @@ class Lidar {
   void RecordWeatherHits(const LidarScene& scene, const Frame& frame, Hits& hits, int ring0,
                          const RTCRayHit16& packet, const int* valid, LidarPoint* slot,
                          ColumnCount* count) const;
-  void KeepReturn(const Frame& frame, const Hits& hits, int ring, float t, float intensity,
-                  float noise_scale, int32_t actor_id, SemanticClass semantic, LidarPoint* slot,
-                  ColumnCount* count) const;
-  void WritePoint(const Frame& frame, const Hits& hits, int ring, float range, LidarPoint& p) const;
+  // Inlined into the hit loops: a call per return, with its ten arguments, cost a sixth of them.
+  [[gnu::always_inline]] inline void KeepReturn(const Frame& frame, const Hits& hits, int ring,
+                                                float t, float intensity, float noise_scale,
+                                                int32_t actor_id, SemanticClass semantic,
+                                                LidarPoint* slot, ColumnCount* count) const;
+  [[gnu::always_inline]] inline void WritePoint(const Frame& frame, const Hits& hits, int ring,
+                                                float range, LidarPoint& p) const;
 
   LidarConfig config_;
   BeamPattern pattern_;
   ReturnModel return_model_;
   int threads_ = 1;
   int channels_ = 0;
-  std::vector<float> cos_elevation_, sin_elevation_;  ///< per ring
+  std::vector<float> cos_elevation_, sin_elevation_;  ///< per ring, padded to whole packets
+  std::vector<unsigned> lane_ring_;                   ///< per packet lane: its ring (padded)
+  std::vector<int> lane_valid_;                       ///< per packet lane: -1 for a real ring
   std::vector<double> cos_azimuth_, sin_azimuth_;     ///< per column, lidar frame
   std::vector<ColumnCount> column_counts_;
   std::vector<size_t> column_offsets_;  ///< per column: its first point in the cloud
