@@ -170,11 +170,20 @@ void ForNeighbourCells(const Grid& grid, const DbscanWorkspace& ws, int ix, int 
     const int y = iy + row[1], z = iz + row[0];
     if (y < 0 || z < 0 || y >= grid.ny || z >= grid.nz) continue;
     const size_t row_cell = static_cast<size_t>(z * grid.ny + y) * static_cast<size_t>(grid.nx);
-    const int x_end = std::min(grid.nx - 1, ix + row[2]);
-    for (int x = std::max(0, ix - row[2]); x <= x_end; ++x) {
-      const size_t c = row_cell + static_cast<size_t>(x);
-      if (ws.occupancy[c >> 6] >> (c & 63) & 1) visit(c);
+    const int x_begin = std::max(0, ix - row[2]);
+    const size_t first = row_cell + static_cast<size_t>(x_begin);
+    const auto length = static_cast<size_t>(std::min(grid.nx - 1, ix + row[2]) - x_begin + 1);
+    if (length >= 64) {  // more cells than a word's bits (not at a reach of 2): one by one
+      for (size_t c = first; c < first + length; ++c)
+        if (ws.occupancy[c >> 6] >> (c & 63) & 1) visit(c);
+      continue;
     }
+    // The run's bits from at most two words, then its set bits in ascending order.
+    const size_t word = first >> 6, shift = first & 63;
+    uint64_t bits = ws.occupancy[word] >> shift;
+    if (shift + length > 64) bits |= ws.occupancy[word + 1] << (64 - shift);
+    for (bits &= (uint64_t{1} << length) - 1; bits != 0; bits &= bits - 1)
+      visit(first + static_cast<size_t>(__builtin_ctzll(bits)));
   }
 }
 
