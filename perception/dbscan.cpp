@@ -323,7 +323,8 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
     if (ws.first_core[o] < 0) continue;
     int32_t root = Find(ws.parent, ws.first_core[o]);
     ForListedNeighbours(ws, o, [&](size_t o2) {
-      // Each pair of cells once (from the lower index); a clique cell is joined to itself.
+      // Each pair of cells once (from the lower index); a clique cell's own core points are
+      // one set already.
       if (o2 < o || ws.first_core[o2] < 0) return false;
       if (!grid.dense_cells_are_cliques) {
         join_points(o, o2);

@@ -347,7 +347,6 @@ void Lidar::WritePoint(const Frame& frame, const Hits& hits, int ring, float ran
   p.reserved = 0;
 }
 
-// One record per kept return of a traced packet, appended to the column's slot.
 // The cosine of the angle between a hit's ray and the surface normal, in the world frame
 // (Embree reports the normal in the instance's object space; a moving instance is turned by its
 // yaw at the ray's time).
