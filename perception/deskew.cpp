@@ -113,6 +113,11 @@ void TrackDeskew::Apply(std::span<core::CloudPoint> points) const {
     if (cell == 0 || p.age_s <= 0.0f) continue;
     const Eigen::Vector2d xy(p.x_m, p.y_m);
     const double age = p.age_s;
+    // The track whose box the point lies deepest in claims it: a point in a slow track's margin
+    // may be a passing car's.
+    double best_excess = config_.margin_m;
+    bool claimed = false;
+    Eigen::Vector2d best = xy;
     for (size_t k = 0; k < tracks_.size(); ++k) {
       if (!(cell & (1u << std::min<size_t>(k, 15))) || !sweeps_[k].contains(xy)) continue;
       const TrackMotion& t = tracks_[k];
@@ -130,14 +135,16 @@ void TrackDeskew::Apply(std::span<core::CloudPoint> points) const {
       }
       const Eigen::Vector2d d(cos_turn * then.x() - sin_turn * then.y(),
                               sin_turn * then.x() + cos_turn * then.y());
-      if (std::abs(d.dot(t.box.axis())) > 0.5 * t.box.length_m + config_.margin_m ||
-          std::abs(d.dot(t.box.normal())) > 0.5 * t.box.width_m + config_.margin_m) {
-        continue;
-      }
-      const Eigen::Vector2d moved = t.box.centre + d;
-      p.x_m = static_cast<float>(moved.x());
-      p.y_m = static_cast<float>(moved.y());
-      break;  // the first track (birth order) that claims it
+      const double excess = std::max(std::abs(d.dot(t.box.axis())) - 0.5 * t.box.length_m,
+                                     std::abs(d.dot(t.box.normal())) - 0.5 * t.box.width_m);
+      if (excess > best_excess || (claimed && excess == best_excess)) continue;
+      best_excess = excess;
+      best = t.box.centre + d;
+      claimed = true;
+    }
+    if (claimed) {
+      p.x_m = static_cast<float>(best.x());
+      p.y_m = static_cast<float>(best.y());
     }
   }
 }

@@ -42,11 +42,17 @@ struct ObjectDeskewConfig {
   /// the track's box grown by this on every side (the box is the track's robust size; 0.3 m
   /// takes mirrors and L-shape jitter, and little of a kerb or a fence beside the car).
   double margin_m = 0.3;
+  /// Tracks faster than this are moved: a vehicle pulling away from rest is skewed by its
+  /// motion long before the tracker calls it moving (1 m/s), and parked cars' tracked speed
+  /// stays below 0.1 m/s (the 5-minute drive's p90 0.075), so they are left alone.
+  double min_speed_mps = 0.3;
 };
 
 /// Moves every point of a moving track (see ObjectDeskewConfig) by the track's velocity times
-/// the point's age: to where that part of the vehicle is at the stamp. Points of no track, and
-/// points of age 0, are left alone.
+/// the point's age: to where that part of the vehicle is at the stamp. A point several tracks
+/// claim is the one's whose box it lies deepest in (the smallest excess over its half length
+/// or half width; the first in birth order of equals). Points of no track, and points of age 0,
+/// are left alone.
 void DeskewTrackedObjects(const std::vector<TrackMotion>& tracks, const ObjectDeskewConfig& config,
                           core::PointCloud& cloud);
 

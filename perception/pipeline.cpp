@@ -123,7 +123,8 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
   const size_t n = in.size();
   std::optional<TrackDeskew> track_deskew;
   if (config_.deskew && config_.deskew_tracks.enabled) {
-    track_deskew.emplace(tracker_.PredictMoving(ego_speed_mps, ego_yaw_rate_radps, dt_s),
+    track_deskew.emplace(tracker_.PredictMoving(ego_speed_mps, ego_yaw_rate_radps, dt_s,
+                                                config_.deskew_tracks.min_speed_mps),
                          config_.deskew_tracks, OldestAge(in));
   }
   if (config_.deskew) deskewed_.resize(n);

@@ -74,14 +74,14 @@ bool Tracker::ShowsWholeLength(const Track& track, const BoxFit& detection, bool
 }
 
 void Tracker::Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad,
-                         double speed_mps) const {
+                         double speed_mps, double speed_std_mps) const {
+  if (speed_std_mps <= 0.0) speed_std_mps = config_.init_speed_std_mps;
   GaussianState state;
   state.x << centre.x(), centre.y(), core::WrapAngle(yaw_rad), speed_mps, 0.0, 0.0;
   state.P = MotionCovariance::Zero();
   state.P.diagonal() << config_.position_std_m * config_.position_std_m,
       config_.position_std_m * config_.position_std_m,
-      config_.init_yaw_std_rad * config_.init_yaw_std_rad,
-      config_.init_speed_std_mps * config_.init_speed_std_mps,
+      config_.init_yaw_std_rad * config_.init_yaw_std_rad, speed_std_mps * speed_std_mps,
       config_.init_yaw_rate_std_radps * config_.init_yaw_rate_std_radps,
       config_.init_accel_std_mps2 * config_.init_accel_std_mps2;
   ImmInitialise(state, track.filter);
@@ -259,12 +259,15 @@ void Tracker::UpdateTrack(Track& track, const BoxFit& seen, const Outline* outli
 
 void Tracker::Reclaim(Track& track, const BoxFit& detection, const Outline* outline) const {
   const MotionState before = track.x();
+  const double speed_std = std::min(
+      config_.init_speed_std_mps,
+      std::max(config_.reclaim_speed_std_mps, std::sqrt(track.filter.combined.P(kSpeed, kSpeed))));
   // The place and heading restart at the box (its yaw aligned with the track's); the speed is
-  // kept as the prior mean (with the birth covariance): a vehicle hidden for a few frames keeps
-  // its pace. (Keeping the track's heading instead was measured worse: seed 7's Dyn. R=20 E_v
-  // 0.10 -> 0.31 m/s.)
+  // kept as the prior mean, as uncertain as the coasting filter says but at least
+  // reclaim_speed_std_mps: a vehicle hidden for a few frames keeps its pace. (Keeping the
+  // track's heading instead was measured worse: seed 7's Dyn. R=20 E_v 0.10 -> 0.31 m/s.)
   Initialise(track, MeasuredCentre(track, detection, nullptr),
-             AlignYaw(detection.box.yaw_rad, before(kYaw)), before(kSpeed));
+             AlignYaw(detection.box.yaw_rad, before(kYaw)), before(kSpeed), speed_std);
   track.yaw_disagreements = 0;
   ++track.hits;
   track.misses = 0;
@@ -323,11 +326,11 @@ core::Pose2 Tracker::CurrentFromPrevious(double ego_speed_mps, double ego_yaw_ra
 }
 
 std::vector<TrackMotion> Tracker::PredictMoving(double ego_speed_mps, double ego_yaw_rate_radps,
-                                                double dt_s) const {
+                                                double dt_s, double min_speed_mps) const {
   std::vector<TrackMotion> moving;
   const core::Pose2 T_curr_prev = CurrentFromPrevious(ego_speed_mps, ego_yaw_rate_radps, dt_s);
   for (const Track& track : tracks_) {
-    if (!track.confirmed() || std::abs(track.x()(kSpeed)) <= config_.moving_speed_mps) continue;
+    if (!track.confirmed() || std::abs(track.x()(kSpeed)) <= min_speed_mps) continue;
     ImmFilter predicted = track.filter;
     ImmPredict(config_.imm, dt_s, predicted);
     TransformFilter(T_curr_prev, predicted);

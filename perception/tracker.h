@@ -89,6 +89,10 @@ struct TrackerConfig {
                                            ///< only along the heading, so the filter cannot
                                            ///< correct it itself
   double init_speed_std_mps = 8.0;         ///< unknown speed at birth (0 +- 8 m/s)
+  /// A reclaimed track (Reclaim) keeps its speed as the prior mean, with the coasting filter's
+  /// std but at least this: with the birth's 8 m/s, one completed centre of a car half hidden
+  /// behind another read a 4 m/s car as reversing and turned its track round (the 5-minute drive).
+  double reclaim_speed_std_mps = 2.0;
   double init_yaw_std_rad = 0.3;
   double init_yaw_rate_std_radps = 0.3;
   double init_accel_std_mps2 = 2.0;
@@ -151,11 +155,11 @@ class Tracker {
                          double ego_yaw_rate_radps, double dt_s,
                          std::span<const Outline> outlines = {});
 
-  /// The confirmed tracks faster than moving_speed_mps, predicted over dt into the current ego
+  /// The confirmed tracks faster than min_speed_mps, predicted over dt into the current ego
   /// frame as the next Update will move them (the IMM prediction, the same ego arc), without
   /// changing any track.
   std::vector<TrackMotion> PredictMoving(double ego_speed_mps, double ego_yaw_rate_radps,
-                                         double dt_s) const;
+                                         double dt_s, double min_speed_mps) const;
 
   const std::vector<Track>& tracks() const { return tracks_; }
   void Reset();
@@ -199,15 +203,17 @@ class Tracker {
   /// The speed below minus which the track turns around (flip_speed_mps, or
   /// settled_flip_speed_mps once its heading is settled).
   double FlipSpeed(const Track& track) const;
-  /// The track's filter restarts at the centre, yaw and speed with the birth covariance.
+  /// The track's filter restarts at the centre, yaw and speed with the birth covariance (the
+  /// speed's std init_speed_std_mps, or speed_std_mps when positive).
   void Initialise(Track& track, const Eigen::Vector2d& centre, double yaw_rad,
-                  double speed_mps = 0.0) const;
+                  double speed_mps = 0.0, double speed_std_mps = 0.0) const;
   /// An unassociated detection: restarts the nearest confirmed track within birth_exclusion_m
   /// unseen for reclaim_misses (Reclaim), else is dropped next to any track (a split cluster,
   /// or a jump the gate refused) or centred in the box of a confirmed track updated this tick
   /// (exclude_fragments), else starts a track.
   void Birth(const BoxFit& detection, const Outline* outline);
-  /// The track restarts at the detection with its id, keeping its speed as the prior mean.
+  /// The track restarts at the detection with its id, keeping its speed as the prior mean
+  /// (reclaim_speed_std_mps).
   void Reclaim(Track& track, const BoxFit& detection, const Outline* outline) const;
   /// The previous ego frame seen from the current one after driving dt (trapezoidal speed and
   /// yaw rate over the frame, as Update uses).

@@ -363,6 +363,9 @@ const Schema& TrackerSchema() {
        Number("motion_reseed_angle_rad", &T::motion_reseed_angle_rad, In(0, 1.5708),
               "... this far off the track's axis (mod pi) restarts its heading along it, rad"),
        Number("init_speed_std_mps", &T::init_speed_std_mps, Positive(), "speed std at birth, m/s"),
+       Number("reclaim_speed_std_mps", &T::reclaim_speed_std_mps, Positive(),
+              "speed std of a reclaimed track, at least (its coasting filter's if larger, "
+              "init_speed_std_mps at most), m/s"),
        Number("init_yaw_std_rad", &T::init_yaw_std_rad, Positive(), "yaw std at birth, rad"),
        Number("init_yaw_rate_std_radps", &T::init_yaw_rate_std_radps, Positive(),
               "yaw rate std at birth, rad/s"),
@@ -401,11 +404,14 @@ const Schema& DeskewTracksSchema() {
   static const Schema schema = MakeSchema<D>(
       "perception::ObjectDeskewConfig",
       {Bool("enabled", &D::enabled,
-            "move each point of a confirmed moving track by the track's velocity over the "
+            "move each point of a confirmed track faster than min_speed_mps by the track's "
+            "velocity over the "
             "point's age (to where the car is at the revolution's end)"),
        Number("margin_m", &D::margin_m, In(0, 5),
               "a point is the track's when, so moved, it falls within the track's box grown by "
-              "this, m")});
+              "this (the track's box it lies deepest in, when several), m"),
+       Number("min_speed_mps", &D::min_speed_mps, NonNegative(),
+              "tracks faster than this are moved (a vehicle pulling away from rest), m/s")});
   return schema;
 }
 

@@ -90,11 +90,29 @@ TEST(Deskew, ATurningTrackTurnsItsPointsAboutItsCentre) {
   EXPECT_NEAR(cloud[0].y_m, expected.y(), kTolM);
 }
 
+TEST(Deskew, APointTwoTracksClaimIsTheOneItLiesDeepestIn) {
+  // A car pulling away at 0.5 m/s (born first) beside a car passing at 12 m/s, 0.2 m between
+  // their sides: each car's side lies within the other's 0.3 m margin. A point on the passing
+  // car's side is the passing car's (moved 0.6 m), not the slow car's (2.5 cm); a point just
+  // inside the slow car's side is the slow car's.
+  TrackMotion slow, fast;
+  slow.box = {{10.0, 0.0}, 0.0, 4.5, 1.8};
+  slow.velocity_mps = {0.5, 0.0};
+  fast.box = {{10.0, 2.0}, 0.0, 4.5, 1.8};
+  fast.velocity_mps = {12.0, 0.0};
+  // 50 ms ago: the passing car's right side (y = 1.1: on its box, 0.2 m beyond the slow car's)
+  // and the slow car's left side (y = 0.8: 0.1 m inside its box, 0.3 m beyond the passing car's).
+  core::PointCloud cloud = {{9.4f, 1.1f, 0.8f, 0.5f, 0.05f}, {10.0f, 0.8f, 0.8f, 0.5f, 0.05f}};
+  DeskewTrackedObjects({slow, fast}, ObjectDeskewConfig{}, cloud);
+  EXPECT_NEAR(cloud[0].x_m, 9.4 + 12.0 * 0.05, kTolM);
+  EXPECT_NEAR(cloud[1].x_m, 10.0 + 0.5 * 0.05, kTolM);
+}
+
 // Twenty moving tracks (more than the 16 bits of the pre-test's grid: the last five share one),
 // some overlapping, with points around them and elsewhere at ages over a revolution: each
-// point is moved by the first track (birth order) whose box, grown by the margin and within
-// its bounding circle, holds it at its age, exactly as the definition computed point by point
-// and track by track says; every other point keeps its bytes.
+// point is moved by the track whose box, grown by the margin and within its bounding circle,
+// holds it deepest at its age (the first in birth order of equals), exactly as the definition
+// computed point by point and track by track says; every other point keeps its bytes.
 TEST(Deskew, ManyTracksMoveExactlyThePointsTheDefinitionGivesThem) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -122,9 +140,12 @@ TEST(Deskew, ManyTracksMoveExactlyThePointsTheDefinitionGivesThem) {
   }
   const ObjectDeskewConfig config;
   core::PointCloud expected = cloud;
-  size_t moved = 0;
+  size_t moved = 0, contested = 0;
   for (core::CloudPoint& p : expected) {
     if (p.age_s <= 0.0f) continue;
+    double best_excess = config.margin_m;
+    int claims = 0;
+    Eigen::Vector2d best;
     for (const TrackMotion& t : tracks) {
       const double age = p.age_s;
       const Eigen::Vector2d then =
@@ -134,17 +155,22 @@ TEST(Deskew, ManyTracksMoveExactlyThePointsTheDefinitionGivesThem) {
       const double turn = t.yaw_rate_radps * age;
       const Eigen::Vector2d d(std::cos(turn) * then.x() - std::sin(turn) * then.y(),
                               std::sin(turn) * then.x() + std::cos(turn) * then.y());
-      if (std::abs(d.dot(t.box.axis())) > 0.5 * t.box.length_m + config.margin_m ||
-          std::abs(d.dot(t.box.normal())) > 0.5 * t.box.width_m + config.margin_m) {
-        continue;
-      }
-      p.x_m = static_cast<float>(t.box.centre.x() + d.x());
-      p.y_m = static_cast<float>(t.box.centre.y() + d.y());
-      ++moved;
-      break;
+      const double excess = std::max(std::abs(d.dot(t.box.axis())) - 0.5 * t.box.length_m,
+                                     std::abs(d.dot(t.box.normal())) - 0.5 * t.box.width_m);
+      if (excess > config.margin_m) continue;
+      ++claims;
+      if (claims > 1 && excess >= best_excess) continue;
+      best_excess = excess;
+      best = t.box.centre + d;
     }
+    if (claims == 0) continue;
+    p.x_m = static_cast<float>(best.x());
+    p.y_m = static_cast<float>(best.y());
+    ++moved;
+    if (claims > 1) ++contested;
   }
   ASSERT_GT(moved, 2000u);
+  ASSERT_GT(contested, 50u);  // the overlapping pairs
   DeskewTrackedObjects(tracks, config, cloud);
   for (size_t i = 0; i < cloud.size(); ++i)
     ASSERT_EQ(std::memcmp(&cloud[i], &expected[i], sizeof(core::CloudPoint)), 0) << i;

@@ -771,7 +771,7 @@ TEST(Tracker, PredictMovingIsWhereTheNextUpdateMovesTheTrack) {
     box.width_m = 1.9;
     tracker.Update({Detect(box)}, v_ego, w_ego, kDt);
   }
-  const std::vector<TrackMotion> moving = tracker.PredictMoving(v_ego, w_ego, kDt);
+  const std::vector<TrackMotion> moving = tracker.PredictMoving(v_ego, w_ego, kDt, 1.0);
   ASSERT_EQ(moving.size(), 1u);
   const Track before = tracker.tracks().front();
   // The car's true place next frame, in the next ego frame.
