@@ -26,13 +26,16 @@ using ModeMatrix = Eigen::Matrix3d;
 /// mixed into it (0.02 each: 0.09 m/s). CV to CA is 0.02: a car pulling away from rest is in
 /// CA sooner (the CI scenario's seed 9: Dyn. R=20 E_v 0.173 -> 0.146 m/s with the outline's
 /// speed), and a parked car seen by its boxes alone stays below 0.1 m/s (Imm.ParkedCarStaysParked:
-/// 0.080; 0.105 at 0.03).
+/// 0.080; 0.105 at 0.03). CA to CV is 0.003: CA is kept for 77 frames (3.8 s) on average, the
+/// time a town car takes to pull away to its cruising speed, so a vehicle still accelerating
+/// is not mixed back into CV half way (seed 9's truck pulling away beside the ego: Dyn. R=15
+/// E_v 0.154 -> 0.142 m/s).
 struct ModeTransitionConfig {
   double cv_to_ctrv = 0.01;
   double cv_to_ca = 0.02;
   double ctrv_to_cv = 0.01;
   double ctrv_to_ca = 0.01;
-  double ca_to_cv = 0.01;
+  double ca_to_cv = 0.003;
   double ca_to_ctrv = 0.01;
 
   ModeMatrix Matrix() const;

@@ -35,6 +35,16 @@ foreach(scenario ${JOINTSIM_CI_SCENARIOS})
             --quiet)
   set_tests_properties(scenario_ci_${stem} PROPERTIES LABELS scenario TIMEOUT 600)
 endforeach()
+# The lidar scenario's bounds (issue 16's tracking bars) on the other two seeds they are
+# measured on.
+foreach(seed 8 9)
+  add_test(NAME scenario_ci_lidar_town01_short_seed${seed}
+    COMMAND $<TARGET_FILE:jointsim> run ${PROJECT_SOURCE_DIR}/scenarios/ci/lidar_town01_short.yaml
+            --set seed=${seed} --out ${CMAKE_BINARY_DIR}/scenario_out/lidar_town01_short_seed${seed}
+            --quiet)
+  set_tests_properties(scenario_ci_lidar_town01_short_seed${seed} PROPERTIES LABELS scenario
+                       TIMEOUT 600)
+endforeach()
 
 # Determinism: the same scenario run twice (1 and 2 threads) writes identical metrics.json and
 # trace.csv, state_hash included.
