@@ -35,16 +35,6 @@ foreach(scenario ${JOINTSIM_CI_SCENARIOS})
             --quiet)
   set_tests_properties(scenario_ci_${stem} PROPERTIES LABELS scenario TIMEOUT 600)
 endforeach()
-# The lidar scenario's bounds (issue 16's tracking bars) on the other two seeds they are
-# measured on.
-foreach(seed 8 9)
-  add_test(NAME scenario_ci_lidar_town01_short_seed${seed}
-    COMMAND $<TARGET_FILE:jointsim> run ${PROJECT_SOURCE_DIR}/scenarios/ci/lidar_town01_short.yaml
-            --set seed=${seed} --out ${CMAKE_BINARY_DIR}/scenario_out/lidar_town01_short_seed${seed}
-            --quiet)
-  set_tests_properties(scenario_ci_lidar_town01_short_seed${seed} PROPERTIES LABELS scenario
-                       TIMEOUT 600)
-endforeach()
 
 # Determinism: the same scenario run twice (1 and 2 threads) writes identical metrics.json and
 # trace.csv, state_hash included.
@@ -84,6 +74,12 @@ foreach(scenario ${JOINTSIM_SHIPPED_SCENARIOS})
   add_test(NAME scenario_validate_${stem} COMMAND $<TARGET_FILE:jointsim> validate ${scenario})
   set_tests_properties(scenario_validate_${stem} PROPERTIES LABELS scenario TIMEOUT 60)
 endforeach()
+
+# Issue 16's tracking bars on the CI lidar scenario's three seeds (7, 8, 9).
+add_test(NAME tracking_bars
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tracking_bars_test.py
+          $<TARGET_FILE:jointsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tracking_bars PROPERTIES LABELS scenario TIMEOUT 600)
 
 # scripts/report.py on small hand-made outputs (Debian's matplotlib is under /usr/bin/python3).
 add_test(NAME report_py COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/scripts/report_test.py)
