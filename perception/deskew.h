@@ -37,14 +37,14 @@ void DeskewPoints(std::span<const core::CloudPoint> in, double ego_speed_mps,
                   double ego_yaw_rate_radps, core::CloudPoint* out, double lever_arm_m = 0.0);
 
 struct ObjectDeskewConfig {
-  bool enabled = true;  ///< with de-skew on: the points of moving tracks are moved too
+  bool enabled = true;  ///< with de-skew on: the tracks' points are moved too
   /// A point is a track's when, moved by the track's velocity over its age, it falls within
   /// the track's box grown by this on every side (the box is the track's robust size; 0.3 m
   /// takes mirrors and L-shape jitter, and little of a kerb or a fence beside the car).
   double margin_m = 0.3;
   /// Tracks faster than this are moved: a vehicle pulling away from rest is skewed by its
   /// motion long before the tracker calls it moving (1 m/s), and parked cars' tracked speed
-  /// stays below 0.1 m/s (the 5-minute drive's p90 0.075), so they are left alone.
+  /// stays below 0.1 m/s (the 5-minute drive's p90 0.072), so they are left alone.
   double min_speed_mps = 0.3;
 };
 

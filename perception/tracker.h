@@ -137,7 +137,7 @@ struct Track {
   bool confirmed() const { return state != TrackState::kTentative; }
 };
 
-/// A confirmed moving track predicted to the current frame: what object-level de-skew needs.
+/// A confirmed track in motion predicted to the current frame: what object-level de-skew needs.
 struct TrackMotion {
   core::OrientedBox box;                                   ///< current ego frame
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< over the ground, ego axes

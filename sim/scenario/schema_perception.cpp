@@ -405,8 +405,7 @@ const Schema& DeskewTracksSchema() {
       "perception::ObjectDeskewConfig",
       {Bool("enabled", &D::enabled,
             "move each point of a confirmed track faster than min_speed_mps by the track's "
-            "velocity over the "
-            "point's age (to where the car is at the revolution's end)"),
+            "velocity over the point's age (to where the car is at the revolution's end)"),
        Number("margin_m", &D::margin_m, In(0, 5),
               "a point is the track's when, so moved, it falls within the track's box grown by "
               "this (the track's box it lies deepest in, when several), m"),
