@@ -321,7 +321,7 @@ void Dbscan(const Points3f& points, const DbscanConfig& config, DbscanWorkspace&
   };
   for (size_t o = 0; o < occupied; ++o) {
     if (ws.first_core[o] < 0) continue;
-    int32_t root = Find(ws.parent, ws.first_core[o]);
+    int32_t root = grid.dense_cells_are_cliques ? Find(ws.parent, ws.first_core[o]) : -1;
     ForListedNeighbours(ws, o, [&](size_t o2) {
       // Each pair of cells once (from the lower index); a clique cell's own core points are
       // one set already.
