@@ -51,9 +51,29 @@ PerceptionFrame Pipeline::Process(const core::PointCloud& cloud_ego, double ego_
                                   const core::Pose2* T_world_ego) {
   PerceptionFrame frame;
   arena_->arena.execute([&] {
-    frame = ProcessInArena(cloud_ego, ego_speed_mps, ego_yaw_rate_radps, dt_s, T_world_ego);
+    FilterWeatherInArena(cloud_ego);
+    frame = ProcessFiltered(ego_speed_mps, ego_yaw_rate_radps, dt_s, T_world_ego);
   });
   return frame;
+}
+
+void Pipeline::FilterWeather(const core::PointCloud& cloud_ego) {
+  arena_->arena.execute([&] { FilterWeatherInArena(cloud_ego); });
+}
+
+// 0. Weather false returns, on the cloud as it was fired (so the removed indices are the
+//    input's); timed with stage 1, as a pre-filter of the region of interest.
+void Pipeline::FilterWeatherInArena(const core::PointCloud& cloud_ego) {
+  Clock::time_point t = Clock::now();
+  input_points_ = static_cast<int>(cloud_ego.size());
+  weathered_ = &cloud_ego;
+  weather_removed_.clear();
+  if (config_.weather_filter.enabled &&
+      perception::FilterWeather(cloud_ego, config_.weather_filter, weather_ws_, filtered_,
+                                weather_removed_) > 0) {
+    weathered_ = &filtered_;
+  }
+  weather_ms_ = MsSince(t);
 }
 
 // Box fitting of every cluster: the classifier's box-free rules first (timed with the
@@ -91,26 +111,18 @@ void Pipeline::FitBoxes(PerceptionTimes& times) {
   times.ms[kStageClassifier] = prefilter_ms;
 }
 
-PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, double ego_speed_mps,
-                                         double ego_yaw_rate_radps, double dt_s,
-                                         const core::Pose2* T_world_ego) {
+PerceptionFrame Pipeline::ProcessFiltered(double ego_speed_mps, double ego_yaw_rate_radps,
+                                          double dt_s, const core::Pose2* T_world_ego) {
+  if (!weathered_) throw std::logic_error("Pipeline::ProcessFiltered before FilterWeather");
   const Clock::time_point frame_start = Clock::now();
   Clock::time_point t = frame_start;
   PerceptionFrame frame;
-  frame.counts.input_points = static_cast<int>(cloud_ego.size());
-
-  // 0. Weather false returns, on the cloud as it was fired (so the removed indices are the
-  //    input's); timed with stage 1, as a pre-filter of the region of interest.
-  const core::PointCloud* cloud = &cloud_ego;
-  weather_removed_.clear();
-  if (config_.weather_filter.enabled &&
-      FilterWeather(cloud_ego, config_.weather_filter, weather_ws_, filtered_, weather_removed_) >
-          0) {
-    cloud = &filtered_;
-  }
+  frame.counts.input_points = input_points_;
   frame.counts.weather_filtered_points = static_cast<int>(weather_removed_.size());
   frame.weather_removed = weather_removed_;
-  const double weather_ms = MsSince(t);
+  const double weather_ms = weather_ms_;
+  const core::PointCloud* cloud = weathered_;
+  weathered_ = nullptr;
 
   // 0b + 1. De-skew into the ego frame at the stamp (skipped when off), the region of interest
   //    and the voxel filter, fused over fixed pieces of the cloud (tbb::parallel_pipeline): a
@@ -238,7 +250,7 @@ PerceptionFrame Pipeline::ProcessInArena(const core::PointCloud& cloud_ego, doub
   frame.times.ms[kStageTracking] = MsSince(t);
 
   frame.times.ms[kStageTotal] =
-      std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
+      std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count() + weather_ms;
   ++frame_index_;
   frame.ground = plane_;
   frame.non_ground_points = non_ground_;

@@ -119,6 +119,17 @@ class Pipeline {
                           double ego_yaw_rate_radps, double dt_s,
                           const core::Pose2* T_world_ego = nullptr);
 
+  /// Process in two halves, for a caller that runs a frame's processing beside other work
+  /// (sim::LidarSensing overlaps it with the next revolution's ray cast): FilterWeather on the
+  /// cloud as fired, after which weather_removed() is this frame's, then ProcessFiltered, the
+  /// rest of Process on that cloud, which must stay alive and unchanged until it returns.
+  /// Process is exactly the two one after the other. FilterWeather runs in the pipeline's
+  /// arena; ProcessFiltered runs its parallel loops in the calling thread's arena (call it from
+  /// inside a tbb::task_arena of your own, or through Process).
+  void FilterWeather(const core::PointCloud& cloud_ego);
+  PerceptionFrame ProcessFiltered(double ego_speed_mps, double ego_yaw_rate_radps, double dt_s,
+                                  const core::Pose2* T_world_ego = nullptr);
+
   /// The map's drivable area for the map filter (shared, read only; null: none).
   void SetDrivableArea(std::shared_ptr<const DrivableArea> area) { area_ = std::move(area); }
 
@@ -131,9 +142,7 @@ class Pipeline {
   void Reset();
 
  private:
-  PerceptionFrame ProcessInArena(const core::PointCloud& cloud_ego, double ego_speed_mps,
-                                 double ego_yaw_rate_radps, double dt_s,
-                                 const core::Pose2* T_world_ego);
+  void FilterWeatherInArena(const core::PointCloud& cloud_ego);
   void FitBoxes(PerceptionTimes& times);
 
   PipelineConfig config_;
@@ -147,6 +156,11 @@ class Pipeline {
   core::PointCloud deskewed_;
   core::PointCloud filtered_;
   std::vector<int32_t> weather_removed_;
+  /// FilterWeather's result for ProcessFiltered: the cloud to process (filtered_ or the input),
+  /// the input's size and the filter's time.
+  const core::PointCloud* weathered_ = nullptr;
+  int input_points_ = 0;
+  double weather_ms_ = 0.0;
   WeatherFilterWorkspace weather_ws_;
   Points3f voxels_, non_ground_;
   std::vector<Points3f> point_parts_;

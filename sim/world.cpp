@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -168,6 +169,8 @@ void World::SetUpSensing(int threads) {
 void World::Sense() {
   StepProfile& profile = record_.profile;
   const core::Pose2& T_world_ego = vehicles_.front().T_world_vehicle;
+  auto start = Clock::now();
+  double overlapped_scan_ms = 0.0;  // within perception's time when the two overlap
   if (sensing_) {
     // The revolution delivered at t was swept over [t - dt, t], from the true states of the last
     // tick to the current ones: both are known when sensing runs, nothing is extrapolated
@@ -175,7 +178,6 @@ void World::Sense() {
     // velocity), and nothing from after t - the step that control is about to shape - leaks in.
     // It ends at t, so the de-skewed cloud is in the ego frame the planner works in at t. (A
     // revolution over [t, t + dt] would need every pose at t + dt before physics has run.)
-    auto start = Clock::now();
     if (vehicles_before_.size() != vehicles_.size()) {
       vehicles_before_.clear();
       for (const VehicleState& v : vehicles_)
@@ -183,14 +185,6 @@ void World::Sense() {
     }
     sensing_->UpdateScene(vehicles_before_, vehicles_, actors_);
     profile.lidar_scene_ms = MillisecondsSince(start);
-    start = Clock::now();
-    sensing_->Scan(vehicles_before_.front().T_world_vehicle, T_world_ego, tick_);
-    profile.lidar_ms = MillisecondsSince(start);
-    record_.cloud = sensing_->cloud();
-    record_.cloud_tick = sensing_->cloud_tick();
-  }
-  const auto start = Clock::now();
-  if (sensing_) {
     // The paper's tachometer and IMU: the bicycle model's state for the planner-driven ego,
     // the body's speed and heading change for the IDM-driven one. The planner ego's body centre
     // slips sideways in a turn (its velocity is beta off the heading); the tachometer reads the
@@ -203,8 +197,28 @@ void World::Sense() {
             : YawRateFromHeadings(sensed_ego_yaw_rad_, T_world_ego.yaw_rad, scenario_.dt_s);
     const double speed_mps =
         planner_ego_ ? RearAxleSpeed(planner_ego_->state()) : vehicles_.front().speed_mps;
+    const core::Pose2& T_world_ego_before = vehicles_before_.front().T_world_vehicle;
+    start = Clock::now();
+    // With a latency, the last scan's perception runs beside this one's ray cast: lidar_ms is
+    // the ray cast, perception_ms the rest of the call (the wait for that perception and this
+    // scan's weather filter), and the stage times are the last scan's.
+    const std::optional<LidarSensing::Overlapped> overlapped =
+        sensing_->overlaps_perception()
+            ? std::optional(sensing_->ScanAndPerceive(T_world_ego_before, T_world_ego, tick_,
+                                                      speed_mps, yaw_rate_radps, scenario_.dt_s))
+            : std::nullopt;
+    if (overlapped) {
+      profile.lidar_ms = overlapped_scan_ms = overlapped->scan_ms;
+    } else {
+      sensing_->Scan(T_world_ego_before, T_world_ego, tick_);
+      profile.lidar_ms = MillisecondsSince(start);
+      start = Clock::now();
+    }
+    record_.cloud = sensing_->cloud();
+    record_.cloud_tick = sensing_->cloud_tick();
     const LidarSensing::Perceived perceived =
-        sensing_->Perceive(speed_mps, yaw_rate_radps, scenario_.dt_s, T_world_ego);
+        overlapped ? overlapped->perceived
+                   : sensing_->Perceive(speed_mps, yaw_rate_radps, scenario_.dt_s, T_world_ego);
     record_.perceived = perceived.delayed_obstacles;
     record_.profile.perception_stage_ms = perceived.frame.times.ms;
     record_.has_perception = true;
@@ -214,7 +228,7 @@ void World::Sense() {
     GroundTruthObstacles(vehicles_, actors_, 0, scenario_.perception.sensing_range_m,
                          record_.obstacles);
   }
-  profile.perception_ms = MillisecondsSince(start);
+  profile.perception_ms = MillisecondsSince(start) - overlapped_scan_ms;
   sensed_ego_yaw_rad_ = T_world_ego.yaw_rad;
 }
 

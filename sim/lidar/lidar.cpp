@@ -172,7 +172,7 @@ Lidar::ColumnPose Lidar::ColumnPoseOf(const Frame& frame, int column) const {
 
 LidarScanStats Lidar::Scan(const LidarScene& scene, const EgoSweep& sweep, int64_t tick,
                            uint64_t seed, std::vector<LidarPoint>* out,
-                           core::PointCloud* perception_out) {
+                           core::PointCloud* perception_out, ScanArena arena) {
   // A motion-blurred scene without distortion is seen at the revolution's end (time 1), where
   // its instances stand at the tick's time; a static scene ignores the time.
   const Frame frame{sweep,
@@ -229,18 +229,21 @@ LidarScanStats Lidar::Scan(const LidarScene& scene, const EgoSweep& sweep, int64
     }
   };
   size_t kept = 0;
-  if (threads_ == 1) {
+  const auto in_parallel = [&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, columns, kColumnsPerTask), trace,
+                      tbb::simple_partitioner());
+    kept = count();
+    tbb::parallel_for(tbb::blocked_range<int>(0, columns, kColumnsPerCopy), copy,
+                      tbb::simple_partitioner());
+  };
+  if (arena == ScanArena::kCallers) {
+    in_parallel();
+  } else if (threads_ == 1) {
     trace(tbb::blocked_range<int>(0, columns));
     kept = count();
     copy(tbb::blocked_range<int>(0, columns));
   } else {
-    arena_->arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, columns, kColumnsPerTask), trace,
-                        tbb::simple_partitioner());
-      kept = count();
-      tbb::parallel_for(tbb::blocked_range<int>(0, columns, kColumnsPerCopy), copy,
-                        tbb::simple_partitioner());
-    });
+    arena_->arena.execute(in_parallel);
   }
   stats.points = static_cast<int64_t>(kept);
   stats.dropped = stats.hits - (stats.points - stats.weather);

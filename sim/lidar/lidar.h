@@ -79,6 +79,11 @@ inline core::CloudPoint PerceptionPoint(const LidarPoint& p, float revolution_s)
   return {p.x_ego, p.y_ego, p.z_ego, p.intensity, revolution_s - p.t_s};
 }
 
+/// Where a scan's parallel loops run: the lidar's own task arena (of its threads; one thread
+/// runs them inline), or the calling thread's arena, for a caller that runs the lidar beside
+/// other work in one arena (sim::LidarSensing overlapping perception with the ray cast).
+enum class ScanArena { kOwn, kCallers };
+
 class Lidar {
  public:
   /// Throws std::invalid_argument for a bad config (see MakeBeamPattern) or threads < 1.
@@ -91,9 +96,10 @@ class Lidar {
   /// instances do). `out` is overwritten, points in column (= firing) order then ring order;
   /// `perception_out`, when given, becomes PerceptionPoint of each of them (the perception
   /// pipeline's input, written in the same parallel pass). Pass the same vectors every tick and
-  /// nothing is allocated after the first.
+  /// nothing is allocated after the first. The cloud is the same wherever it runs (`arena`).
   LidarScanStats Scan(const LidarScene& scene, const EgoSweep& sweep, int64_t tick, uint64_t seed,
-                      std::vector<LidarPoint>* out, core::PointCloud* perception_out = nullptr);
+                      std::vector<LidarPoint>* out, core::PointCloud* perception_out = nullptr,
+                      ScanArena arena = ScanArena::kOwn);
   /// One revolution from an ego standing at T_world_ego.
   LidarScanStats Scan(const LidarScene& scene, const core::Pose2& T_world_ego, int64_t tick,
                       uint64_t seed, std::vector<LidarPoint>* out) {

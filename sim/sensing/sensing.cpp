@@ -1,6 +1,9 @@
 #include "sim/sensing/sensing.h"
 
+#include <tbb/task_group.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -100,6 +103,8 @@ LidarSensing::LidarSensing(const Scenario& scenario, const Town& town, int threa
                                 std::to_string(latency_ticks_));
   }
   outputs_.resize(static_cast<size_t>(latency_ticks_) + 1);
+  if (latency_ticks_ >= 1 && threads >= 2)
+    overlap_arena_ = std::make_unique<tbb::task_arena>(threads);
 }
 
 LidarSensing::~LidarSensing() = default;
@@ -135,7 +140,7 @@ void LidarSensing::UpdateScene(const std::vector<VehicleState>& before,
 const LidarScanStats& LidarSensing::Scan(const core::Pose2& T_world_ego_before,
                                          const core::Pose2& T_world_ego, int64_t tick) {
   const EgoSweep sweep{T_world_ego_before, T_world_ego, revolution_s_};
-  stats_ = lidar_.Scan(scene_, sweep, tick, seed_, &cloud_, &cloud_ego_);
+  stats_ = lidar_.Scan(scene_, sweep, tick, seed_, &cloud_, &clouds_ego_[current_]);
   cloud_tick_ = tick;
   return stats_;
 }
@@ -143,13 +148,54 @@ const LidarScanStats& LidarSensing::Scan(const core::Pose2& T_world_ego_before,
 LidarSensing::Perceived LidarSensing::Perceive(double ego_speed_mps, double ego_yaw_rate_radps,
                                                double dt_s, const core::Pose2& T_world_ego) {
   const size_t slots = outputs_.size();
-  frame_ = pipeline_.Process(cloud_ego_, ego_speed_mps, ego_yaw_rate_radps, dt_s, &T_world_ego);
+  frame_ = pipeline_.Process(clouds_ego_[current_], ego_speed_mps, ego_yaw_rate_radps, dt_s,
+                             &T_world_ego);
   outputs_[static_cast<size_t>(frames_) % slots] = frame_.obstacles;
   ++frames_;
   // DESIGN.md: latency_ticks hands the planner the output of an earlier tick (deterministically
   // modelling the paper's asynchronous perception node).
   if (frames_ <= latency_ticks_) return {frame_, none_};
   return {frame_, outputs_[static_cast<size_t>(frames_ - 1 - latency_ticks_) % slots]};
+}
+
+LidarSensing::Overlapped LidarSensing::ScanAndPerceive(const core::Pose2& T_world_ego_before,
+                                                       const core::Pose2& T_world_ego, int64_t tick,
+                                                       double ego_speed_mps,
+                                                       double ego_yaw_rate_radps, double dt_s) {
+  if (!overlap_arena_)
+    throw std::logic_error("LidarSensing::ScanAndPerceive without overlaps_perception()");
+  const size_t slots = outputs_.size();
+  // The previous scan's input stays in its buffer (FilterWeather left the pipeline a pointer
+  // into it, or into its own filtered copy); this scan writes the other.
+  current_ ^= 1;
+  const EgoSweep sweep{T_world_ego_before, T_world_ego, revolution_s_};
+  double scan_ms = 0.0;
+  overlap_arena_->execute([&] {
+    tbb::task_group perception;
+    if (pending_) {
+      perception.run([&] {
+        frame_ = pipeline_.ProcessFiltered(pending_->ego_speed_mps, pending_->ego_yaw_rate_radps,
+                                           pending_->dt_s, &pending_->T_world_ego);
+        outputs_[static_cast<size_t>(frames_) % slots] = frame_.obstacles;
+        ++frames_;
+      });
+    }
+    const auto start = std::chrono::steady_clock::now();
+    stats_ = lidar_.Scan(scene_, sweep, tick, seed_, &cloud_, &clouds_ego_[current_],
+                         ScanArena::kCallers);
+    scan_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    perception.wait();
+  });
+  cloud_tick_ = tick;
+  // This scan's weather filter now, so that weather_removed() is its own; the rest of its
+  // perception runs beside the next scan.
+  pipeline_.FilterWeather(clouds_ego_[current_]);
+  pending_ = Pending{ego_speed_mps, ego_yaw_rate_radps, dt_s, T_world_ego};
+  // frames_ scans processed: those before this one. The planner's is latency_ticks before it,
+  // as in Perceive (which would have processed this one too).
+  if (frames_ < latency_ticks_) return {{frame_, none_}, scan_ms};
+  return {{frame_, outputs_[static_cast<size_t>(frames_ - latency_ticks_) % slots]}, scan_ms};
 }
 
 }  // namespace jointsim::sim

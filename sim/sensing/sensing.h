@@ -4,8 +4,11 @@
 // intensities (never the labels) go through the perception pipeline, whose confirmed tracks
 // are the planner's obstacles when `perception.source` is lidar.
 
+#include <tbb/task_arena.h>
+
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/obstacle.h"
@@ -84,6 +87,22 @@ class LidarSensing {
   Perceived Perceive(double ego_speed_mps, double ego_yaw_rate_radps, double dt_s,
                      const core::Pose2& T_world_ego);
 
+  /// With latency_ticks >= 1 the planner never waits for the scan just made, so on 2 or more
+  /// threads a scan's perception runs beside the next revolution's ray cast, both in one task
+  /// arena (the paper's asynchronous perception node, deterministically): ScanAndPerceive in
+  /// place of Scan then Perceive. The planner gets the same obstacles, bit for bit, and
+  /// weather_removed() is this scan's, as after Perceive; `frame` is the previous scan's
+  /// (empty at the first), processed during this call. A run's outputs are the same either way
+  /// (the determinism tests run 1 thread against 2 and 3 with a latency).
+  bool overlaps_perception() const { return overlap_arena_ != nullptr; }
+  struct Overlapped {
+    Perceived perceived;
+    double scan_ms = 0.0;  ///< the ray cast's wall time (perception ran beside it)
+  };
+  Overlapped ScanAndPerceive(const core::Pose2& T_world_ego_before, const core::Pose2& T_world_ego,
+                             int64_t tick, double ego_speed_mps, double ego_yaw_rate_radps,
+                             double dt_s);
+
   const std::vector<LidarPoint>& cloud() const { return cloud_; }
   int64_t cloud_tick() const { return cloud_tick_; }  ///< -1 before the first scan
   const LidarScanStats& scan_stats() const { return stats_; }
@@ -101,7 +120,18 @@ class LidarSensing {
   Lidar lidar_;
   perception::Pipeline pipeline_;
   std::vector<LidarPoint> cloud_;
-  core::PointCloud cloud_ego_;
+  /// The perception input of the last scan, clouds_ego_[current_], and of the one before (read
+  /// by the overlapped perception while the next scan writes the other).
+  core::PointCloud clouds_ego_[2];
+  int current_ = 0;
+  /// Overlapped perception (overlaps_perception): the arena both run in, and the odometry and
+  /// pose of the scan whose perception is still to run.
+  std::unique_ptr<tbb::task_arena> overlap_arena_;
+  struct Pending {
+    double ego_speed_mps = 0.0, ego_yaw_rate_radps = 0.0, dt_s = 0.0;
+    core::Pose2 T_world_ego;
+  };
+  std::optional<Pending> pending_;
   LidarScanStats stats_;
   int64_t cloud_tick_ = -1;
   int64_t frames_ = 0;
