@@ -5,10 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "core/pose2.h"
@@ -165,6 +167,35 @@ TEST(Pipeline, SameInputSameBytes) {
     }
     EXPECT_EQ(fa.ground.normal, fb.ground.normal);
   }
+}
+
+// Process in its two halves (sim::LidarSensing runs the second beside the next scan): the same
+// obstacles and weather removals as Process, and the second half only after the first.
+TEST(Pipeline, FilterWeatherThenProcessFilteredIsProcess) {
+  const test::Scene scene = test::MakeTownScene(2);
+  Pipeline whole, halves;
+  EXPECT_THROW(halves.ProcessFiltered(kEgoSpeed, 0.0, kDt), std::logic_error);
+  size_t tracked = 0;
+  for (int frame = 0; frame < 12; ++frame) {
+    const core::PointCloud cloud = test::ScanScene(scene, EgoPose(frame), frame * kDt,
+                                                   test::LidarSpec{}, static_cast<uint64_t>(frame));
+    const PerceptionFrame a = whole.Process(cloud, kEgoSpeed, 0.02, kDt);
+    halves.FilterWeather(cloud);
+    EXPECT_TRUE(std::equal(halves.weather_removed().begin(), halves.weather_removed().end(),
+                           whole.weather_removed().begin(), whole.weather_removed().end()));
+    const PerceptionFrame b = halves.ProcessFiltered(kEgoSpeed, 0.02, kDt);
+    EXPECT_EQ(a.counts.input_points, b.counts.input_points);
+    EXPECT_EQ(a.counts.voxel_points, b.counts.voxel_points);
+    ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
+    for (size_t i = 0; i < a.obstacles.size(); ++i) {
+      EXPECT_EQ(a.obstacles[i].id, b.obstacles[i].id);
+      EXPECT_EQ(a.obstacles[i].box.centre, b.obstacles[i].box.centre);
+      EXPECT_EQ(a.obstacles[i].velocity_mps, b.obstacles[i].velocity_mps);
+    }
+    tracked += a.obstacles.size();
+  }
+  EXPECT_GT(tracked, 10u);
+  EXPECT_THROW(halves.ProcessFiltered(kEgoSpeed, 0.0, kDt), std::logic_error);  // used up
 }
 
 TEST(Pipeline, StageNamesAndTimes) {

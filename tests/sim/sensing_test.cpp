@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -357,6 +358,60 @@ TEST(LidarSensing, LatencyHandsOverAnEarlierFrame) {
       EXPECT_EQ(late[i].box.centre, expected[i].box.centre);
     }
   }
+}
+
+// With a latency and 2 threads, a scan's perception runs beside the next scan (ScanAndPerceive):
+// the planner's obstacles and the weather filter's removals are those of Scan then Perceive on
+// one thread, bit for bit, tick by tick (in rain, so the filter removes points, with the ego
+// and a car ahead both moving, so tracks are de-skewed and have a speed).
+TEST(LidarSensing, OverlappedPerceptionHandsOverTheSameObstacles) {
+  Scenario sc = StraightLidarScenario();
+  sc.perception.latency_ticks = 1;
+  sc.lidar.weather.rain_mm_per_h = 25.0;
+  const Town town = BuildTown(sc.town);
+  LidarSensing serial(sc, town, 1);
+  LidarSensing overlapped(sc, town, 2);
+  EXPECT_FALSE(serial.overlaps_perception());
+  ASSERT_TRUE(overlapped.overlaps_perception());
+  sc.perception.latency_ticks = 0;
+  EXPECT_FALSE(LidarSensing(sc, town, 2).overlaps_perception());
+
+  TwoCars cars;
+  const double v_ego = 5.0;
+  size_t confirmed = 0, removed = 0;
+  for (int64_t tick = 0; tick < 30; ++tick) {
+    const double t = kDt * static_cast<double>(tick);
+    cars.Place(100.0 + v_ego * t, v_ego, 115.0 + 8.0 * t, 8.0);
+    std::vector<VehicleState> before = cars.vehicles;
+    for (VehicleState& v : before) v = StateBefore(v, kDt);
+    const core::Pose2& T_before = before[0].T_world_vehicle;
+    const core::Pose2& T_now = cars.vehicles[0].T_world_vehicle;
+    serial.UpdateScene(before, cars.vehicles, cars.actors);
+    overlapped.UpdateScene(before, cars.vehicles, cars.actors);
+    serial.Scan(T_before, T_now, tick);
+    const core::Obstacles expected = serial.Perceive(v_ego, 0.0, kDt, T_now).delayed_obstacles;
+    const std::vector<int32_t> expected_removed(serial.pipeline().weather_removed().begin(),
+                                                serial.pipeline().weather_removed().end());
+    const auto got = overlapped.ScanAndPerceive(T_before, T_now, tick, v_ego, 0.0, kDt);
+    ASSERT_EQ(overlapped.cloud().size(), serial.cloud().size()) << "tick " << tick;
+    const auto got_removed = overlapped.pipeline().weather_removed();
+    ASSERT_EQ(got_removed.size(), expected_removed.size()) << "tick " << tick;
+    EXPECT_TRUE(std::equal(got_removed.begin(), got_removed.end(), expected_removed.begin()));
+    removed += expected_removed.size();
+    const core::Obstacles& obstacles = got.perceived.delayed_obstacles;
+    ASSERT_EQ(obstacles.size(), expected.size()) << "tick " << tick;
+    for (size_t i = 0; i < obstacles.size(); ++i) {
+      EXPECT_EQ(obstacles[i].id, expected[i].id);
+      EXPECT_EQ(obstacles[i].box.centre, expected[i].box.centre) << "tick " << tick;
+      EXPECT_EQ(obstacles[i].box.yaw_rad, expected[i].box.yaw_rad);
+      EXPECT_EQ(obstacles[i].box.length_m, expected[i].box.length_m);
+      EXPECT_EQ(obstacles[i].box.width_m, expected[i].box.width_m);
+      EXPECT_EQ(obstacles[i].velocity_mps, expected[i].velocity_mps);
+    }
+    confirmed += obstacles.size();
+  }
+  EXPECT_GT(confirmed, 15u);  // the car ahead is tracked for most of the ticks
+  EXPECT_GT(removed, 100u);   // and the rain's false returns are filtered
 }
 
 TEST(NearestGroundTruthVehicle, NearestWithinThreeMetresElseNone) {
