@@ -26,6 +26,10 @@ nlohmann::ordered_json TimingsJson(const World& world, const core::StageProfiler
   nlohmann::ordered_json j;
   j["build"] = JOINTSIM_BUILD_INFO;
   j["threads"] = threads;
+  // With a latency on 2+ threads a scan's perception runs beside the next scan: the stages
+  // "lidar" and "perception" then overlap (LidarSensing::ScanAndPerceive).
+  j["perception_beside_scan"] =
+      world.sensing() != nullptr && world.sensing()->overlaps_perception();
   j["setup_s"] = setup_s;
   j["loop_wall_s"] = loop_s;
   j["simulated_s"] = world.time_s();

@@ -199,9 +199,9 @@ void World::Sense() {
         planner_ego_ ? RearAxleSpeed(planner_ego_->state()) : vehicles_.front().speed_mps;
     const core::Pose2& T_world_ego_before = vehicles_before_.front().T_world_vehicle;
     start = Clock::now();
-    // With a latency, the last scan's perception runs beside this one's ray cast: lidar_ms is
-    // the ray cast, perception_ms the rest of the call (the wait for that perception and this
-    // scan's weather filter), and the stage times are the last scan's.
+    // With a latency, the last scan's perception has run beside the rest of the last tick and
+    // this ray cast: lidar_ms is the ray cast, perception_ms the rest of the call (the wait for
+    // that perception and this scan's weather filter), and the stage times are the last scan's.
     const std::optional<LidarSensing::Overlapped> overlapped =
         sensing_->overlaps_perception()
             ? std::optional(sensing_->ScanAndPerceive(T_world_ego_before, T_world_ego, tick_,
@@ -216,11 +216,15 @@ void World::Sense() {
     }
     record_.cloud = sensing_->cloud();
     record_.cloud_tick = sensing_->cloud_tick();
-    const LidarSensing::Perceived perceived =
-        overlapped ? overlapped->perceived
-                   : sensing_->Perceive(speed_mps, yaw_rate_radps, scenario_.dt_s, T_world_ego);
-    record_.perceived = perceived.delayed_obstacles;
-    record_.profile.perception_stage_ms = perceived.frame.times.ms;
+    if (overlapped) {
+      record_.perceived = overlapped->delayed_obstacles;
+      record_.profile.perception_stage_ms = overlapped->times.ms;
+    } else {
+      const LidarSensing::Perceived perceived =
+          sensing_->Perceive(speed_mps, yaw_rate_radps, scenario_.dt_s, T_world_ego);
+      record_.perceived = perceived.delayed_obstacles;
+      record_.profile.perception_stage_ms = perceived.frame.times.ms;
+    }
     record_.has_perception = true;
     if (PerceivesWithLidar()) record_.obstacles = record_.perceived;  // capacity reused
   }

@@ -474,8 +474,10 @@ const Schema& PerceptionSchema() {
               "source"),
        Number("sensing_range_m", &P::sensing_range_m, InOpenClosed(0, 500),
               "ground truth: vehicles whose centre is this close, m"),
-       Integer("latency_ticks", &P::latency_ticks, In(0, 1000),
-               "lidar: the planner gets the perception output of this many ticks earlier"),
+       Integer(
+           "latency_ticks", &P::latency_ticks, In(0, 1000),
+           "lidar: the planner gets the perception output of this many ticks earlier (from 1, on "
+           "2+ threads, a scan's perception runs beside the next scan: same results, faster)"),
        Inline("pipeline", &P::pipeline, PipelineSchema())});
   return schema;
 }

@@ -1,7 +1,5 @@
 #include "sim/sensing/sensing.h"
 
-#include <tbb/task_group.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -107,7 +105,16 @@ LidarSensing::LidarSensing(const Scenario& scenario, const Town& town, int threa
     overlap_arena_ = std::make_unique<tbb::task_arena>(threads);
 }
 
-LidarSensing::~LidarSensing() = default;
+LidarSensing::~LidarSensing() {
+  // A scan's perception may still be running beside the caller (ScanAndPerceive); what it
+  // might throw has no one left to hear it.
+  if (overlap_arena_) {
+    try {
+      overlap_arena_->execute([&] { overlap_group_.wait(); });
+    } catch (...) {
+    }
+  }
+}
 
 void LidarSensing::UpdateScene(const std::vector<VehicleState>& before,
                                const std::vector<VehicleState>& now,
@@ -166,36 +173,38 @@ LidarSensing::Overlapped LidarSensing::ScanAndPerceive(const core::Pose2& T_worl
     throw std::logic_error("LidarSensing::ScanAndPerceive without overlaps_perception()");
   const size_t slots = outputs_.size();
   // The previous scan's input stays in its buffer (FilterWeather left the pipeline a pointer
-  // into it, or into its own filtered copy); this scan writes the other.
+  // into it, or into its own filtered copy) while its perception runs; this scan writes the
+  // other.
   current_ ^= 1;
   const EgoSweep sweep{T_world_ego_before, T_world_ego, revolution_s_};
   double scan_ms = 0.0;
   overlap_arena_->execute([&] {
-    tbb::task_group perception;
-    if (pending_) {
-      perception.run([&] {
-        frame_ = pipeline_.ProcessFiltered(pending_->ego_speed_mps, pending_->ego_yaw_rate_radps,
-                                           pending_->dt_s, &pending_->T_world_ego);
-        outputs_[static_cast<size_t>(frames_) % slots] = frame_.obstacles;
-        ++frames_;
-      });
-    }
     const auto start = std::chrono::steady_clock::now();
     stats_ = lidar_.Scan(scene_, sweep, tick, seed_, &cloud_, &clouds_ego_[current_],
                          ScanArena::kCallers);
     scan_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    perception.wait();
+    overlap_group_.wait();  // the previous scan's perception (rethrows what it threw)
   });
   cloud_tick_ = tick;
   // This scan's weather filter now, so that weather_removed() is its own; the rest of its
-  // perception runs beside the next scan.
+  // perception runs from here until the next scan has been cast, beside the planner, traffic,
+  // physics, the run's outputs and the next scan.
   pipeline_.FilterWeather(clouds_ego_[current_]);
   pending_ = Pending{ego_speed_mps, ego_yaw_rate_radps, dt_s, T_world_ego};
   // frames_ scans processed: those before this one. The planner's is latency_ticks before it,
   // as in Perceive (which would have processed this one too).
-  if (frames_ < latency_ticks_) return {{frame_, none_}, scan_ms};
-  return {{frame_, outputs_[static_cast<size_t>(frames_ - latency_ticks_) % slots]}, scan_ms};
+  const Overlapped overlapped{frames_ < latency_ticks_
+                                  ? none_
+                                  : outputs_[static_cast<size_t>(frames_ - latency_ticks_) % slots],
+                              frame_.times, scan_ms};
+  overlap_arena_->enqueue(overlap_group_.defer([this, slots] {
+    frame_ = pipeline_.ProcessFiltered(pending_->ego_speed_mps, pending_->ego_yaw_rate_radps,
+                                       pending_->dt_s, &pending_->T_world_ego);
+    outputs_[static_cast<size_t>(frames_) % slots] = frame_.obstacles;
+    ++frames_;
+  }));
+  return overlapped;
 }
 
 }  // namespace jointsim::sim

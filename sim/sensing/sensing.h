@@ -5,6 +5,7 @@
 // are the planner's obstacles when `perception.source` is lidar.
 
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <cstdint>
 #include <memory>
@@ -88,15 +89,20 @@ class LidarSensing {
                      const core::Pose2& T_world_ego);
 
   /// With latency_ticks >= 1 the planner never waits for the scan just made, so on 2 or more
-  /// threads a scan's perception runs beside the next revolution's ray cast, both in one task
-  /// arena (the paper's asynchronous perception node, deterministically): ScanAndPerceive in
-  /// place of Scan then Perceive. The planner gets the same obstacles, bit for bit, and
-  /// weather_removed() is this scan's, as after Perceive; `frame` is the previous scan's
-  /// (empty at the first), processed during this call. A run's outputs are the same either way
-  /// (the determinism tests run 1 thread against 2 and 3 with a latency).
+  /// threads a scan's perception runs from just after its ray cast until the next one has
+  /// been cast, beside the planner, traffic, physics, the run's outputs and that next scan, in
+  /// one task arena (the paper's asynchronous perception node, deterministically):
+  /// ScanAndPerceive in place of Scan then Perceive. The planner gets the same obstacles, bit
+  /// for bit, and weather_removed() is this scan's, as after Perceive. A run's outputs are the
+  /// same either way (the determinism tests run 1 thread against 2 and 3 with a latency).
   bool overlaps_perception() const { return overlap_arena_ != nullptr; }
   struct Overlapped {
-    Perceived perceived;
+    /// The confirmed tracks of the scan latency_ticks ago (none yet for the first ones); valid
+    /// until the next call.
+    const core::Obstacles& delayed_obstacles;
+    /// The stage times of the previous scan's perception, which finished in this call (zero at
+    /// the first scan); its wall time overlapped other work.
+    perception::PerceptionTimes times;
     double scan_ms = 0.0;  ///< the ray cast's wall time (perception ran beside it)
   };
   Overlapped ScanAndPerceive(const core::Pose2& T_world_ego_before, const core::Pose2& T_world_ego,
@@ -124,9 +130,10 @@ class LidarSensing {
   /// by the overlapped perception while the next scan writes the other).
   core::PointCloud clouds_ego_[2];
   int current_ = 0;
-  /// Overlapped perception (overlaps_perception): the arena both run in, and the odometry and
-  /// pose of the scan whose perception is still to run.
+  /// Overlapped perception (overlaps_perception): the arena the scans and perception run in,
+  /// the group of the perception task still running, and the odometry and pose of its scan.
   std::unique_ptr<tbb::task_arena> overlap_arena_;
+  tbb::task_group overlap_group_;
   struct Pending {
     double ego_speed_mps = 0.0, ego_yaw_rate_radps = 0.0, dt_s = 0.0;
     core::Pose2 T_world_ego;

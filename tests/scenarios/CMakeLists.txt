@@ -1,6 +1,6 @@
-#Scenario files run through the jointsim binary.
+# Scenario files run through the jointsim binary.
 
-#Malformed scenarios : each bad/*.yaml must make `jointsim validate` and `jointsim run` exit with
+# Malformed scenarios: each bad/*.yaml must make `jointsim validate` and `jointsim run` exit with
 # status 2 and an error on stderr matching the regex on its first line (`# expect: <regex>`), and
 # the run must write nothing (check_bad_scenario.cmake).
 file(GLOB JOINTSIM_BAD_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.yaml)
@@ -47,9 +47,9 @@ foreach(stem town01_traffic_short town10_traffic_short lidar_town01_short)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
   set_tests_properties(scenario_determinism_${stem} PROPERTIES LABELS scenario TIMEOUT 600)
 endforeach()
-# With a latency, 2 and 3 threads run a scan's perception beside the next scan (LidarSensing::
-# ScanAndPerceive), 1 thread one after the other: the same outputs. In rain, so the weather
-# filter's removals (metrics.json's detection.weather) are checked too.
+# With a latency, 2 and 3 threads run a scan's perception beside the rest of the tick and the
+# next scan (LidarSensing::ScanAndPerceive), 1 thread one after the other: the same outputs. In
+# rain, so the weather filter's removals (metrics.json's detection.weather) are checked too.
 add_test(NAME scenario_determinism_lidar_town01_short_latency
   COMMAND ${CMAKE_COMMAND}
     -DJOINTSIM=$<TARGET_FILE:jointsim>

@@ -398,7 +398,7 @@ TEST(LidarSensing, OverlappedPerceptionHandsOverTheSameObstacles) {
     ASSERT_EQ(got_removed.size(), expected_removed.size()) << "tick " << tick;
     EXPECT_TRUE(std::equal(got_removed.begin(), got_removed.end(), expected_removed.begin()));
     removed += expected_removed.size();
-    const core::Obstacles& obstacles = got.perceived.delayed_obstacles;
+    const core::Obstacles& obstacles = got.delayed_obstacles;
     ASSERT_EQ(obstacles.size(), expected.size()) << "tick " << tick;
     for (size_t i = 0; i < obstacles.size(); ++i) {
       EXPECT_EQ(obstacles[i].id, expected[i].id);
