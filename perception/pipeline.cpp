@@ -51,19 +51,15 @@ PerceptionFrame Pipeline::Process(const core::PointCloud& cloud_ego, double ego_
                                   const core::Pose2* T_world_ego) {
   PerceptionFrame frame;
   arena_->arena.execute([&] {
-    FilterWeatherInArena(cloud_ego);
+    FilterWeather(cloud_ego);
     frame = ProcessFiltered(ego_speed_mps, ego_yaw_rate_radps, dt_s, T_world_ego);
   });
   return frame;
 }
 
-void Pipeline::FilterWeather(const core::PointCloud& cloud_ego) {
-  arena_->arena.execute([&] { FilterWeatherInArena(cloud_ego); });
-}
-
 // 0. Weather false returns, on the cloud as it was fired (so the removed indices are the
 //    input's); timed with stage 1, as a pre-filter of the region of interest.
-void Pipeline::FilterWeatherInArena(const core::PointCloud& cloud_ego) {
+void Pipeline::FilterWeather(const core::PointCloud& cloud_ego) {
   Clock::time_point t = Clock::now();
   input_points_ = static_cast<int>(cloud_ego.size());
   weathered_ = &cloud_ego;

@@ -123,9 +123,9 @@ class Pipeline {
   /// (sim::LidarSensing overlaps it with the next revolution's ray cast): FilterWeather on the
   /// cloud as fired, after which weather_removed() is this frame's, then ProcessFiltered, the
   /// rest of Process on that cloud, which must stay alive and unchanged until it returns.
-  /// Process is exactly the two one after the other. FilterWeather runs in the pipeline's
-  /// arena; ProcessFiltered runs its parallel loops in the calling thread's arena (call it from
-  /// inside a tbb::task_arena of your own, or through Process).
+  /// Process is exactly the two one after the other, in the pipeline's arena; these two run
+  /// their parallel loops in the calling thread's arena (call them from inside a
+  /// tbb::task_arena of your own).
   void FilterWeather(const core::PointCloud& cloud_ego);
   PerceptionFrame ProcessFiltered(double ego_speed_mps, double ego_yaw_rate_radps, double dt_s,
                                   const core::Pose2* T_world_ego = nullptr);
@@ -142,7 +142,6 @@ class Pipeline {
   void Reset();
 
  private:
-  void FilterWeatherInArena(const core::PointCloud& cloud_ego);
   void FitBoxes(PerceptionTimes& times);
 
   PipelineConfig config_;

@@ -185,12 +185,12 @@ LidarSensing::Overlapped LidarSensing::ScanAndPerceive(const core::Pose2& T_worl
     scan_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     overlap_group_.wait();  // the previous scan's perception (rethrows what it threw)
+    // This scan's weather filter now, so that weather_removed() is its own; the rest of its
+    // perception runs from here until the next scan has been cast, beside the planner,
+    // traffic, physics, the run's outputs and the next scan.
+    pipeline_.FilterWeather(clouds_ego_[current_]);
   });
   cloud_tick_ = tick;
-  // This scan's weather filter now, so that weather_removed() is its own; the rest of its
-  // perception runs from here until the next scan has been cast, beside the planner, traffic,
-  // physics, the run's outputs and the next scan.
-  pipeline_.FilterWeather(clouds_ego_[current_]);
   pending_ = Pending{ego_speed_mps, ego_yaw_rate_radps, dt_s, T_world_ego};
   // frames_ scans processed: those before this one. The planner's is latency_ticks before it,
   // as in Perceive (which would have processed this one too).

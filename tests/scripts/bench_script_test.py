@@ -11,7 +11,7 @@ import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 CURVES = {"lidar_rays": 6, "perception_points": 4, "traffic_vehicles": 12, "loop_vehicles": 3,
-          "loop_threads": 2}
+          "loop_threads": 4}
 
 with tempfile.TemporaryDirectory() as out:
     subprocess.run([sys.executable, str(ROOT / "scripts/bench"), "--quick", "--out", out],
