@@ -218,7 +218,7 @@ void World::Sense() {
     record_.cloud_tick = sensing_->cloud_tick();
     if (overlapped) {
       record_.perceived = overlapped->delayed_obstacles;
-      record_.profile.perception_stage_ms = overlapped->times.ms;
+      if (overlapped->times) record_.profile.perception_stage_ms = overlapped->times->ms;
     } else {
       const LidarSensing::Perceived perceived =
           sensing_->Perceive(speed_mps, yaw_rate_radps, scenario_.dt_s, T_world_ego);

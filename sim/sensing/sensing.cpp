@@ -172,6 +172,7 @@ LidarSensing::Overlapped LidarSensing::ScanAndPerceive(const core::Pose2& T_worl
   if (!overlap_arena_)
     throw std::logic_error("LidarSensing::ScanAndPerceive without overlaps_perception()");
   const size_t slots = outputs_.size();
+  const bool previous = pending_.has_value();  // a scan whose perception is running
   // The previous scan's input stays in its buffer (FilterWeather left the pipeline a pointer
   // into it, or into its own filtered copy) while its perception runs; this scan writes the
   // other.
@@ -197,7 +198,7 @@ LidarSensing::Overlapped LidarSensing::ScanAndPerceive(const core::Pose2& T_worl
   const Overlapped overlapped{frames_ < latency_ticks_
                                   ? none_
                                   : outputs_[static_cast<size_t>(frames_ - latency_ticks_) % slots],
-                              frame_.times, scan_ms};
+                              previous ? std::optional(frame_.times) : std::nullopt, scan_ms};
   overlap_arena_->enqueue(overlap_group_.defer([this, slots] {
     frame_ = pipeline_.ProcessFiltered(pending_->ego_speed_mps, pending_->ego_yaw_rate_radps,
                                        pending_->dt_s, &pending_->T_world_ego);

@@ -100,9 +100,9 @@ class LidarSensing {
     /// The confirmed tracks of the scan latency_ticks ago (none yet for the first ones); valid
     /// until the next call.
     const core::Obstacles& delayed_obstacles;
-    /// The stage times of the previous scan's perception, which finished in this call (zero at
+    /// The stage times of the previous scan's perception, which finished in this call (none at
     /// the first scan); its wall time overlapped other work.
-    perception::PerceptionTimes times;
+    std::optional<perception::PerceptionTimes> times;
     double scan_ms = 0.0;  ///< the ray cast's wall time (perception ran beside it)
   };
   Overlapped ScanAndPerceive(const core::Pose2& T_world_ego_before, const core::Pose2& T_world_ego,
