@@ -3,7 +3,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -199,32 +198,26 @@ void World::Sense() {
         planner_ego_ ? RearAxleSpeed(planner_ego_->state()) : vehicles_.front().speed_mps;
     const core::Pose2& T_world_ego_before = vehicles_before_.front().T_world_vehicle;
     start = Clock::now();
-    // With a latency, the last scan's perception has run beside the rest of the last tick and
-    // this ray cast: lidar_ms is the ray cast, perception_ms the rest of the call (the wait for
-    // that perception and this scan's weather filter), and the stage times are the last scan's.
-    const std::optional<LidarSensing::Overlapped> overlapped =
-        sensing_->overlaps_perception()
-            ? std::optional(sensing_->ScanAndPerceive(T_world_ego_before, T_world_ego, tick_,
-                                                      speed_mps, yaw_rate_radps, scenario_.dt_s))
-            : std::nullopt;
-    if (overlapped) {
-      profile.lidar_ms = overlapped_scan_ms = overlapped->scan_ms;
+    if (sensing_->overlaps_perception()) {
+      // With a latency, the last scan's perception has run beside the rest of the last tick and
+      // this ray cast: lidar_ms is the ray cast, perception_ms the rest of the call (the wait
+      // for that perception and this scan's weather filter), the stage times the last scan's.
+      const LidarSensing::Overlapped overlapped = sensing_->ScanAndPerceive(
+          T_world_ego_before, T_world_ego, tick_, speed_mps, yaw_rate_radps, scenario_.dt_s);
+      profile.lidar_ms = overlapped_scan_ms = overlapped.scan_ms;
+      record_.perceived = overlapped.delayed_obstacles;
+      if (overlapped.times) record_.profile.perception_stage_ms = overlapped.times->ms;
     } else {
       sensing_->Scan(T_world_ego_before, T_world_ego, tick_);
       profile.lidar_ms = MillisecondsSince(start);
       start = Clock::now();
-    }
-    record_.cloud = sensing_->cloud();
-    record_.cloud_tick = sensing_->cloud_tick();
-    if (overlapped) {
-      record_.perceived = overlapped->delayed_obstacles;
-      if (overlapped->times) record_.profile.perception_stage_ms = overlapped->times->ms;
-    } else {
       const LidarSensing::Perceived perceived =
           sensing_->Perceive(speed_mps, yaw_rate_radps, scenario_.dt_s, T_world_ego);
       record_.perceived = perceived.delayed_obstacles;
       record_.profile.perception_stage_ms = perceived.frame.times.ms;
     }
+    record_.cloud = sensing_->cloud();
+    record_.cloud_tick = sensing_->cloud_tick();
     record_.has_perception = true;
     if (PerceivesWithLidar()) record_.obstacles = record_.perceived;  // capacity reused
   }
